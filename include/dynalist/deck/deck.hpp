@@ -1,0 +1,45 @@
+// A whole legacy deck: title card and the stacked cases (START + paired group + cards).
+#pragma once
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dynalist/core/error.hpp"
+#include "dynalist/core/limits.hpp"
+#include "dynalist/deck/cards.hpp"
+#include "dynalist/deck/fixed_inputs.hpp"
+#include "dynalist/deck/group_values.hpp"
+
+namespace dynalist::deck {
+
+struct Case {
+  int ntype = 0;      // 1..5
+  SourceLoc loc;      // the $START token of this case
+  GroupValues start;  // START as it stands for this case (values persist through the run)
+  std::optional<GroupValues> group;   // COMPO / EDITT / SYN / SHAKE (none for NTYPE=5)
+  std::optional<GroupValues> update;  // UPDATE, after COMPO when NEWDAT=1
+  std::optional<ComgenInput> comgen;  // IGEN=1
+  std::optional<TrainInput> train;    // IGEN=2,3
+  std::vector<WheelsetForceCard> wheelsets;  // NWHEEL cards after SHAKE
+  std::vector<int> cards;  // card numbers this case consumed (for --check)
+};
+
+struct Deck {
+  std::string name;   // as given on the command line
+  std::string title;  // card 1, columns 2..80, trailing blanks removed
+  std::vector<Card> cards;
+  std::vector<Case> cases;
+  bool ended = false;  // NTYPE=5 seen
+};
+
+struct ReadOptions {
+  SizeLimits limits;
+};
+
+// Parse a whole deck. Throws InputError (deck:card:column) on the first error; warnings go to diags.
+Deck parse_deck(const std::string& text, const std::string& deck_name, Diagnostics& diags,
+                const ReadOptions& options = {});
+// Reads the file; an unreadable file is an InputError at deck level.
+Deck read_deck(const std::string& path, Diagnostics& diags, const ReadOptions& options = {});
+
+}  // namespace dynalist::deck

@@ -1,0 +1,67 @@
+// Segment 2 (editing the C.D.F.) and Segment 3 (synthesis), formulation.md.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "dynalist/core/linalg.hpp"
+#include "dynalist/solve/component_modes.hpp"
+#include "dynalist/solve/eigen.hpp"
+#include "dynalist/solve/modal_data.hpp"
+
+namespace dynalist::solve {
+
+// ---- Segment 2 ----
+// Keep, per component in C.D.F. order, the listed 1-based mode numbers (in the order given).
+// Problems are returned, not thrown, so the caller can cite the EDITT card. Empty = valid.
+struct EditProblem {
+  int component = 0;  // 0-based index on the C.D.F.
+  int entry = 0;      // 0-based index into its mode list (-1 = the count itself)
+  std::string message;
+};
+std::vector<EditProblem> check_mode_selection(const std::vector<ComponentData>& cdf,
+                                              const std::vector<std::vector<int>>& keep);
+// Applies a checked selection. Returns warnings such as a split conjugate pair.
+std::vector<std::string> keep_modes(std::vector<ComponentData>& cdf, const std::vector<std::vector<int>>& keep);
+
+// ---- Segment 3 ----
+struct SynthesisInput {
+  std::vector<int> components;  // indices into the C.D.F., PRENAM order (may repeat)
+  Mat g;                        // NROWG x NUNCOT (system u-coordinates)
+  std::vector<int> kdep;        // NROWG dependent system p-coordinates, 0-based
+};
+
+// A rule of Section 2.3 broken; names the G rows / p-coordinates involved (1-based in text).
+struct SynthesisProblem {
+  std::vector<int> rows;      // 0-based G rows concerned
+  std::vector<int> p_coords;  // 0-based system p-coordinates concerned
+  std::string message;
+};
+
+struct SystemModel {
+  int nu = 0;      // NUNCOT
+  int np = 0;      // NCTOTS
+  int ncolt = 0;   // state dimension of the synthesised system
+  std::vector<int> u_offset, p_offset;  // first system u / p (0-based) of each assembled component
+  CMat E, F;       // E_s, F_s (NCOLT x NCOLT)
+  CMat to_u;       // NUNCOT x NCOLT: system state -> physical u displacement
+  CMat force_to_state;  // NCOLT x NUNCOT: g_s = force_to_state * F_u
+  bool real = false;    // no component modes: E, F are real (imaginary parts exactly zero)
+  bool truncated = false;
+  ModalData assembled;  // phi, beta, M, C, K filled; modal part empty
+};
+
+// Validates (returns problems instead of throwing) then assembles.
+std::vector<SynthesisProblem> check_synthesis(const std::vector<ComponentData>& cdf, const SynthesisInput& in);
+SystemModel synthesize(const std::vector<ComponentData>& cdf, const SynthesisInput& in);
+
+struct SystemModes {
+  EigenResult eigen;
+  CMat u_vectors;  // NUNCOT x NCOLT, unscaled
+  ModalData modal; // complete M.D.F. content
+};
+SystemModes solve_system(const SystemModel& system, const EigenOptions& options = {});
+
+// M.D.F. for a one-component "system" straight from Segment 1.
+ModalData component_modal_data(const model::ComponentModel& component, const ComponentModes& modes);
+
+}  // namespace dynalist::solve

@@ -1,0 +1,9 @@
+#!/usr/bin/env bash
+# Sets up, builds and runs Sample Problem 1: listing in out/sample1.lst, plots in out/sample1.pdf,
+# machine-readable results in out/sample1.json, tapes in out/tapes/.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/setup.sh
+mkdir -p out/tapes
+build/dynalist --tapes out/tapes -o out/sample1.lst --json out/sample1.json --plots out/sample1.pdf decks/sample1.dat
+echo "listing: out/sample1.lst  plots: out/sample1.pdf  json: out/sample1.json"

@@ -1,0 +1,119 @@
+#include "dynalist/report/fortran_format.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+namespace dynalist::report {
+namespace {
+
+std::string stars(int w) { return std::string(static_cast<std::size_t>(w > 0 ? w : 0), '*'); }
+
+std::string fit(std::string s, int w) {
+  if (static_cast<int>(s.size()) > w) return stars(w);
+  return pad_left(s, static_cast<std::size_t>(w));
+}
+
+// Decimal mantissa digits and exponent such that value = 0.DDDD x 10^exp (DDDD has `digits` digits).
+void decompose(double value, int digits, std::string& mant, int& exp10) {
+  char buf[64];
+  // %.{digits-1}e gives d.ddd e+XX with correct rounding.
+  std::snprintf(buf, sizeof buf, "%.*e", digits - 1, std::fabs(value));
+  std::string s(buf);
+  auto epos = s.find('e');
+  std::string m = s.substr(0, epos);
+  int e = std::atoi(s.c_str() + epos + 1);
+  mant.clear();
+  for (char c : m)
+    if (c != '.') mant.push_back(c);
+  exp10 = e + 1;  // 0.ddd form
+}
+
+std::string exponent_text(int e) {
+  char buf[16];
+  if (std::abs(e) < 100)
+    std::snprintf(buf, sizeof buf, "E%c%02d", e < 0 ? '-' : '+', std::abs(e));
+  else
+    std::snprintf(buf, sizeof buf, "%c%03d", e < 0 ? '-' : '+', std::abs(e));  // Fortran drops the E
+  return buf;
+}
+
+}  // namespace
+
+std::string pad_left(const std::string& s, std::size_t w) {
+  return s.size() >= w ? s : std::string(w - s.size(), ' ') + s;
+}
+std::string pad_right(const std::string& s, std::size_t w) {
+  return s.size() >= w ? s : s + std::string(w - s.size(), ' ');
+}
+
+std::string fmt_e(double value, int w, int d) {
+  if (!std::isfinite(value)) return fit(std::isnan(value) ? "NaN" : (value > 0 ? "Inf" : "-Inf"), w);
+  std::string mant;
+  int e = 0;
+  if (value == 0.0) {
+    mant.assign(static_cast<std::size_t>(d), '0');
+    e = 0;
+  } else {
+    decompose(value, d, mant, e);
+  }
+  std::string s = (value < 0 && value != 0.0 ? "-" : "") + std::string("0.") + mant + exponent_text(e);
+  if (static_cast<int>(s.size()) > w && s[0] == '0') s.erase(0, 1);
+  if (static_cast<int>(s.size()) > w && s.size() > 1 && s[0] == '-' && s[1] == '0') s.erase(1, 1);
+  return fit(s, w);
+}
+
+std::string fmt_1pe(double value, int w, int d) {
+  if (!std::isfinite(value)) return fit(std::isnan(value) ? "NaN" : (value > 0 ? "Inf" : "-Inf"), w);
+  if (value == 0.0) value = 0.0;  // drop the sign of -0.0
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*e", d, value);
+  std::string s(buf);
+  auto epos = s.find('e');
+  int e = std::atoi(s.c_str() + epos + 1);
+  s = s.substr(0, epos) + exponent_text(e);
+  return fit(s, w);
+}
+
+std::string fmt_f(double value, int w, int d) {
+  if (!std::isfinite(value)) return fit(std::isnan(value) ? "NaN" : (value > 0 ? "Inf" : "-Inf"), w);
+  char buf[512];
+  std::snprintf(buf, sizeof buf, "%.*f", d, value);
+  std::string s(buf);
+  // -0.000 -> 0.000 (deterministic, no negative zero)
+  bool all_zero = true;
+  for (char c : s)
+    if (c >= '1' && c <= '9') all_zero = false;
+  if (all_zero && s[0] == '-') s.erase(0, 1);
+  if (static_cast<int>(s.size()) > w) {
+    if (s.rfind("0.", 0) == 0) s.erase(0, 1);
+    else if (s.rfind("-0.", 0) == 0) s.erase(1, 1);
+  }
+  return fit(s, w);
+}
+
+std::string fmt_i(long value, int w) { return fit(std::to_string(value), w); }
+
+std::string fmt_g(double value, int w, int d) {
+  double a = std::fabs(value);
+  if (a == 0.0 || (a >= 0.1 && a < std::pow(10.0, d))) {
+    // Fortran G: F(w-4).(d - digits before point), then 4 blanks
+    int before = a == 0.0 ? 0 : static_cast<int>(std::floor(std::log10(a))) + 1;
+    if (before < 0) before = 0;
+    int dd = d - before;
+    if (dd < 0) dd = 0;
+    return fmt_f(value, w - 4, dd) + "    ";
+  }
+  return fmt_e(value, w, d);
+}
+
+std::string fmt_complex(std::complex<double> value, int w, int d) {
+  auto trim = [](std::string s) {
+    auto p = s.find_first_not_of(' ');
+    return p == std::string::npos ? s : s.substr(p);
+  };
+  return "(" + trim(fmt_e(value.real(), w, d)) + ", " + trim(fmt_e(value.imag(), w, d)) + ")";
+}
+
+}  // namespace dynalist::report
