@@ -64,16 +64,23 @@ target_link_libraries(dynalist PRIVATE dynalist_cli)
 
 enable_testing()
 include(GoogleTest)
+# Shared test helpers (golden listing comparison, running the executable).
+file(GLOB support_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/support/*.cpp)
+add_library(dynalist_test_support STATIC ${support_srcs})
+target_include_directories(dynalist_test_support PUBLIC ${CMAKE_SOURCE_DIR}/tests)
+target_link_libraries(dynalist_test_support PUBLIC dynalist_options)
 # One unit-test executable per stage (tests/unit/<stage>/*_test.cpp).
 function(dynalist_tests stage)
   file(GLOB_RECURSE tsrcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/unit/${stage}/*_test.cpp)
   if(tsrcs)
     add_executable(${stage}_tests ${tsrcs})
     target_include_directories(${stage}_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
-    target_link_libraries(${stage}_tests PRIVATE dynalist_${stage} GTest::gtest_main ${ARGN})
+    target_link_libraries(${stage}_tests PRIVATE dynalist_${stage} dynalist_test_support GTest::gtest_main ${ARGN})
     target_compile_definitions(${stage}_tests PRIVATE
       DYNALIST_SOURCE_DIR="${CMAKE_SOURCE_DIR}" DYNALIST_BINARY="$<TARGET_FILE:dynalist>")
-    add_dependencies(${stage}_tests dynalist)
+    if(stage STREQUAL "cli")
+      add_dependencies(${stage}_tests dynalist)  # cli tests run the executable
+    endif()
     gtest_discover_tests(${stage}_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60)
   endif()
 endfunction()
@@ -91,7 +98,7 @@ file(GLOB_RECURSE regression_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/re
 if(regression_srcs)
   add_executable(regression_tests ${regression_srcs})
   target_include_directories(regression_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
-  target_link_libraries(regression_tests PRIVATE dynalist_cli GTest::gtest_main)
+  target_link_libraries(regression_tests PRIVATE dynalist_cli dynalist_test_support GTest::gtest_main)
   target_compile_definitions(regression_tests PRIVATE
     DYNALIST_SOURCE_DIR="${CMAKE_SOURCE_DIR}" DYNALIST_BINARY="$<TARGET_FILE:dynalist>")
   add_dependencies(regression_tests dynalist)

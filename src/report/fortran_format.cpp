@@ -15,18 +15,29 @@ std::string fit(std::string s, int w) {
   return pad_left(s, static_cast<std::size_t>(w));
 }
 
-// Decimal mantissa digits and exponent such that value = 0.DDDD x 10^exp (DDDD has `digits` digits).
+// Decimal digits of |value| rounded to `digits` significant digits, half away from zero as the
+// CDC Fortran library did (printf rounds exact ties to even: 2.8125 -> 2.812, Fortran 2.813).
+// Returns the digit string and exp10 such that |value| = 0.DDDD x 10^exp10.
 void decompose(double value, int digits, std::string& mant, int& exp10) {
   char buf[64];
-  // %.{digits-1}e gives d.ddd e+XX with correct rounding.
-  std::snprintf(buf, sizeof buf, "%.*e", digits - 1, std::fabs(value));
+  std::snprintf(buf, sizeof buf, "%.*e", digits + 20 > 40 ? 40 : digits + 20, std::fabs(value));
   std::string s(buf);
   auto epos = s.find('e');
-  std::string m = s.substr(0, epos);
   int e = std::atoi(s.c_str() + epos + 1);
-  mant.clear();
-  for (char c : m)
-    if (c != '.') mant.push_back(c);
+  std::string all;
+  for (std::size_t i = 0; i < epos; ++i)
+    if (s[i] != '.') all.push_back(s[i]);
+  mant = all.substr(0, static_cast<std::size_t>(digits));
+  if (all[static_cast<std::size_t>(digits)] >= '5') {
+    int k = digits - 1;
+    while (k >= 0 && mant[static_cast<std::size_t>(k)] == '9') mant[static_cast<std::size_t>(k--)] = '0';
+    if (k >= 0) {
+      ++mant[static_cast<std::size_t>(k)];
+    } else {
+      mant = "1" + mant.substr(0, static_cast<std::size_t>(digits - 1));
+      ++e;
+    }
+  }
   exp10 = e + 1;  // 0.ddd form
 }
 
@@ -66,26 +77,34 @@ std::string fmt_e(double value, int w, int d) {
 
 std::string fmt_1pe(double value, int w, int d) {
   if (!std::isfinite(value)) return fit(std::isnan(value) ? "NaN" : (value > 0 ? "Inf" : "-Inf"), w);
-  if (value == 0.0) value = 0.0;  // drop the sign of -0.0
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*e", d, value);
-  std::string s(buf);
-  auto epos = s.find('e');
-  int e = std::atoi(s.c_str() + epos + 1);
-  s = s.substr(0, epos) + exponent_text(e);
+  std::string mant;
+  int e = 1;
+  if (value == 0.0) mant.assign(static_cast<std::size_t>(d + 1), '0');
+  else decompose(value, d + 1, mant, e);
+  std::string s = (value < 0 ? "-" : "") + mant.substr(0, 1) + "." + mant.substr(1) + exponent_text(value == 0.0 ? 0 : e - 1);
   return fit(s, w);
 }
 
 std::string fmt_f(double value, int w, int d) {
   if (!std::isfinite(value)) return fit(std::isnan(value) ? "NaN" : (value > 0 ? "Inf" : "-Inf"), w);
-  char buf[512];
-  std::snprintf(buf, sizeof buf, "%.*f", d, value);
-  std::string s(buf);
-  // -0.000 -> 0.000 (deterministic, no negative zero)
-  bool all_zero = true;
-  for (char c : s)
-    if (c >= '1' && c <= '9') all_zero = false;
-  if (all_zero && s[0] == '-') s.erase(0, 1);
+  // Exact decimal expansion, then round half away from zero at d decimals (see decompose).
+  double a = std::fabs(value);
+  int n = std::snprintf(nullptr, 0, "%.*f", d + 20, a);
+  std::string buf(static_cast<std::size_t>(n) + 1, '\0');
+  std::snprintf(buf.data(), buf.size(), "%.*f", d + 20, a);
+  buf.resize(static_cast<std::size_t>(n));
+  auto point = buf.find('.');
+  std::string digits = buf.substr(0, point) + buf.substr(point + 1, static_cast<std::size_t>(d));
+  if (buf[point + 1 + static_cast<std::size_t>(d)] >= '5') {
+    int k = static_cast<int>(digits.size()) - 1;
+    while (k >= 0 && digits[static_cast<std::size_t>(k)] == '9') digits[static_cast<std::size_t>(k--)] = '0';
+    if (k >= 0) ++digits[static_cast<std::size_t>(k)];
+    else digits = "1" + digits;
+  }
+  std::size_t int_len = digits.size() - static_cast<std::size_t>(d);
+  std::string s = digits.substr(0, int_len) + "." + digits.substr(int_len);
+  bool nonzero = s.find_first_of("123456789") != std::string::npos;
+  if (value < 0 && nonzero) s = "-" + s;
   if (static_cast<int>(s.size()) > w) {
     if (s.rfind("0.", 0) == 0) s.erase(0, 1);
     else if (s.rfind("-0.", 0) == 0) s.erase(1, 1);

@@ -1,0 +1,39 @@
+// Command-line options of `dynalist`.
+#pragma once
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dynalist/core/limits.hpp"
+#include "dynalist/solve/response.hpp"
+
+namespace dynalist::cli {
+
+struct Options {
+  std::string deck;              // the deck file
+  std::string output;            // -o/--output listing file; empty = stdout
+  std::string tapes = ".";       // --tapes folder with TAPE10, TAPE11, TAPE12
+  std::string json;              // --json FILE
+  std::string plots;             // --plots FILE.pdf | DIR/ ; empty = default beside the listing
+  bool no_plots = false;         // --no-plots
+  bool check = false;            // --check: read and validate only
+  bool strict_limits = false;    // --strict-limits: the 1976 limits of Section 2.6 are errors
+  bool no_echo = false;          // --no-echo: do not echo the cards at the top of the listing
+  solve::ResponseMethod response_method = solve::ResponseMethod::modal;  // --response-method
+  SizeLimits limits;             // --max-size N raises the guards
+  bool show_help = false, show_version = false;
+};
+
+struct ParsedOptions {
+  Options options;
+  std::string error;  // non-empty: usage error (exit 1)
+};
+
+ParsedOptions parse_options(const std::vector<std::string>& args);
+std::string usage_text();
+std::string version_text();
+
+// Where plots go when --plots is not given: beside the listing (<stem>.pdf), or <deck stem>.pdf.
+std::string default_plot_path(const Options& options);
+
+}  // namespace dynalist::cli

@@ -1,0 +1,38 @@
+#include "dynalist/cli/driver.hpp"
+
+#include "dynalist/cli/strict_limits.hpp"
+#include "dynalist/report/fortran_format.hpp"
+
+namespace dynalist::cli {
+
+report::PrintFlags print_flags(const deck::GroupValues& start) {
+  report::PrintFlags f;
+  f.ifout = static_cast<int>(start.integer("IFOUT"));
+  f.imatx = static_cast<int>(start.integer("IMATX"));
+  f.ialt = static_cast<int>(start.integer("IALT"));
+  f.inovec = static_cast<int>(start.integer("INOVEC"));
+  return f;
+}
+
+void echo_cards(const deck::Deck& deck, report::Listing& listing) {
+  listing.line(" DYNALIST II  -  PROGRAM CARD INPUT");
+  listing.line(" CARD   " + std::string("----+----1----+----2----+----3----+----4----+----5----+----6----+----7----+----8"));
+  for (const auto& card : deck.cards) listing.line(" " + report::fmt_i(card.number, 4) + "   " + card.text);
+  listing.blank();
+}
+
+void run_cases(RunContext& ctx) {
+  for (const auto& c : ctx.deck.cases) {
+    ++ctx.case_number;
+    if (ctx.options.strict_limits) check_legacy_limits(c);
+    switch (c.ntype) {
+      case 1: run_segment1(ctx, c); break;
+      case 2: run_segment2(ctx, c); break;
+      case 3: run_segment3(ctx, c); break;
+      case 4: run_segment4(ctx, c); break;
+      default: return;  // NTYPE=5: normal termination
+    }
+  }
+}
+
+}  // namespace dynalist::cli

@@ -1,0 +1,134 @@
+#include "dynalist/cli/run.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <new>
+#include <sstream>
+
+#include "dynalist/cli/driver.hpp"
+#include "dynalist/cli/options.hpp"
+#include "dynalist/report/check_echo.hpp"
+
+namespace dynalist::cli {
+namespace {
+
+void print_diagnostics(const Diagnostics& diags, std::ostream& err, std::size_t& printed) {
+  for (; printed < diags.items().size(); ++printed) err << format(diags.items()[printed]) << '\n';
+}
+
+// Results files are written whole or not at all.
+void write_text_atomic(const std::string& path, const std::string& text) {
+  std::string tmp = path + ".tmp";
+  {
+    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
+    if (!f) throw DataFileError(path, "cannot create " + tmp);
+    f << text;
+    f.flush();
+    if (!f) throw DataFileError(path, "write failed");
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::filesystem::remove(tmp, ec);
+    throw DataFileError(path, "cannot rename the temporary file into place");
+  }
+}
+
+nlohmann::json diagnostics_json(const Diagnostics& diags) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const auto& d : diags.items()) a.push_back(format(d));
+  return a;
+}
+
+}  // namespace
+
+int run(int argc, char** argv, std::ostream& out, std::ostream& err) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  ParsedOptions parsed = parse_options(args);
+  if (!parsed.error.empty()) {
+    err << "dynalist: error: " << parsed.error << '\n';
+    return static_cast<int>(ExitStatus::input_error);
+  }
+  const Options& options = parsed.options;
+  if (options.show_help) {
+    out << usage_text();
+    return 0;
+  }
+  if (options.show_version) {
+    out << version_text();
+    return 0;
+  }
+
+  Diagnostics diags;
+  std::size_t printed = 0;
+  nlohmann::json results = {{"program", "dynalist"}, {"version", "0.1.0"}, {"deck", options.deck}};
+  nlohmann::json cases = nlohmann::json::array();
+  ExitStatus status = ExitStatus::ok;
+  std::string error_text;
+
+  std::ofstream listing_file;
+  std::ostream* listing_stream = &out;
+  try {
+    deck::ReadOptions read_options;
+    read_options.limits = options.limits;
+    deck::Deck deck = deck::read_deck(options.deck, diags, read_options);
+    results["title"] = deck.title;
+    print_diagnostics(diags, err, printed);
+
+    if (options.check) {
+      report::print_check(deck, out);
+      return 0;
+    }
+
+    if (!options.output.empty()) {
+      listing_file.open(options.output, std::ios::trunc);
+      if (!listing_file) throw DataFileError(options.output, "cannot open the listing file for writing");
+      listing_stream = &listing_file;
+    }
+    report::Listing listing(*listing_stream);
+    auto fs = datafile::real_file_system();
+    datafile::Tapes tapes(options.tapes, *fs);
+    tapes.lock();
+
+    RunContext ctx{options, deck, listing, diags, tapes, cases, nullptr, 0};
+    if (!options.no_echo) echo_cards(deck, listing);
+    run_cases(ctx);
+    if (ctx.plots) {
+      ctx.plots->close();
+      nlohmann::json files = nlohmann::json::array();
+      for (const auto& f : ctx.plots->files()) files.push_back(f);
+      results["plots"] = files;
+    }
+  } catch (const InputError& e) {
+    status = ExitStatus::input_error;
+    error_text = e.formatted();
+  } catch (const DataFileError& e) {
+    status = ExitStatus::datafile_error;
+    error_text = e.formatted();
+  } catch (const NumericalError& e) {
+    status = ExitStatus::numerical_failure;
+    error_text = e.formatted();
+  } catch (const std::bad_alloc&) {
+    status = ExitStatus::numerical_failure;
+    error_text = options.deck + ": error: out of memory (the model is too large for this machine)";
+  }
+  listing_stream->flush();
+  print_diagnostics(diags, err, printed);
+  if (!error_text.empty()) err << error_text << '\n';
+
+  if (!options.json.empty()) {
+    results["cases"] = cases;
+    results["diagnostics"] = diagnostics_json(diags);
+    results["status"] = static_cast<int>(status);
+    if (!error_text.empty()) results["error"] = error_text;
+    try {
+      write_text_atomic(options.json, results.dump(2) + "\n");
+    } catch (const DataFileError& e) {
+      err << e.formatted() << '\n';
+      if (status == ExitStatus::ok) status = ExitStatus::datafile_error;
+    }
+  }
+  return static_cast<int>(status);
+}
+
+}  // namespace dynalist::cli

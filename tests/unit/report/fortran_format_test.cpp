@@ -1,0 +1,75 @@
+#include "dynalist/report/fortran_format.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace dynalist::report {
+namespace {
+
+TEST(FortranFormat, EwdUsesZeroPointMantissaAsAppendixC) {
+  EXPECT_EQ(fmt_e(-0.018704, 12, 5), "-0.18704E-01");
+  EXPECT_EQ(fmt_e(-0.36709, 12, 5), "-0.36709E+00");
+  EXPECT_EQ(fmt_e(1.0, 12, 5), " 0.10000E+01");
+  EXPECT_EQ(fmt_e(0.0, 12, 5), " 0.00000E+00");
+  EXPECT_EQ(fmt_e(-0.0, 12, 5), " 0.00000E+00");
+}
+
+TEST(FortranFormat, EwdRoundsIntoTheNextDecade) {
+  // 0.999996 rounds to 1.0000 with 5 digits: 0.10000E+01, not 0.99999E+00 or 0.100000E+01
+  EXPECT_EQ(fmt_e(0.999996, 12, 5), " 0.10000E+01");
+  EXPECT_EQ(fmt_e(9.99996e-4, 12, 5), " 0.10000E-02");
+}
+
+TEST(FortranFormat, EwdDropsLeadingZeroWhenNarrow) {
+  EXPECT_EQ(fmt_e(-0.018704, 11, 5), "-.18704E-01");
+  EXPECT_EQ(fmt_e(0.5, 10, 5), ".50000E+00");
+  EXPECT_EQ(fmt_e(-0.5, 9, 5), "*********");
+}
+
+TEST(FortranFormat, ThreeDigitExponentsDropTheE) {
+  EXPECT_EQ(fmt_e(1.5e-101, 12, 5), " 0.15000-100");
+  EXPECT_EQ(fmt_1pe(2.5e150, 10, 3), " 2.500+150");
+}
+
+TEST(FortranFormat, OnePeMatchesListingForms) {
+  EXPECT_EQ(fmt_1pe(1.021, 10, 3), " 1.021E+00");
+  EXPECT_EQ(fmt_1pe(-1550.0, 10, 3), "-1.550E+03");
+  EXPECT_EQ(fmt_1pe(281250.0, 10, 3), " 2.813E+05");
+  EXPECT_EQ(fmt_1pe(-2063.962860, 16, 9), "-2.063962860E+03");
+  EXPECT_EQ(fmt_1pe(0.99996, 10, 3), " 1.000E+00");
+  EXPECT_EQ(fmt_f(2.5, 4, 0), "  3.");
+  EXPECT_EQ(fmt_f(0.00049, 6, 3), " 0.000");
+  EXPECT_EQ(fmt_f(0.0005, 6, 3), " 0.001");
+  EXPECT_EQ(fmt_f(99.96, 5, 1), "100.0");
+  EXPECT_EQ(fmt_1pe(-0.0, 10, 3), " 0.000E+00");
+  EXPECT_EQ(fmt_1pe(5.77348e-3, 12, 5), " 5.77348E-03");
+}
+
+TEST(FortranFormat, FwdAndIw) {
+  EXPECT_EQ(fmt_f(450.0, 9, 4), " 450.0000");
+  EXPECT_EQ(fmt_f(0.1, 6, 5), ".10000");
+  EXPECT_EQ(fmt_f(0.1, 8, 5), " 0.10000");
+  EXPECT_EQ(fmt_f(-0.00001, 6, 3), " 0.000");
+  EXPECT_EQ(fmt_f(-0.5, 5, 3), "-.500");
+  EXPECT_EQ(fmt_f(12345.0, 5, 1), "*****");
+  EXPECT_EQ(fmt_i(23, 5), "   23");
+  EXPECT_EQ(fmt_i(-123456, 5), "*****");
+}
+
+TEST(FortranFormat, NonFiniteValuesAreVisible) {
+  EXPECT_EQ(fmt_1pe(std::nan(""), 10, 3), "       NaN");
+  EXPECT_EQ(fmt_e(-INFINITY, 8, 3), "    -Inf");
+}
+
+TEST(FortranFormat, ComplexPairs) {
+  EXPECT_EQ(fmt_complex({-0.018704, -0.36709}, 12, 5), "(-0.18704E-01, -0.36709E+00)");
+}
+
+TEST(FortranFormat, GwdSwitchesBetweenFAndE) {
+  EXPECT_EQ(fmt_g(0.5, 12, 5), " 0.50000    ");
+  EXPECT_EQ(fmt_g(1.0e-3, 12, 5), " 0.10000E-02");
+}
+
+}  // namespace
+}  // namespace dynalist::report
