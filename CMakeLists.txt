@@ -76,10 +76,12 @@ function(dynalist_tests stage)
     add_executable(${stage}_tests ${tsrcs})
     target_include_directories(${stage}_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
     target_link_libraries(${stage}_tests PRIVATE dynalist_${stage} dynalist_test_support GTest::gtest_main ${ARGN})
-    target_compile_definitions(${stage}_tests PRIVATE
-      DYNALIST_SOURCE_DIR="${CMAKE_SOURCE_DIR}" DYNALIST_BINARY="$<TARGET_FILE:dynalist>")
+    target_compile_definitions(${stage}_tests PRIVATE DYNALIST_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
     if(stage STREQUAL "cli")
-      add_dependencies(${stage}_tests dynalist)  # cli tests run the executable
+      # Only the cli tests run the executable; naming it elsewhere would make every stage's
+      # tests wait for the whole program to build.
+      target_compile_definitions(${stage}_tests PRIVATE DYNALIST_BINARY="$<TARGET_FILE:dynalist>")
+      add_dependencies(${stage}_tests dynalist)
     endif()
     gtest_discover_tests(${stage}_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60)
   endif()

@@ -3,35 +3,12 @@
 // Writes go to a temporary file that is renamed into place, so a crash never leaves a
 // half-written tape.
 #pragma once
-#include <memory>
 #include <string>
-#include <vector>
 
-#include "dynalist/solve/component_modes.hpp"
-#include "dynalist/solve/modal_data.hpp"
+#include "dynalist/datafile/file_system.hpp"
+#include "dynalist/datafile/format.hpp"
 
 namespace dynalist::datafile {
-
-struct ComponentDataFile {
-  std::vector<solve::ComponentData> components;  // C.D.F. order
-};
-
-// Serialisation to/from bytes; decode throws DataFileError(file_label, reason).
-std::vector<unsigned char> encode(const ComponentDataFile& cdf);
-std::vector<unsigned char> encode(const solve::ModalData& mdf);
-ComponentDataFile decode_cdf(const std::vector<unsigned char>& bytes, const std::string& file_label);
-solve::ModalData decode_mdf(const std::vector<unsigned char>& bytes, const std::string& file_label);
-
-// Where bytes go: the real file system, or a test double that fails on demand.
-class FileSystem {
- public:
-  virtual ~FileSystem() = default;
-  virtual bool exists(const std::string& path) = 0;
-  virtual std::vector<unsigned char> read(const std::string& path) = 0;  // throws DataFileError
-  // Atomic replace: write path + ".tmp", flush, rename. Throws DataFileError; the old file survives.
-  virtual void write_atomic(const std::string& path, const std::vector<unsigned char>& bytes) = 0;
-};
-std::unique_ptr<FileSystem> real_file_system();
 
 // TAPE10/TAPE11 alternation of Section 2.5 plus TAPE12, inside one tapes folder.
 class Tapes {
@@ -48,13 +25,15 @@ class Tapes {
   // The latest C.D.F. (on tape INT); an absent tape reads as an empty file.
   ComponentDataFile read_cdf();
   // Write to NOUTT, then swap INT and NOUTT. Returns the tape now holding the latest version.
+  // On failure (DataFileError naming the tape) nothing is swapped and the old tapes survive.
   int write_cdf(const ComponentDataFile& cdf);
   bool has_mdf();
   solve::ModalData read_mdf();
   void write_mdf(const solve::ModalData& mdf);
 
-  // Exclusive lock on the folder for the run (flock on folder/.dynalist.lock).
-  // Throws DataFileError when another run holds it.
+  // Exclusive lock on the folder for the run (flock on folder/.dynalist.lock, always the real
+  // OS, whatever FileSystem is given). Creates the folder if missing; a second call is a no-op;
+  // released by the destructor. Throws DataFileError(folder, ...) when another run holds it.
   void lock();
 
  private:

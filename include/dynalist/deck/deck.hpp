@@ -16,6 +16,7 @@ struct Case {
   int ntype = 0;      // 1..5
   SourceLoc loc;      // the $START token of this case
   GroupValues start;  // START as it stands for this case (values persist through the run)
+  GroupValues start_given;  // only what this case's $START card(s) assigned (for --check)
   std::optional<GroupValues> group;   // COMPO / EDITT / SYN / SHAKE (none for NTYPE=5)
   std::optional<GroupValues> update;  // UPDATE, after COMPO when NEWDAT=1
   std::optional<ComgenInput> comgen;  // IGEN=1

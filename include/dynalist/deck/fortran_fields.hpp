@@ -18,9 +18,22 @@ struct Field {
   int width = 0;
 };
 
-// Throws InputError naming deck:card:column and the field name when a field is not a number.
+// Throws InputError naming deck:card:column and the field name when a field is not a number:
+// "<card_kind>: field SP is not a number: 'SE6'" at the first non-blank column of the field.
 // `names` (optional) gives the field names for messages, in order of the value fields.
+// Also accepts Dw.d (read like F). A format wider than 80 columns is a programming error
+// (std::invalid_argument), as is a malformed format.
 std::vector<Field> decode_fields(const Card& card, const std::string& format, const std::string& deck_name,
-                                 const std::vector<std::string>& names = {});
+                                 const std::vector<std::string>& names = {},
+                                 const std::string& card_kind = "card");
+
+// One field's text (already cut out of the card) read as Iw or Fw.d; false when it is not a
+// number (the functions return false). Exposed for tests and for the namelist reader's error messages.
+struct FieldText {
+  double value = 0.0;
+  bool blank = true;
+};
+bool read_integer_field(const std::string& text, FieldText& out);
+bool read_real_field(const std::string& text, int implied_decimals, FieldText& out);
 
 }  // namespace dynalist::deck

@@ -15,6 +15,9 @@ enum class VarType { integer, real };
 struct DimSpec {
   int declared = 1;          // 1976 declaration, e.g. 25 for AMASS(25,25)
   std::string_view follows;  // "" = only the declared size (trailing dims may still grow)
+  // Widen to the largest element of this integer vector of the same group (MODES: NMODE2,
+  // whose largest count of retained modes is the longest column of MODES).
+  std::string_view follows_max;
 };
 
 struct VarSpec {
@@ -29,6 +32,9 @@ struct VarSpec {
 
 const std::vector<VarSpec>& variable_table();
 const VarSpec* find_variable(std::string_view group, std::string_view name);
+// The six group names in Section 3.1 order: START, COMPO, UPDATE, EDITT, SYN, SHAKE.
+const std::vector<std::string_view>& group_names();
+bool is_group(std::string_view name);
 // Markdown for docs/namelists.md, generated from the table.
 std::string namelist_reference_markdown();
 

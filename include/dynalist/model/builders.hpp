@@ -25,6 +25,8 @@ struct SpringFrame {
 struct ComgenResult {
   ComponentModel model;
   std::vector<SpringFrame> spring_frames;  // one per spring-damper card, in card order
+  // Nodal DOF vector (6 per node, geometry-card order: x, y, z, th-x, th-y, th-z) = nodal_map * p.
+  Mat nodal_map;
 };
 
 // IGEN=1: COMGEN adds its elements onto AMASS/DAMP/STIFF given in COMPO.

@@ -3,13 +3,14 @@
 // increasing |lambda| with the negative-imaginary member of a pair first.
 #pragma once
 #include <string>
+#include <vector>
 
 #include "dynalist/core/linalg.hpp"
 
 namespace dynalist::solve {
 
 struct EigenOptions {
-  double orthogonality_tolerance = 1e-8;  // relative off-diagonal size of chi^T E D psi
+  double orthogonality_tolerance = 1e-8;  // relative off-diagonal size of chi^T E D psi (see off_diagonal)
   double condition_warning = 1e10;        // warn when the eigenvector matrix is worse than this
 };
 
@@ -23,9 +24,11 @@ struct EigenResult {
   ModalBasis modes;
   cplx trace{0, 0};            // trace of D (must equal the sum of eigenvalues)
   bool diagonalizes = false;   // chi^T E D psi is diagonal within tolerance
-  double off_diagonal = 0;     // max |offdiag| / max |diag| of that matrix
+  // max over i != j of |X_ij| / max(|lambda_i|, |lambda_j|, tolerance * max|lambda|), X = chi^T E D psi
+  double off_diagonal = 0;
   CMat diagonalized;           // chi^T E D psi (printed when it does not diagonalize)
   double condition = 1;        // condition estimate of the right eigenvector matrix
+  std::vector<std::string> warnings;  // e.g. an ill-conditioned eigenvector matrix (for Diagnostics)
 };
 
 // Both throw NumericalError(subject, ...) on a singular E or a solver that does not converge.
@@ -33,11 +36,17 @@ EigenResult solve_real(const Mat& E, const Mat& F, const std::string& subject, c
 EigenResult solve_complex(const CMat& E, const CMat& F, const std::string& subject,
                           const EigenOptions& options = {});
 
-// Sort key used everywhere: |lambda| ascending, then imaginary part ascending.
+// Sort key used everywhere: |lambda| ascending (equal within 1e-10 relative), then imaginary part
+// ascending (the negative-imaginary member of a pair first), then real part ascending.
+// Permutes right and left columns with the eigenvalues (either may be empty).
 void order_modes(ModalBasis& modes);
+// The permutation order_modes applies: result[k] = old index of the mode placed k-th.
+std::vector<int> mode_order(const CVec& eigenvalues);
 
 // Scale so the largest-magnitude entry is 1 + 0i (returns the factor applied).
 cplx scale_to_unit_max(CVec& v);
+// Index (0-based) of the largest-magnitude entry (first on ties); -1 for an empty vector.
+int largest_index(const CVec& v);
 // Indices (0-based) of the `count` largest-magnitude entries, decreasing amplitude; ties by index.
 std::vector<int> principal_indices(const CVec& v, int count = 3);
 

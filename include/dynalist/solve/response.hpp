@@ -76,6 +76,39 @@ struct ResponseResult {
 // Frequency grid f_k = OMIN (OMAX/OMIN)^(k/NFREQ), k = 0..NFREQ.
 Vec frequency_grid(double omin, double omax, int nfreq);
 
+// ---- forces (Appendix A) ----
+// F_j(iW) for every LAXLE entry j (W in rad/s), G = 1.
+CVec force_vector(const ForceDistribution& forces, double omega);
+// Wheelset card generation: FORC0 = 2 f lambda L0 / r0 with L0 = gauge/2.
+double wheelset_force(double gauge, double radius, double cone_angle, double creep);
+// Printed phase: the phase lag -arg(U) in degrees, in (-180, 180].
+double phase_lag_degrees(cplx value);
+
+// ---- PSD and sine amplitude (psd.cpp) ----
+// Straight-line interpolation on log-log axes between (cycles, amplitude); a segment with a
+// non-positive amplitude is interpolated linearly. Outside the table the end segment is extended.
+double loglog_interpolate(const Vec& cycles, const Vec& amplitude, double f);
+struct SpectrumStatistics {
+  double rms = 0;        // sqrt of the trapezoidal integral of S over f (Hz) from f(0) to flim
+  double median_hz = 0;  // where the cumulative integral reaches half its total
+};
+// freq ascending; flim <= 0 or beyond the last point = the last point; S linearly
+// interpolated at flim inside a grid interval.
+SpectrumStatistics spectrum_statistics(const Vec& freq, const Vec& spectrum, double flim);
+
+// ---- periodic input (fourier.cpp) ----
+// Exact Fourier coefficients of the piecewise-linear waveform through (time, wave) on
+// [time(0), time(end)] = [0, period]: g(t) = a0/2 + sum_n a_n cos(n w0 t) + b_n sin(n w0 t).
+// Equal consecutive times make a jump.
+FourierSeries fourier_of_waveform(const Vec& time, const Vec& wave, double period, int nfour);
+// The series at t.
+double evaluate_series(const FourierSeries& series, double period, double t);
+// Samples one period at T/100 (101 points), max/min (first occurrence) with their times and
+// RMS about equilibrium sqrt(sum (a_n^2 + b_n^2) / 2).
+PeriodicCurve sample_series(const FourierSeries& series, double period, int u);
+// Response series of one output whose transfer at harmonic n is h(n) (n = 0..N, h(0) static).
+FourierSeries respond(const FourierSeries& input, const CVec& transfer);
+
 // Throws NumericalError for a singular direct solve; warns (in result) for a singular
 // static-correction stiffness and skips the correction.
 ResponseResult compute_response(const ModalData& mdf, const ResponseRequest& request);

@@ -23,6 +23,13 @@ std::vector<EditProblem> check_mode_selection(const std::vector<ComponentData>& 
 // Applies a checked selection. Returns warnings such as a split conjugate pair.
 std::vector<std::string> keep_modes(std::vector<ComponentData>& cdf, const std::vector<std::vector<int>>& keep);
 
+// DELETE = name: "" when the name is on the C.D.F., otherwise the reason.
+std::string check_delete(const std::vector<ComponentData>& cdf, double name);
+// Erases every component of that name (there is one on a valid file). Returns how many.
+int delete_component(std::vector<ComponentData>& cdf, double name);
+// Index of the first component of that name on the C.D.F., -1 when absent.
+int find_component(const std::vector<ComponentData>& cdf, double name);
+
 // ---- Segment 3 ----
 struct SynthesisInput {
   std::vector<int> components;  // indices into the C.D.F., PRENAM order (may repeat)

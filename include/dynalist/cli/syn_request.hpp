@@ -1,0 +1,19 @@
+// SYN namelist values -> the Segment 3 synthesis input (manual Sections 2.3, 3.3): PRENAM names
+// looked up on the C.D.F., G sized NROWG x NUNCOT, KDEP 0-based. Every error (including the
+// rules of Section 2.3 found by solve::check_synthesis) is an InputError at the element's card.
+#pragma once
+#include <vector>
+
+#include "dynalist/deck/group_values.hpp"
+#include "dynalist/solve/synthesis.hpp"
+
+namespace dynalist::cli {
+
+struct SynRequest {
+  solve::SynthesisInput input;
+  std::vector<double> names;  // PRENAM, assembly order
+};
+
+SynRequest syn_request(const deck::GroupValues& syn, const std::vector<solve::ComponentData>& cdf);
+
+}  // namespace dynalist::cli

@@ -1,0 +1,26 @@
+// Where tape bytes go: the real file system, or a test double that fails on demand.
+#pragma once
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace dynalist::datafile {
+
+class FileSystem {
+ public:
+  virtual ~FileSystem() = default;
+  virtual bool exists(const std::string& path) = 0;
+  virtual std::vector<unsigned char> read(const std::string& path) = 0;  // throws DataFileError
+  // Atomic replace: write path + ".tmp", flush, rename. Throws DataFileError; the old file survives.
+  virtual void write_atomic(const std::string& path, const std::vector<unsigned char>& bytes) = 0;
+  // Make a folder (and its parents) if missing. Throws DataFileError(path, reason).
+  // Not pure so existing test doubles keep compiling; the default uses the real file system.
+  virtual void create_folder(const std::string& path);
+};
+
+// The operating system's files. write_atomic writes path + ".tmp" in the same folder,
+// fsyncs it, renames it over path and fsyncs the folder; on failure the temporary file
+// is removed and the previous file is untouched.
+std::unique_ptr<FileSystem> real_file_system();
+
+}  // namespace dynalist::datafile

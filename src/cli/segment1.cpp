@@ -1,0 +1,78 @@
+// Segment 1 (NTYPE=1): build a component, solve its modes, put it on the C.D.F.
+#include <algorithm>
+
+#include "dynalist/cli/driver.hpp"
+#include "dynalist/cli/listing_hooks.hpp"
+#include "dynalist/cli/strict_limits.hpp"
+#include "dynalist/model/builders.hpp"
+#include "dynalist/solve/component_modes.hpp"
+#include "dynalist/solve/synthesis.hpp"
+
+namespace dynalist::cli {
+
+void run_segment1(RunContext& ctx, const deck::Case& c) {
+  const deck::GroupValues& compo = *c.group;
+  const deck::GroupValues* update = c.update ? &*c.update : nullptr;
+  report::PrintFlags flags = print_flags(c.start);
+  long igen = compo.integer("IGEN");
+
+  // Model
+  model::ComponentModel component;
+  SegmentOneListing printed;
+  if (igen == 0) {
+    component = model::build_direct(compo, update, ctx.diags);
+  } else if (igen == 1) {
+    if (!c.comgen) throw InputError(compo.loc_of("IGEN"), "IGEN=1 but no COMGEN cards follow COMPO");
+    model::ComgenResult generated = model::build_comgen(compo, *c.comgen, update, ctx.diags);
+    component = generated.model;
+    printed.comgen = std::move(generated);
+  } else if (igen == 2 || igen == 3) {
+    if (!c.train) throw InputError(compo.loc_of("IGEN"), "IGEN=" + std::to_string(igen) + " but no TRAIN cards follow COMPO");
+    component = model::build_train(compo, *c.train, ctx.diags);
+  } else {
+    throw InputError(compo.loc_of("IGEN"), "IGEN must be 0 (matrices), 1 (COMGEN), 2 (TRAIN truck) or 3 (TRAIN car), not " +
+                                               std::to_string(igen));
+  }
+
+  // The latest C.D.F. (NEWTAP=0 starts a new one).
+  datafile::ComponentDataFile cdf;
+  if (c.start.integer("NEWTAP") != 0) cdf = ctx.tapes.read_cdf();
+  for (const auto& existing : cdf.components)
+    if (model::same_name(existing.model.name, component.name))
+      throw InputError(compo.loc_of("COMNAM"), "component " + model::component_name(component.name) +
+                                                   " is already on the component data file (tape " +
+                                                   std::to_string(ctx.tapes.input_tape()) +
+                                                   "); delete it first with $EDITT DELETE=" +
+                                                   model::component_name(component.name) + " (Section 3.7)");
+  if (ctx.options.strict_limits)
+    check_legacy_cdf_size(static_cast<int>(cdf.components.size()) + 1, compo.loc_of("COMNAM"));
+
+  // Modes of the free partition.
+  solve::ComponentData data;
+  data.model = component;
+  std::optional<solve::ComponentModes> modes;
+  if (component.nfree > 0) {
+    modes = solve::solve_component(component);
+    data.modes = modes->eigen.modes;
+    data.modes_computed = static_cast<int>(data.modes.eigenvalues.size());
+    data.mode_numbers.resize(static_cast<std::size_t>(data.modes_computed));
+    for (int k = 0; k < data.modes_computed; ++k) data.mode_numbers[static_cast<std::size_t>(k)] = k + 1;
+    for (const auto& w : modes->eigen.warnings) ctx.diags.warn("component " + model::component_name(component.name), w);
+  }
+  cdf.components.push_back(data);
+
+  // Tapes: the C.D.F. alternates; an M.D.F. is written whenever an eigenproblem is solved.
+  int latest = ctx.tapes.write_cdf(cdf);
+  if (modes) {
+    solve::ModalData mdf = solve::component_modal_data(component, *modes);
+    mdf.title = ctx.deck.title;
+    ctx.tapes.write_mdf(mdf);
+  }
+
+  printed.component = &component;
+  printed.modes = modes ? &*modes : nullptr;
+  printed.latest_tape = latest;
+  print_segment1(ctx, c, flags, printed);
+}
+
+}  // namespace dynalist::cli

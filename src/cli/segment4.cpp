@@ -1,0 +1,76 @@
+// Segment 4 (NTYPE=4): response of the system on the M.D.F., its listing, JSON and plots.
+#include "dynalist/cli/driver.hpp"
+#include "dynalist/cli/shake_request.hpp"
+#include "dynalist/cli/strict_limits.hpp"
+#include "dynalist/report/json_response.hpp"
+#include "dynalist/report/segment4_listing.hpp"
+#include "dynalist/solve/response.hpp"
+
+namespace dynalist::cli {
+namespace {
+
+std::vector<plot::Scale> scales(const deck::GroupValues& start, const char* name, std::size_t n) {
+  std::vector<plot::Scale> out(n);
+  for (std::size_t j = 0; j < n; ++j) {
+    long col = static_cast<long>(j) + 1;
+    out[j] = {start.real(name, 1, col), start.real(name, 2, col)};
+  }
+  return out;
+}
+
+void draw_plots(RunContext& ctx, const deck::Case& c, const ShakeRequest& shake, const solve::ResponseResult& result) {
+  if (ctx.options.no_plots || c.start.integer("IPLOT") != 1) return;
+  plot::PlotJob job;
+  job.title = ctx.deck.title;
+  job.case_number = ctx.case_number;
+  job.case_label = "case " + std::to_string(ctx.case_number) + " (Segment 4)";
+  job.kind = shake.request.kind;
+  job.size_in = c.start.real("SIZE");
+  for (int u : shake.request.look) job.look.push_back(u + 1);
+  job.nplot = shake.plot;
+  std::size_t n = job.look.size();
+  job.freqsc = scales(c.start, "FREQSC", n);
+  job.sinesc = scales(c.start, "SINESC", n);
+  job.psdsc = scales(c.start, "PSDSC", n);
+  job.perdsc = scales(c.start, "PERDSC", n);
+  if (plot::plan_plots(result, job).empty()) return;
+  if (!ctx.plots) {
+    std::string path = ctx.options.plots.empty() ? default_plot_path(ctx.options) : ctx.options.plots;
+    ctx.plots = plot::PlotSink::open(path);
+  }
+  plot::render_response(result, job, *ctx.plots);
+}
+
+}  // namespace
+
+void run_segment4(RunContext& ctx, const deck::Case& c) {
+  if (!ctx.tapes.has_mdf())
+    throw DataFileError(ctx.tapes.path(12), "there is no modal data file on TAPE12: run Segment 1 with NFREE > 0 or "
+                                            "Segment 3 first, or place a saved M.D.F. as TAPE12 in the tapes folder");
+  solve::ModalData mdf = ctx.tapes.read_mdf();
+  ShakeRequest shake = shake_request(*c.group, c.wheelsets, mdf.nu);
+  shake.request.method = ctx.options.response_method;
+  if (ctx.options.strict_limits)
+    check_legacy_response_size(shake.request.nfreq, static_cast<int>(mdf.eigenvalues.size()), c.group->loc_of("NFREQ"));
+
+  solve::ResponseResult result = solve::compute_response(mdf, shake.request);
+  for (const auto& w : result.warnings) ctx.diags.warn("system", w);
+
+  report::Segment4Listing what;
+  what.request = &shake.request;
+  what.wheelsets = &shake.wheelsets;
+  what.ntime = shake.ntime;
+  what.result = &result;
+  ctx.listing.blank();
+  ctx.listing.line(" " + ctx.deck.title);
+  report::print_segment4(ctx.listing, what);
+
+  nlohmann::json j = {{"case", ctx.case_number}, {"ntype", 4}, {"segment", 4},
+                      {"method", shake.request.method == solve::ResponseMethod::direct ? "direct" : "modal"}};
+  j.update(report::response_json(shake.request, result));
+  ctx.json_cases.push_back(std::move(j));
+
+  draw_plots(ctx, c, shake, result);
+}
+
+}  // namespace dynalist::cli

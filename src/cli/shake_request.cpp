@@ -1,0 +1,180 @@
+// SHAKE -> solve::ResponseRequest, with the validation of Section 3.3 at the offending element.
+#include "dynalist/cli/shake_request.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "dynalist/core/error.hpp"
+
+namespace dynalist::cli {
+namespace {
+
+std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+class Reader {
+ public:
+  explicit Reader(const deck::GroupValues& g) : g_(g) {}
+  [[noreturn]] void fail(const std::string& name, long i, const std::string& message) const {
+    throw InputError(g_.loc_of(name, i), message);
+  }
+  long count(const std::string& name) const { return g_.extent(name).first; }
+  const deck::GroupValues& g_;
+};
+
+// A counted list (NAXLE/LAXLE, NLOOK/LOOK): the count must match the entries given.
+void check_count(const Reader& r, const std::string& count_name, long n, const std::string& list_name) {
+  if (n < 0) r.fail(count_name, 1, count_name + " must not be negative");
+  const long given = r.count(list_name);
+  if (given > n)
+    r.fail(list_name, given, list_name + "(" + std::to_string(given) + ") given but " + count_name + " = " +
+                                 std::to_string(n));
+  if (given < n)
+    r.fail(count_name, 1, count_name + " = " + std::to_string(n) + " but " + list_name + " has " +
+                              std::to_string(given) + (given == 1 ? " entry" : " entries"));
+}
+
+std::vector<int> coordinates(const Reader& r, const std::string& name, long n, int nu) {
+  std::vector<int> out;
+  for (long i = 1; i <= n; ++i) {
+    const long u = r.g_.integer(name, i);
+    if (u < 1 || u > nu)
+      r.fail(name, i, name + "(" + std::to_string(i) + ") = " + std::to_string(u) + " is not a system u-coordinate (1.." +
+                          std::to_string(nu) + ")");
+    out.push_back(static_cast<int>(u - 1));
+  }
+  return out;
+}
+
+}  // namespace
+
+ShakeRequest shake_request(const deck::GroupValues& shake, const std::vector<deck::WheelsetForceCard>& wheelsets,
+                           int nu) {
+  const Reader r(shake);
+  ShakeRequest out;
+  solve::ResponseRequest& rq = out.request;
+
+  // ---- forces ----
+  const long naxle = shake.integer("NAXLE");
+  check_count(r, "NAXLE", naxle, "LAXLE");
+  rq.forces.u = coordinates(r, "LAXLE", naxle, nu);
+  for (const char* name : {"FORC0", "FORC1", "FORC2", "PHAS0", "PHAS1"}) {
+    const long given = r.count(name);
+    if (given > naxle)
+      r.fail(name, given, std::string(name) + "(" + std::to_string(given) + ") given but NAXLE = " + std::to_string(naxle));
+  }
+  rq.forces.forc0 = shake.vector("FORC0", naxle);
+  rq.forces.forc1 = shake.vector("FORC1", naxle);
+  rq.forces.forc2 = shake.vector("FORC2", naxle);
+  rq.forces.phas0 = shake.vector("PHAS0", naxle);
+  rq.forces.phas1 = shake.vector("PHAS1", naxle);
+
+  const long nwheel = shake.integer("NWHEEL");
+  if (nwheel < 0) r.fail("NWHEEL", 1, "NWHEEL must not be negative");
+  if (static_cast<long>(wheelsets.size()) < nwheel)
+    r.fail("NWHEEL", 1, "NWHEEL = " + std::to_string(nwheel) + " but only " + std::to_string(wheelsets.size()) +
+                            " wheelset cards follow SHAKE");
+  for (long k = 0; k < nwheel; ++k) {
+    const deck::WheelsetForceCard& w = wheelsets[static_cast<std::size_t>(k)];
+    long j = -1;
+    for (std::size_t i = 0; i < rq.forces.u.size(); ++i)
+      if (rq.forces.u[i] == w.u - 1) j = static_cast<long>(i);
+    if (j < 0)
+      throw InputError(w.loc, "wheelset card coordinate u" + std::to_string(w.u) + " is not named in LAXLE");
+    if (!(w.velocity > 0)) throw InputError(w.loc, "wheelset card needs a positive velocity (PHAS1 = distance / velocity)");
+    if (!w.lag_only) {
+      if (!(w.radius > 0)) throw InputError(w.loc, "wheelset card needs a positive rolling radius");
+      rq.forces.forc0(j) = solve::wheelset_force(w.gauge, w.radius, w.cone_angle, w.creep);
+    }
+    rq.forces.phas1(j) = w.distance / w.velocity;
+    out.wheelsets.push_back(w);
+  }
+
+  const long kind = shake.integer("KIND");
+  if (kind < 0 || kind > 2) r.fail("KIND", 1, "KIND = " + std::to_string(kind) + " must be 0, 1 or 2");
+  rq.kind = static_cast<int>(kind);
+  rq.static_correction = shake.integer("KONVS") != 0;
+
+  // ---- response coordinates ----
+  const long nlook = shake.integer("NLOOK");
+  check_count(r, "NLOOK", nlook, "LOOK");
+  rq.look = coordinates(r, "LOOK", nlook, nu);
+  if (r.count("NPLOT") > nlook)
+    r.fail("NPLOT", r.count("NPLOT"), "NPLOT(" + std::to_string(r.count("NPLOT")) + ") given but NLOOK = " +
+                                          std::to_string(nlook));
+  for (long i = 1; i <= nlook; ++i) out.plot.push_back(static_cast<int>(shake.integer("NPLOT", i)));
+
+  // ---- frequency response, PSD, sine ----
+  const long nfreq = shake.integer("NFREQ");
+  if (nfreq < 0) r.fail("NFREQ", 1, "NFREQ must not be negative");
+  rq.nfreq = static_cast<int>(nfreq);
+  rq.omin = shake.real("OMIN");
+  rq.omax = shake.real("OMAX");
+  if (nfreq > 0) {
+    if (!(rq.omin > 0)) r.fail("OMIN", 1, "OMIN = " + num(rq.omin) + " must be greater than zero (logarithmic spectrum)");
+    if (!(rq.omax > rq.omin)) r.fail("OMAX", 1, "OMAX = " + num(rq.omax) + " must be greater than OMIN = " + num(rq.omin));
+  }
+  const long npsd = shake.integer("NPSD"), nsine = shake.integer("NSINE");
+  if (npsd != 0 && nsine != 0) r.fail("NSINE", 1, "NPSD and NSINE must not both be given");
+  const long npts = npsd != 0 ? npsd : nsine;
+  const std::string npts_name = npsd != 0 ? "NPSD" : "NSINE";
+  if (npts != 0) {
+    if (npts < 2) r.fail(npts_name, 1, npts_name + " = " + std::to_string(npts) + " must be at least 2");
+    if (nfreq <= 0) r.fail(npts_name, 1, npts_name + " needs NFREQ > 0 (the response is built on the frequency grid)");
+    rq.cycles = shake.vector("CYCLS", npts);
+    rq.amplitude = shake.vector("AMP", npts);
+    for (long i = 1; i <= npts; ++i) {
+      const double c = rq.cycles(i - 1);
+      if (!(c > 0)) r.fail("CYCLS", i, "CYCLS(" + std::to_string(i) + ") = " + num(c) + " must be greater than zero");
+      if (i > 1 && !(c > rq.cycles(i - 2)))
+        r.fail("CYCLS", i, "CYCLS must increase: CYCLS(" + std::to_string(i) + ") = " + num(c) + " follows " +
+                               num(rq.cycles(i - 2)));
+    }
+    if (rq.cycles(0) > rq.omin)
+      r.fail("CYCLS", 1, "CYCLS(1) = " + num(rq.cycles(0)) + " must not exceed OMIN = " + num(rq.omin));
+    if (rq.cycles(npts - 1) < rq.omax)
+      r.fail("CYCLS", npts, "CYCLS(" + std::to_string(npts) + ") = " + num(rq.cycles(npts - 1)) +
+                                " must not be below OMAX = " + num(rq.omax));
+    rq.psd = npsd != 0;
+    rq.sine = nsine != 0;
+    rq.flim = shake.real("FLIM");
+    if (rq.psd && (rq.flim < 0 || (rq.flim > 0 && rq.flim <= rq.omin)))
+      r.fail("FLIM", 1, "FLIM = " + num(rq.flim) + " must lie above OMIN = " + num(rq.omin));
+  }
+
+  // ---- periodic input ----
+  const long nfour = shake.integer("NFOUR");
+  if (nfour < 0) r.fail("NFOUR", 1, "NFOUR must not be negative");
+  rq.nfour = static_cast<int>(nfour);
+  if (nfour > 0) {
+    rq.period = shake.real("PERIOD");
+    if (!(rq.period > 0)) r.fail("PERIOD", 1, "PERIOD = " + num(rq.period) + " must be greater than zero");
+    const long ntime = shake.integer("NTIME");
+    out.ntime = static_cast<int>(ntime);
+    if (ntime == 1 || ntime < 0) r.fail("NTIME", 1, "NTIME = " + std::to_string(ntime) + " must be 0 or at least 2");
+    if (ntime >= 2) {
+      rq.wave_time = shake.vector("TIME", ntime);
+      rq.wave = shake.vector("WAVE", ntime);
+      if (rq.wave_time(0) != 0.0) r.fail("TIME", 1, "TIME(1) = " + num(rq.wave_time(0)) + " must be 0");
+      for (long i = 2; i <= ntime; ++i)
+        if (rq.wave_time(i - 1) < rq.wave_time(i - 2))  // equal times make a jump
+          r.fail("TIME", i, "TIME must increase: TIME(" + std::to_string(i) + ") = " + num(rq.wave_time(i - 1)) +
+                                " follows " + num(rq.wave_time(i - 2)));
+      const double tend = rq.wave_time(ntime - 1);
+      if (std::abs(tend - rq.period) > 1e-9 * rq.period)
+        r.fail("TIME", ntime, "TIME(" + std::to_string(ntime) + ") = " + num(tend) + " must equal PERIOD = " +
+                                  num(rq.period));
+    } else {
+      rq.a0_over_2 = shake.real("AOVER2");
+      rq.a = shake.vector("A", nfour);
+      rq.b = shake.vector("B", nfour);
+    }
+  }
+  return out;
+}
+
+}  // namespace dynalist::cli

@@ -1,0 +1,23 @@
+// The header + payload + checksum wrapping shared by the C.D.F. and the M.D.F.
+#pragma once
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace dynalist::datafile::detail {
+
+enum class FileKind { cdf, mdf };
+
+// Prepends the header and appends the CRC-32C.
+std::vector<unsigned char> seal(FileKind kind, const std::vector<unsigned char>& payload);
+
+struct PayloadView {
+  const unsigned char* data;
+  std::size_t size;
+};
+
+// Checks, in order: magic, kind, version, length (truncated / trailing bytes), checksum.
+// Throws DataFileError(label, reason); only a payload that passed all of them is returned.
+PayloadView open_sealed(const std::vector<unsigned char>& bytes, FileKind expected, const std::string& label);
+
+}  // namespace dynalist::datafile::detail

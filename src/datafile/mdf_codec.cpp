@@ -1,0 +1,84 @@
+// M.D.F. payload (docs/file-formats.md): what Segment 4 needs, for one component or a system.
+#include <cstdint>
+
+#include "byte_io.hpp"
+#include "dynalist/core/error.hpp"
+#include "dynalist/datafile/format.hpp"
+#include "envelope.hpp"
+
+namespace dynalist::datafile {
+
+using detail::ByteReader;
+using detail::ByteWriter;
+using detail::dims;
+
+namespace {
+
+void expect_dims(ByteReader& r, const char* what, long rows, long cols, long want_rows, long want_cols) {
+  if (rows != want_rows || cols != want_cols)
+    r.fail(std::string(what) + " is " + dims(rows, cols) + ", expected " + dims(want_rows, want_cols));
+}
+
+}  // namespace
+
+std::vector<unsigned char> encode(const solve::ModalData& mdf) {
+  ByteWriter w;
+  w.boolean(mdf.system);
+  w.string(mdf.title);
+  w.doubles(mdf.component_names);
+  w.i32(mdf.nu);
+  w.cvector(mdf.eigenvalues);
+  w.cmatrix(mdf.u_vectors);
+  w.cmatrix(mdf.force_projection);
+  w.boolean(mdf.truncated);
+  w.sparse(mdf.phi);
+  w.sparse(mdf.beta);
+  w.sparse(mdf.mass);
+  w.sparse(mdf.damping);
+  w.sparse(mdf.stiffness);
+  std::vector<unsigned char> bytes = detail::seal(detail::FileKind::mdf, w.bytes());
+  try {
+    (void)decode_mdf(bytes, "M.D.F.");
+  } catch (const DataFileError& e) {
+    throw DataFileError("M.D.F.", std::string("cannot write: ") + e.what());
+  }
+  return bytes;
+}
+
+solve::ModalData decode_mdf(const std::vector<unsigned char>& bytes, const std::string& file_label) {
+  const detail::PayloadView payload = detail::open_sealed(bytes, detail::FileKind::mdf, file_label);
+  ByteReader r(payload.data, payload.size, file_label);
+  solve::ModalData d;
+  d.system = r.boolean("system flag");
+  d.title = r.string("title");
+  d.component_names = r.doubles("component names");
+  d.nu = r.count("NUNCOT");
+  d.eigenvalues = r.cvector("eigenvalues");
+  const long ncolt = d.eigenvalues.size();
+  d.u_vectors = r.cmatrix("u-vectors");
+  expect_dims(r, "the u-vector matrix", d.u_vectors.rows(), d.u_vectors.cols(), d.nu, ncolt);
+  d.force_projection = r.cmatrix("force projection");
+  expect_dims(r, "the force projection", d.force_projection.rows(), d.force_projection.cols(), ncolt, d.nu);
+  d.truncated = r.boolean("truncation flag");
+  // The assembled-system block is either absent (all 0 x 0) or consistent throughout;
+  // each shape is checked before its entries are read.
+  const ByteReader::SparseShape phi = r.sparse_shape("PHI");
+  const bool absent = phi.rows == 0 && phi.cols == 0;
+  const long nctots = phi.cols;
+  if (!absent) expect_dims(r, "PHI", phi.rows, phi.cols, d.nu, nctots);
+  d.phi = r.sparse_entries(phi, "PHI");
+  const ByteReader::SparseShape beta = r.sparse_shape("beta");
+  expect_dims(r, "beta", beta.rows, beta.cols, nctots, absent ? 0 : beta.cols);
+  d.beta = r.sparse_entries(beta, "beta");
+  const char* names[3] = {"the mass matrix", "the damping matrix", "the stiffness matrix"};
+  SpMat* targets[3] = {&d.mass, &d.damping, &d.stiffness};
+  for (int k = 0; k < 3; ++k) {
+    const ByteReader::SparseShape s = r.sparse_shape(names[k]);
+    expect_dims(r, names[k], s.rows, s.cols, nctots, nctots);
+    *targets[k] = r.sparse_entries(s, names[k]);
+  }
+  if (r.remaining() != 0) r.fail(std::to_string(r.remaining()) + " unexplained bytes after the stiffness matrix");
+  return d;
+}
+
+}  // namespace dynalist::datafile

@@ -1,0 +1,188 @@
+// The case driver: title card, then START + paired group (+ UPDATE, COMGEN/TRAIN, wheelset cards)
+// until NTYPE=5 (Section 3.1).
+#include "dynalist/deck/deck.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "dynalist/deck/namelist.hpp"
+#include "fixed_cards.hpp"
+
+namespace dynalist::deck {
+
+namespace {
+
+bool blank(const Card& c) { return c.text.find_first_not_of(' ') == std::string::npos; }
+
+std::string rtrim(std::string s) {
+  const auto e = s.find_last_not_of(' ');
+  s.erase(e == std::string::npos ? 0 : e + 1);
+  return s;
+}
+
+std::string excerpt(const Card& c) {
+  std::string s = rtrim(c.text);
+  s.erase(0, s.find_first_not_of(' '));
+  if (s.size() > 24) s = s.substr(0, 24) + "...";
+  return s;
+}
+
+const char* paired_group(long ntype) {
+  switch (ntype) {
+    case 1: return "COMPO";
+    case 2: return "EDITT";
+    case 3: return "SYN";
+    case 4: return "SHAKE";
+    default: return "";
+  }
+}
+
+class DeckParser {
+ public:
+  DeckParser(Deck& d, Diagnostics& diags, const ReadOptions& opt) : d_(d), diags_(diags), opt_(opt) {}
+
+  void run() {
+    if (d_.cards.empty()) throw InputError(SourceLoc{d_.name, 0, 0}, "deck is empty: card 1 must be the title");
+    title(d_.cards.front());
+    GroupValues start_acc("START", SourceLoc{});
+    while (next_nonblank()) {
+      const Card& c = d_.cards[i_];
+      const auto ns = namelist_start(c);
+      if (!ns || ns->group != "START") not_expected(c, "$START");
+      Case k;
+      const std::size_t first = i_;
+      k.start_given = read_namelist(d_.cards, i_, d_.name, diags_, namelist_options());
+      k.loc = k.start_given.loc();
+      start_acc.merge_from(k.start_given);
+      k.start = start_acc;
+      const GroupValues& ntype_from = k.start_given.has("NTYPE") ? k.start_given : start_acc;
+      const double ntype = ntype_from.real("NTYPE");
+      if (ntype < 1 || ntype > 5)
+        throw InputError(ntype_from.loc_of("NTYPE"),
+                         "NTYPE must be 1, 2, 3, 4 or 5, found " + std::to_string(static_cast<long>(ntype)));
+      k.ntype = static_cast<int>(ntype);
+      if (k.ntype == 5) {
+        record(k, first);
+        d_.cases.push_back(std::move(k));
+        d_.ended = true;
+        if (next_nonblank())
+          diags_.warn(SourceLoc{d_.name, d_.cards[i_].number, 0}, "cards after $START NTYPE=5 ignored");
+        return;
+      }
+      paired(k);
+      record(k, first);
+      d_.cases.push_back(std::move(k));
+    }
+    const int last = d_.cards.back().number;
+    diags_.warn(SourceLoc{d_.name, last, 0}, "deck ends without $START NTYPE=5,$END");
+  }
+
+ private:
+  void title(const Card& c) {
+    if (c.text[0] != ' ') {
+      check_column1(c, d_.name, diags_);
+      d_.title = rtrim(c.text);
+    } else {
+      d_.title = rtrim(c.text.substr(1));
+    }
+    if (namelist_start(c))
+      diags_.warn(SourceLoc{d_.name, c.number, 0}, "card 1 is read as the title, but it looks like a namelist card");
+  }
+
+  // Skips blank cards (with a warning); false at the end of the deck.
+  bool next_nonblank() {
+    while (i_ < d_.cards.size() && blank(d_.cards[i_])) {
+      diags_.warn(SourceLoc{d_.name, d_.cards[i_].number, 0}, "blank card ignored");
+      ++i_;
+    }
+    return i_ < d_.cards.size();
+  }
+
+  [[noreturn]] void not_expected(const Card& c, const std::string& expected) {
+    const int col = static_cast<int>(c.text.find_first_not_of(' ')) + 1;
+    if (auto ns = namelist_start(c)) {
+      if (!is_group(ns->group) && ns->group != "EDIT")
+        throw InputError(SourceLoc{d_.name, c.number, col},
+                         "unknown namelist group $" + ns->group + " (expected " + expected + ")");
+      throw InputError(SourceLoc{d_.name, c.number, col}, "expected " + expected + ", found $" + ns->group);
+    }
+    throw InputError(SourceLoc{d_.name, c.number, col}, "card " + std::to_string(c.number) +
+                                                            " is not the start of a namelist group: '" +
+                                                            excerpt(c) + "' (expected " + expected + ")");
+  }
+
+  NamelistOptions namelist_options(const GroupValues* sizes = nullptr) const {
+    NamelistOptions o;
+    o.limits = opt_.limits;
+    o.sizes = sizes;
+    return o;
+  }
+
+  GroupValues expect_group(const std::string& group, const std::string& after) {
+    if (!next_nonblank())
+      throw InputError(SourceLoc{d_.name, d_.cards.back().number, 0},
+                       "deck ends after " + after + ": expected $" + group);
+    const Card& c = d_.cards[i_];
+    const auto ns = namelist_start(c);
+    const bool alias = group == "EDITT" && ns && ns->group == "EDIT";
+    if (!ns || (ns->group != group && !alias)) not_expected(c, "$" + group + " after " + after);
+    return read_namelist(d_.cards, i_, d_.name, diags_, namelist_options(group == "UPDATE" ? &compo_ : nullptr));
+  }
+
+  void paired(Case& k) {
+    const std::string after = "$START NTYPE=" + std::to_string(k.ntype) + " at card " + std::to_string(k.loc.card);
+    k.group = expect_group(paired_group(k.ntype), after);
+    detail::CardStream in(d_.cards, i_, d_.name);
+    if (k.ntype == 1) {
+      compo_ = *k.group;
+      if (k.group->integer("NEWDAT") == 1) {
+        k.update = expect_group("UPDATE", "$COMPO NEWDAT=1 at card " + std::to_string(k.group->loc().card));
+      }
+      const long igen = k.group->integer("IGEN");
+      if (igen < 0 || igen > 3)
+        throw InputError(k.group->loc_of("IGEN"), "IGEN must be 0, 1, 2 or 3, found " + std::to_string(igen));
+      if (igen == 1) k.comgen = detail::read_comgen(in, opt_.limits);
+      if (igen == 2 || igen == 3) k.train = detail::read_train(in, igen == 3);
+    } else if (k.ntype == 4) {
+      const long n = k.group->integer("NWHEEL");
+      if (n < 0 || n > opt_.limits.max_dimension)
+        throw InputError(k.group->loc_of("NWHEEL"), "NWHEEL must be between 0 and " +
+                                                        std::to_string(opt_.limits.max_dimension) + ", found " +
+                                                        std::to_string(n));
+      k.wheelsets = detail::read_wheelset_forces(in, n);
+    }
+  }
+
+  void record(Case& k, std::size_t first) const {
+    for (std::size_t c = first; c < i_; ++c) k.cards.push_back(d_.cards[c].number);
+  }
+
+  Deck& d_;
+  Diagnostics& diags_;
+  const ReadOptions& opt_;
+  std::size_t i_ = 1;  // card 1 is the title
+  GroupValues compo_;  // sizes for the UPDATE that may follow
+};
+
+}  // namespace
+
+Deck parse_deck(const std::string& text, const std::string& deck_name, Diagnostics& diags,
+                const ReadOptions& options) {
+  Deck d;
+  d.name = deck_name;
+  d.cards = split_cards(text, deck_name, diags);
+  DeckParser(d, diags, options).run();
+  return d;
+}
+
+Deck read_deck(const std::string& path, Diagnostics& diags, const ReadOptions& options) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw InputError(SourceLoc{path, 0, 0}, "cannot read the deck file");
+  std::ostringstream s;
+  s << f.rdbuf();
+  if (f.bad()) throw InputError(SourceLoc{path, 0, 0}, "error while reading the deck file");
+  return parse_deck(s.str(), path, diags, options);
+}
+
+}  // namespace dynalist::deck

@@ -1,0 +1,196 @@
+// Where pages go: one multi-page PDF (cairo_pdf_surface) or one PNG per page (image surface).
+#include <cairo-pdf.h>
+#include <cairo.h>
+
+#include <cctype>
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <system_error>
+
+#include "canvas.hpp"
+#include "dynalist/core/error.hpp"
+#include "dynalist/plot/plots.hpp"
+
+namespace dynalist::plot {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr double kPdfPointsPerInch = 72.0;
+
+std::string cairo_reason(cairo_status_t st) { return cairo_status_to_string(st); }
+
+bool ends_with(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+class PdfSink final : public PlotSink {
+ public:
+  explicit PdfSink(const std::string& path) : PlotSink(path) {
+    // The first page's size is set again per page; 11 x 14.2 in until then.
+    surface_ = cairo_pdf_surface_create(path.c_str(), page_width_in(11.0) * kPdfPointsPerInch,
+                                        11.0 * kPdfPointsPerInch);
+    const cairo_status_t st = cairo_surface_status(surface_);
+    if (st != CAIRO_STATUS_SUCCESS) {
+      cairo_surface_destroy(surface_);
+      surface_ = nullptr;
+      throw DataFileError(path, "cannot write plots: " + cairo_reason(st));
+    }
+    cairo_pdf_surface_restrict_to_version(surface_, CAIRO_PDF_VERSION_1_4);  // 1.4: no object streams, pages stay countable
+  }
+  ~PdfSink() override {
+    if (!closed_) {
+      try { close(); } catch (...) {}  // a destructor must not throw; close() reports errors
+    }
+    if (surface_) cairo_surface_destroy(surface_);
+  }
+
+ private:
+  void draw_page(const std::string& /*stem*/, double w, double h,
+                 const std::function<void(Canvas&)>& draw) override {
+    cairo_pdf_surface_set_size(surface_, w * kPdfPointsPerInch, h * kPdfPointsPerInch);
+    cairo_t* cr = cairo_create(surface_);
+    cairo_scale(cr, kPdfPointsPerInch, kPdfPointsPerInch);
+    Canvas canvas(cr);
+    try {
+      draw(canvas);
+    } catch (...) {
+      cairo_destroy(cr);
+      throw;
+    }
+    cairo_show_page(cr);
+    const cairo_status_t st = cairo_status(cr);
+    cairo_destroy(cr);
+    if (st != CAIRO_STATUS_SUCCESS) throw DataFileError(path_, "cannot draw plot: " + cairo_reason(st));
+    if (files_.empty()) files_.push_back(path_);
+  }
+  void finish() override {
+    cairo_surface_finish(surface_);
+    const cairo_status_t st = cairo_surface_status(surface_);
+    cairo_surface_destroy(surface_);
+    surface_ = nullptr;
+    std::error_code ec;
+    if (plots_ == 0) fs::remove(path_, ec);  // no plot was requested: leave no empty PDF behind
+    if (st != CAIRO_STATUS_SUCCESS) throw DataFileError(path_, "cannot write plots: " + cairo_reason(st));
+  }
+  cairo_surface_t* surface_ = nullptr;
+};
+
+class PngSink final : public PlotSink {
+ public:
+  explicit PngSink(const std::string& dir) : PlotSink(dir) {}
+
+ private:
+  void draw_page(const std::string& stem, double w, double h,
+                 const std::function<void(Canvas&)>& draw) override {
+    const int wp = static_cast<int>(std::lround(w * kPngPixelsPerInch));
+    const int hp = static_cast<int>(std::lround(h * kPngPixelsPerInch));
+    const std::string file = (fs::path(path_) / (stem + ".png")).string();
+    cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_RGB24, wp, hp);
+    cairo_t* cr = cairo_create(surface);
+    cairo_scale(cr, kPngPixelsPerInch, kPngPixelsPerInch);
+    Canvas canvas(cr);
+    try {
+      draw(canvas);
+    } catch (...) {
+      cairo_destroy(cr);
+      cairo_surface_destroy(surface);
+      throw;
+    }
+    cairo_status_t st = cairo_status(cr);
+    cairo_destroy(cr);
+    if (st == CAIRO_STATUS_SUCCESS) {
+      cairo_surface_flush(surface);
+      st = cairo_surface_write_to_png(surface, file.c_str());
+    }
+    cairo_surface_destroy(surface);
+    if (st != CAIRO_STATUS_SUCCESS) throw DataFileError(file, "cannot write plot: " + cairo_reason(st));
+    files_.push_back(file);
+  }
+  void finish() override {}
+};
+
+class RasterSink final : public PlotSink {
+ public:
+  explicit RasterSink(std::vector<Raster>& out) : PlotSink("(memory)"), out_(out) {}
+
+ private:
+  void draw_page(const std::string& stem, double w, double h,
+                 const std::function<void(Canvas&)>& draw) override {
+    Raster r;
+    r.stem = stem;
+    r.width = static_cast<int>(std::lround(w * kPngPixelsPerInch));
+    r.height = static_cast<int>(std::lround(h * kPngPixelsPerInch));
+    cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_RGB24, r.width, r.height);
+    cairo_t* cr = cairo_create(surface);
+    cairo_scale(cr, kPngPixelsPerInch, kPngPixelsPerInch);
+    Canvas canvas(cr);
+    try {
+      draw(canvas);
+    } catch (...) {
+      cairo_destroy(cr);
+      cairo_surface_destroy(surface);
+      throw;
+    }
+    const cairo_status_t st = cairo_status(cr);
+    cairo_destroy(cr);
+    cairo_surface_flush(surface);
+    if (st == CAIRO_STATUS_SUCCESS) {
+      const unsigned char* data = cairo_image_surface_get_data(surface);
+      const int stride = cairo_image_surface_get_stride(surface);
+      r.pixels.resize(static_cast<std::size_t>(r.width) * static_cast<std::size_t>(r.height));
+      for (int y = 0; y < r.height; ++y) {
+        const auto* row = reinterpret_cast<const std::uint32_t*>(data + static_cast<std::ptrdiff_t>(y) * stride);
+        for (int x = 0; x < r.width; ++x)
+          r.pixels[static_cast<std::size_t>(y) * static_cast<std::size_t>(r.width) + static_cast<std::size_t>(x)] =
+              row[x] & 0xFFFFFFu;
+      }
+    }
+    cairo_surface_destroy(surface);
+    if (st != CAIRO_STATUS_SUCCESS) throw DataFileError(path_, "cannot draw plot: " + cairo_reason(st));
+    out_.push_back(std::move(r));
+  }
+  void finish() override {}
+  std::vector<Raster>& out_;
+};
+
+}  // namespace
+
+std::unique_ptr<PlotSink> open_raster_sink(std::vector<Raster>& out) {
+  return std::unique_ptr<PlotSink>(new RasterSink(out));
+}
+
+std::unique_ptr<PlotSink> PlotSink::open(const std::string& path) {
+  std::error_code ec;
+  if (path.empty()) throw DataFileError(path, "no plot file named");
+  if (ends_with(path, "/") || fs::is_directory(path, ec)) {
+    fs::create_directories(path, ec);
+    if (!fs::is_directory(path, ec))
+      throw DataFileError(path, "cannot create the plot folder" + (ec ? ": " + ec.message() : std::string()));
+    return std::unique_ptr<PlotSink>(new PngSink(path));
+  }
+  std::string lower = path;
+  for (auto& ch : lower) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  if (ends_with(lower, ".pdf")) return std::unique_ptr<PlotSink>(new PdfSink(path));
+  throw DataFileError(path, "plot path must end in .pdf (one PDF) or '/' (a folder of PNGs)");
+}
+
+PlotSink::~PlotSink() = default;
+
+std::vector<std::string> PlotSink::files() const { return files_; }
+
+void PlotSink::page(const std::string& stem, double width_in, double height_in,
+                    const std::function<void(Canvas&)>& draw) {
+  if (closed_) throw DataFileError(path_, "plot output already closed");
+  if (!(width_in > 0) || !(height_in > 0)) throw DataFileError(path_, "plot page has no size");
+  draw_page(stem, width_in, height_in, draw);
+  ++plots_;
+}
+
+void PlotSink::close() {
+  if (closed_) return;
+  closed_ = true;
+  finish();
+}
+
+}  // namespace dynalist::plot

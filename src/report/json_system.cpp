@@ -1,0 +1,39 @@
+// Segment 3 JSON: the modes as printed, plus the system layout and one entry per complex mode.
+#include "dynalist/report/json_system.hpp"
+
+#include "dynalist/report/json_modes.hpp"
+#include "dynalist/report/modes_listing.hpp"
+
+namespace dynalist::report {
+
+nlohmann::json system_json(const SystemSummary& s, const solve::SystemModes& modes) {
+  nlohmann::json j = modes_json(modes.eigen, modes.u_vectors);
+  j["segment"] = 3;
+  nlohmann::json names = nlohmann::json::array();
+  for (double n : s.names) names.push_back(model::component_name(n));
+  j["components"] = names;
+  j["nrowg"] = s.nrowg;
+  j["nu"] = s.nu;
+  j["ncolt"] = modes.eigen.modes.eigenvalues.size();
+  nlohmann::json dep = nlohmann::json::array();
+  for (int p : s.kdep) dep.push_back(p + 1);
+  j["dependent_p"] = dep;
+  j["truncated"] = modes.modal.truncated;
+  const CVec& values = modes.eigen.modes.eigenvalues;
+  const auto summary = summarize_modes(values, modes.u_vectors);
+  nlohmann::json rows = nlohmann::json::array();
+  int row = 0;
+  for (const auto& group : table_groups(values, TableRows::per_pair)) {
+    const ModeSummary& m = summary[static_cast<std::size_t>(group.front())];
+    rows.push_back({{"number", ++row},
+                    {"eigenvalue", {m.eigenvalue.real(), m.eigenvalue.imag()}},
+                    {"magnitude", m.magnitude},
+                    {"frequency_hz", m.frequency_hz},
+                    {"damping_ratio", m.damping_ratio},
+                    {"principal_u", m.principal_u}});
+  }
+  j["complex_modes"] = rows;
+  return j;
+}
+
+}  // namespace dynalist::report

@@ -1,0 +1,287 @@
+// Segment 4: frequency, PSD, sine and periodic response at the LOOK coordinates, by modal
+// superposition (with the static correction for truncated mode sets) or by the direct sparse
+// solve of the assembled system (formulation.md, "M.D.F. contents and Segment 4").
+#include "dynalist/solve/response.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "dynalist/core/error.hpp"
+#include "dynalist/solve/sparse_direct.hpp"
+
+namespace dynalist::solve {
+namespace {
+
+constexpr double kTwoPi = 2 * std::numbers::pi;
+const std::string kSubject = "system";
+
+cplx kind_factor(double omega, int kind) {
+  cplx f(1, 0);
+  for (int k = 0; k < kind; ++k) f *= cplx(0, omega);
+  return f;
+}
+
+// Dense rows of a sparse matrix product restricted to the given rows.
+Mat rows_of(const SpMat& a, const std::vector<int>& rows) {
+  Mat out(static_cast<Eigen::Index>(rows.size()), a.cols());
+  const Mat dense = Mat(a);
+  for (std::size_t i = 0; i < rows.size(); ++i) out.row(static_cast<Eigen::Index>(i)) = dense.row(rows[i]);
+  return out;
+}
+
+void check_request(const ModalData& mdf, const ResponseRequest& rq) {
+  auto bad = [](const std::string& m) { throw InputError(SourceLoc{}, m); };
+  const auto nax = rq.forces.u.size();
+  for (int u : rq.forces.u)
+    if (u < 0 || u >= mdf.nu) bad("force coordinate u" + std::to_string(u + 1) + " outside 1.." + std::to_string(mdf.nu));
+  for (int u : rq.look)
+    if (u < 0 || u >= mdf.nu) bad("response coordinate u" + std::to_string(u + 1) + " outside 1.." + std::to_string(mdf.nu));
+  for (const Vec* v : {&rq.forces.forc0, &rq.forces.forc1, &rq.forces.forc2, &rq.forces.phas0, &rq.forces.phas1})
+    if (v->size() != 0 && static_cast<std::size_t>(v->size()) != nax) bad("force coefficients do not match LAXLE");
+  if (rq.kind < 0 || rq.kind > 2) bad("KIND must be 0, 1 or 2");
+  if (rq.nfreq > 0 && (!(rq.omin > 0) || !(rq.omax > rq.omin))) bad("frequency range needs 0 < OMIN < OMAX");
+  if ((rq.psd || rq.sine) && rq.nfreq <= 0) bad("PSD or sine response needs NFREQ > 0");
+  if (rq.nfour > 0 && !(rq.period > 0)) bad("periodic response needs PERIOD > 0");
+}
+
+// Evaluates U(iW) at the LOOK rows for the request's force distribution, KIND included.
+class LookResponse {
+ public:
+  LookResponse(const ModalData& mdf, const ResponseRequest& rq, ResponseResult& result) : mdf_(mdf), rq_(rq) {
+    const auto nc = mdf.eigenvalues.size();
+    if (mdf.u_vectors.rows() != mdf.nu || mdf.u_vectors.cols() != nc || mdf.force_projection.rows() != nc ||
+        mdf.force_projection.cols() != mdf.nu)
+      throw NumericalError(kSubject, "modal data sizes are inconsistent (NUNCOT, NCOLT)");
+    const auto nl = static_cast<Eigen::Index>(rq.look.size());
+    const auto na = static_cast<Eigen::Index>(rq.forces.u.size());
+    if (rq.method == ResponseMethod::direct) {
+      setup_direct();
+      return;
+    }
+    psi_look_.resize(nl, nc);
+    for (Eigen::Index i = 0; i < nl; ++i) psi_look_.row(i) = mdf.u_vectors.row(rq.look[i]);
+    p_axle_.resize(nc, na);
+    for (Eigen::Index j = 0; j < na; ++j) p_axle_.col(j) = mdf.force_projection.col(rq.forces.u[j]);
+    if (mdf.truncated && rq.static_correction) setup_static_correction(result);
+  }
+
+  CVec at(double omega) {
+    const CVec f = force_vector(rq_.forces, omega);
+    CVec u;
+    if (rq_.method == ResponseMethod::direct) {
+      CSpMat a = pattern_;  // same pattern at every frequency: symbolic analysis is re-used
+      fill_values(a, omega);
+      lu_.factor(a);
+      const CVec q = lu_.solve(rhs_ * f);
+      u = out_ * q;
+    } else {
+      CVec r = p_axle_ * f;
+      for (Eigen::Index k = 0; k < r.size(); ++k) r(k) /= (cplx(0, omega) - mdf_.eigenvalues(k));
+      u = psi_look_ * r;
+      if (correction_.size() > 0) u += correction_ * f;
+    }
+    return u * kind_factor(omega, rq_.kind);
+  }
+
+  bool corrected() const { return correction_.size() > 0; }
+  // W = 0 can be evaluated (no rigid-body mode / non-singular stiffness).
+  bool static_defined() const {
+    if (rq_.method == ResponseMethod::direct) return true;  // the factorisation decides
+    const double scale = mdf_.eigenvalues.size() ? mdf_.eigenvalues.cwiseAbs().maxCoeff() : 0.0;
+    for (Eigen::Index k = 0; k < mdf_.eigenvalues.size(); ++k)
+      if (std::abs(mdf_.eigenvalues(k)) <= 1e-12 * scale) return false;
+    return true;
+  }
+
+ private:
+  void require_assembled(const char* what) const {
+    if (mdf_.phi.rows() != mdf_.nu || mdf_.beta.rows() != mdf_.phi.cols() || mdf_.stiffness.rows() != mdf_.beta.rows() ||
+        mdf_.stiffness.cols() != mdf_.beta.rows() || mdf_.beta.rows() == 0)
+      throw NumericalError(kSubject, std::string(what) + " needs the assembled PHI, beta and K on the M.D.F.");
+  }
+
+  // beta^T phi^T restricted to the LAXLE columns, and (phi beta) restricted to the LOOK rows.
+  void setup_projections() {
+    const SpMat phib = (mdf_.phi * mdf_.beta).eval();
+    out_ = rows_of(phib, rq_.look);
+    const Mat at = rows_of(phib, rq_.forces.u);  // NAXLE x NINDEP
+    rhs_ = at.transpose();
+  }
+
+  void setup_direct() {
+    require_assembled("the direct method");
+    if (mdf_.mass.rows() != mdf_.stiffness.rows() || mdf_.damping.rows() != mdf_.stiffness.rows())
+      throw NumericalError(kSubject, "the direct method needs the assembled M, C and K on the M.D.F.");
+    setup_projections();
+    const SpMat bt = mdf_.beta.transpose();
+    k_red_ = (bt * mdf_.stiffness * mdf_.beta).eval();
+    c_red_ = (bt * mdf_.damping * mdf_.beta).eval();
+    m_red_ = (bt * mdf_.mass * mdf_.beta).eval();
+    // One pattern for every frequency: the union of K, C and M (explicit zeros kept).
+    SpMat ones_k = k_red_, ones_c = c_red_, ones_m = m_red_;
+    for (SpMat* s : {&ones_k, &ones_c, &ones_m}) s->coeffs().setOnes();
+    SpMat uni = (ones_k + ones_c + ones_m).eval();
+    uni.makeCompressed();
+    pattern_ = uni.cast<cplx>();
+    pattern_.makeCompressed();
+    lu_.analyze(pattern_);
+  }
+
+  void fill_values(CSpMat& a, double omega) const {
+    a.coeffs().setZero();
+    auto add = [&](const SpMat& s, cplx w) {
+      for (Eigen::Index j = 0; j < s.outerSize(); ++j)
+        for (SpMat::InnerIterator it(s, j); it; ++it) a.coeffRef(it.row(), it.col()) += w * it.value();
+    };
+    add(k_red_, 1.0);
+    add(c_red_, cplx(0, omega));
+    add(m_red_, -omega * omega);
+  }
+
+  void setup_static_correction(ResponseResult& result) {
+    try {
+      require_assembled("the static correction");
+    } catch (const NumericalError& e) {
+      result.warnings.push_back(std::string(e.what()) + "; static correction not applied");
+      return;
+    }
+    if (!static_defined()) {
+      result.warnings.push_back("a retained mode has eigenvalue 0 (rigid-body motion); static correction not applied");
+      return;
+    }
+    setup_projections();
+    const SpMat bt = mdf_.beta.transpose();
+    SpMat kr = (bt * mdf_.stiffness * mdf_.beta).eval();
+    kr.makeCompressed();
+    RealSparseLu lu("system static stiffness");
+    try {
+      lu.factor(kr);
+    } catch (const NumericalError& e) {
+      result.warnings.push_back(std::string("beta^T K beta is singular (") + e.what() + "); static correction not applied");
+      return;
+    }
+    const Mat g = out_ * lu.solve(rhs_);  // NLOOK x NAXLE
+    CMat p0 = p_axle_;
+    for (Eigen::Index k = 0; k < p0.rows(); ++k) p0.row(k) /= -mdf_.eigenvalues(k);
+    correction_ = g.cast<cplx>() - psi_look_ * p0;
+  }
+
+  const ModalData& mdf_;
+  const ResponseRequest& rq_;
+  CMat psi_look_, p_axle_, correction_;
+  Mat out_, rhs_;
+  SpMat k_red_, c_red_, m_red_;
+  CSpMat pattern_;
+  ComplexSparseLu lu_{kSubject};
+};
+
+}  // namespace
+
+Vec frequency_grid(double omin, double omax, int nfreq) {
+  if (nfreq <= 0) return Vec::Constant(1, omin);
+  Vec f(nfreq + 1);
+  const double ratio = omax / omin;
+  for (int k = 0; k <= nfreq; ++k) f(k) = omin * std::pow(ratio, static_cast<double>(k) / nfreq);
+  f(nfreq) = omax;  // exact end point
+  return f;
+}
+
+double wheelset_force(double gauge, double radius, double cone_angle, double creep) {
+  return 2.0 * creep * cone_angle * (0.5 * gauge) / radius;
+}
+
+CVec force_vector(const ForceDistribution& fd, double omega) {
+  const auto n = static_cast<Eigen::Index>(fd.u.size());
+  auto at = [](const Vec& v, Eigen::Index j) { return v.size() > j ? v(j) : 0.0; };
+  const cplx iw(0, omega);
+  CVec f(n);
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const cplx amp = at(fd.forc0, j) + iw * at(fd.forc1, j) + iw * iw * at(fd.forc2, j);
+    f(j) = amp * std::exp(cplx(0, -(kTwoPi * at(fd.phas0, j) + omega * at(fd.phas1, j))));
+  }
+  return f;
+}
+
+double phase_lag_degrees(cplx value) {
+  double lag = -std::arg(value) * 180.0 / std::numbers::pi;
+  if (lag <= -180.0) lag += 360.0;
+  if (lag > 180.0) lag -= 360.0;
+  return lag;
+}
+
+ResponseResult compute_response(const ModalData& mdf, const ResponseRequest& rq) {
+  check_request(mdf, rq);
+  ResponseResult result;
+  LookResponse look(mdf, rq, result);
+  result.static_correction_applied = look.corrected();
+  const auto nl = rq.look.size();
+
+  if (rq.nfreq > 0) {
+    const Vec f = frequency_grid(rq.omin, rq.omax, rq.nfreq);
+    CMat u(static_cast<Eigen::Index>(nl), f.size());
+    for (Eigen::Index k = 0; k < f.size(); ++k) u.col(k) = look.at(kTwoPi * f(k));
+    for (std::size_t i = 0; i < nl; ++i) {
+      const auto ii = static_cast<Eigen::Index>(i);
+      result.frequency.push_back({rq.look[i], f, u.row(ii).transpose()});
+    }
+    if (rq.psd || rq.sine) {
+      Vec input(f.size());
+      for (Eigen::Index k = 0; k < f.size(); ++k) input(k) = loglog_interpolate(rq.cycles, rq.amplitude, f(k));
+      const SpectrumStatistics in_stats = spectrum_statistics(f, input, rq.flim);
+      for (std::size_t i = 0; i < nl; ++i) {
+        const Vec h = u.row(static_cast<Eigen::Index>(i)).transpose().cwiseAbs();
+        if (rq.psd) {
+          PsdCurve c{rq.look[i], f, input, h.cwiseAbs2().cwiseProduct(input)};
+          const SpectrumStatistics st = spectrum_statistics(f, c.response, rq.flim);
+          c.rms = st.rms;
+          c.median_hz = st.median_hz;
+          c.input_rms = in_stats.rms;
+          c.input_median_hz = in_stats.median_hz;
+          result.psd.push_back(c);
+        } else {
+          result.sine.push_back({rq.look[i], f, input, h.cwiseProduct(input)});
+        }
+      }
+    }
+  }
+
+  if (rq.nfour > 0) {
+    FourierSeries input;
+    if (rq.wave_time.size() >= 2) {
+      input = fourier_of_waveform(rq.wave_time, rq.wave, rq.period, rq.nfour);
+    } else {
+      input.a0_over_2 = rq.a0_over_2;
+      input.a = Vec::Zero(rq.nfour);
+      input.b = Vec::Zero(rq.nfour);
+      const auto na = std::min<Eigen::Index>(rq.nfour, rq.a.size());
+      const auto nb = std::min<Eigen::Index>(rq.nfour, rq.b.size());
+      input.a.head(na) = rq.a.head(na);
+      input.b.head(nb) = rq.b.head(nb);
+    }
+    result.input_wave = sample_series(input, rq.period, -1);
+    const double w0 = kTwoPi / rq.period;
+    CMat h = CMat::Zero(static_cast<Eigen::Index>(nl), rq.nfour + 1);
+    // Static term H(0): zero for velocity and acceleration; undefined with a rigid-body mode.
+    if (rq.kind == 0 && input.a0_over_2 != 0.0) {
+      bool ok = look.static_defined();
+      if (ok) {
+        try {
+          h.col(0) = look.at(0.0);
+        } catch (const NumericalError&) {
+          ok = false;
+        }
+      }
+      if (!ok)
+        result.warnings.push_back(
+            "periodic input has a static term (A0/2) but the system has rigid-body motion (eigenvalue 0 or singular "
+            "stiffness): its static response is unbounded and is left out of the periodic response");
+    }
+    for (int n = 1; n <= rq.nfour; ++n) h.col(n) = look.at(n * w0);
+    for (std::size_t i = 0; i < nl; ++i)
+      result.periodic.push_back(
+          sample_series(respond(input, h.row(static_cast<Eigen::Index>(i)).transpose()), rq.period, rq.look[i]));
+  }
+  return result;
+}
+
+}  // namespace dynalist::solve

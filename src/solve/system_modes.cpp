@@ -1,0 +1,112 @@
+// System modes of the synthesised model and the M.D.F. contents (formulation.md, Segment 3/4):
+// P row k = chi_k^T (force_to_state) / a_k with a_k = chi_k^T E psi_k.
+#include <cmath>
+#include <vector>
+
+#include "dynalist/core/error.hpp"
+#include "dynalist/solve/synthesis.hpp"
+
+namespace dynalist::solve {
+
+namespace {
+
+// Divides row k by chi_k^T E psi_k (1 when the basis is already normalised; guards rounding).
+CMat modal_projection(const ModalBasis& basis, const CMat& e, const CMat& force_to_state, const std::string& subject) {
+  CMat p = basis.left.transpose() * force_to_state;
+  for (Eigen::Index k = 0; k < p.rows(); ++k) {
+    const cplx a = basis.left.col(k).transpose() * e * basis.right.col(k);
+    if (!(std::abs(a) > 0.0) || !std::isfinite(std::abs(a)))
+      throw NumericalError(subject, "mode " + std::to_string(k + 1) + " has a zero left-right normalisation");
+    p.row(k) /= a;
+  }
+  return p;
+}
+
+// Two conjugate pairs of equal magnitude (identical trucks) can come out of the tie-break as
+// [a-, b-, b+, a+]; the table prints one row per pair, so each member's partner must follow it.
+// A no-op when the order already keeps pairs adjacent.
+void keep_pairs_adjacent(EigenResult& r) {
+  const CVec& lam = r.modes.eigenvalues;
+  const Eigen::Index m = lam.size();
+  std::vector<char> used(static_cast<std::size_t>(m), 0);
+  std::vector<Eigen::Index> order;
+  for (Eigen::Index k = 0; k < m; ++k) {
+    if (used[static_cast<std::size_t>(k)]) continue;
+    used[static_cast<std::size_t>(k)] = 1;
+    order.push_back(k);
+    if (!(lam[k].imag() < 0)) continue;
+    Eigen::Index best = -1;
+    double gap = 1e-8 * std::abs(lam[k]);
+    for (Eigen::Index j = k + 1; j < m; ++j) {
+      const double d = std::abs(lam[j] - std::conj(lam[k]));
+      if (!used[static_cast<std::size_t>(j)] && d <= gap) best = j, gap = d;
+    }
+    if (best >= 0) {
+      used[static_cast<std::size_t>(best)] = 1;
+      order.push_back(best);
+    }
+  }
+  bool identity = true;
+  for (Eigen::Index k = 0; k < m; ++k) identity = identity && order[static_cast<std::size_t>(k)] == k;
+  if (identity) return;
+  Eigen::PermutationMatrix<Eigen::Dynamic> perm(m);  // column k of the result = old column order[k]
+  for (Eigen::Index k = 0; k < m; ++k) perm.indices()[order[static_cast<std::size_t>(k)]] = static_cast<int>(k);
+  r.modes.eigenvalues = perm * r.modes.eigenvalues;
+  r.modes.right = r.modes.right * perm.inverse();
+  r.modes.left = r.modes.left * perm.inverse();
+  if (r.diagonalized.rows() == m && r.diagonalized.cols() == m)
+    r.diagonalized = perm * r.diagonalized * perm.inverse();
+}
+
+}  // namespace
+
+SystemModes solve_system(const SystemModel& system, const EigenOptions& options) {
+  SystemModes out;
+  if (system.ncolt == 0) throw NumericalError("system", "the synthesised system has no degrees of freedom (NCOLT = 0)");
+  out.eigen = system.real ? solve_real(system.E.real(), system.F.real(), "system", options)
+                          : solve_complex(system.E, system.F, "system", options);
+  keep_pairs_adjacent(out.eigen);
+  const ModalBasis& basis = out.eigen.modes;
+  out.u_vectors = system.to_u * basis.right;
+
+  out.modal = system.assembled;  // phi, beta, M, C, K, names, truncated
+  out.modal.system = true;
+  out.modal.nu = system.nu;
+  out.modal.truncated = system.truncated;
+  out.modal.eigenvalues = basis.eigenvalues;
+  out.modal.u_vectors = out.u_vectors;
+  out.modal.force_projection = modal_projection(basis, system.E, system.force_to_state, "system");
+  return out;
+}
+
+ModalData component_modal_data(const model::ComponentModel& component, const ComponentModes& modes) {
+  const int nf = component.nfree, n = component.n();
+  const std::string subject = "component " + model::component_name(component.name);
+  if (nf == 0) throw NumericalError(subject, "a component without free coordinates has no modes for the M.D.F.");
+  ModalData md;
+  md.system = false;
+  md.component_names = {component.name};
+  md.nu = component.nu;
+  md.truncated = false;
+  md.eigenvalues = modes.eigen.modes.eigenvalues;
+  md.u_vectors = modes.u_vectors;
+
+  // Free partition: E_ff = diag(I, M_ff), g_f = [0 ; PHI_f^T f_u].
+  Mat e = Mat::Zero(2 * nf, 2 * nf);
+  e.topLeftCorner(nf, nf).setIdentity();
+  e.bottomRightCorner(nf, nf) = component.mass.bottomRightCorner(nf, nf);
+  Mat g = Mat::Zero(2 * nf, component.nu);
+  g.bottomRows(nf) = component.phi.rightCols(nf).transpose();
+  md.force_projection = modal_projection(modes.eigen.modes, e.cast<cplx>(), g.cast<cplx>(), subject);
+
+  Mat beta = Mat::Zero(n, nf);
+  beta.bottomRows(nf).setIdentity();
+  md.phi = component.phi.sparseView();
+  md.beta = beta.sparseView();
+  md.mass = component.mass.sparseView();
+  md.damping = component.damping.sparseView();
+  md.stiffness = component.stiffness.sparseView();
+  return md;
+}
+
+}  // namespace dynalist::solve

@@ -1,0 +1,61 @@
+#include "dynalist/cli/options.hpp"
+
+#include <gtest/gtest.h>
+
+namespace dynalist::cli {
+namespace {
+
+TEST(Options, DefaultsAndDeck) {
+  auto p = parse_options({"decks/sample1.dat"});
+  ASSERT_TRUE(p.error.empty()) << p.error;
+  EXPECT_EQ(p.options.deck, "decks/sample1.dat");
+  EXPECT_EQ(p.options.tapes, ".");
+  EXPECT_TRUE(p.options.output.empty());
+  EXPECT_EQ(p.options.response_method, solve::ResponseMethod::modal);
+}
+
+TEST(Options, ValuesWithSpaceOrEquals) {
+  auto p = parse_options({"-o", "x.lst", "--tapes=t", "--json", "r.json", "--plots=p/", "--response-method", "direct",
+                          "--strict-limits", "--check", "d.dat"});
+  ASSERT_TRUE(p.error.empty()) << p.error;
+  EXPECT_EQ(p.options.output, "x.lst");
+  EXPECT_EQ(p.options.tapes, "t");
+  EXPECT_EQ(p.options.json, "r.json");
+  EXPECT_EQ(p.options.plots, "p/");
+  EXPECT_EQ(p.options.response_method, solve::ResponseMethod::direct);
+  EXPECT_TRUE(p.options.strict_limits);
+  EXPECT_TRUE(p.options.check);
+}
+
+TEST(Options, UsageErrorsAreReported) {
+  EXPECT_EQ(parse_options({}).error, "no deck given (see --help)");
+  EXPECT_EQ(parse_options({"--frobnicate", "d.dat"}).error, "unknown option '--frobnicate' (see --help)");
+  EXPECT_EQ(parse_options({"d.dat", "e.dat"}).error, "only one deck may be given ('d.dat' and 'e.dat')");
+  EXPECT_EQ(parse_options({"d.dat", "-o"}).error, "option --output needs a value");
+  EXPECT_EQ(parse_options({"--response-method=fast", "d.dat"}).error,
+            "--response-method must be 'modal' or 'direct', not 'fast'");
+  EXPECT_EQ(parse_options({"--max-size", "0", "d.dat"}).error, "--max-size needs a positive whole number, not '0'");
+}
+
+TEST(Options, HelpAndVersionNeedNoDeck) {
+  EXPECT_TRUE(parse_options({"--help"}).error.empty());
+  EXPECT_TRUE(parse_options({"--version"}).options.show_version);
+}
+
+TEST(Options, MaxSizeRaisesGuards) {
+  auto p = parse_options({"--max-size", "5000000", "d.dat"});
+  ASSERT_TRUE(p.error.empty());
+  EXPECT_EQ(p.options.limits.max_dimension, 5000000);
+  EXPECT_GE(p.options.limits.max_subscript, 5000000);
+}
+
+TEST(Options, DefaultPlotPathIsBesideTheListing) {
+  Options o;
+  o.deck = "decks/sample1.dat";
+  EXPECT_EQ(default_plot_path(o), "sample1.pdf");
+  o.output = "out/run.lst";
+  EXPECT_EQ(default_plot_path(o), "out/run.pdf");
+}
+
+}  // namespace
+}  // namespace dynalist::cli

@@ -1,0 +1,90 @@
+// Round trips are bit-exact, and the byte layout is the documented one.
+#include <gtest/gtest.h>
+
+#include "sample_data.hpp"
+
+namespace dynalist::datafile {
+namespace {
+
+using testing::expect_bit_equal;
+using testing::sample_cdf;
+using testing::sample_mdf;
+
+TEST(Crc32c, MatchesTheStandardCheckValue) {
+  const std::string s = "123456789";
+  EXPECT_EQ(crc32c(reinterpret_cast<const unsigned char*>(s.data()), s.size()), 0xE3069283U);
+  EXPECT_EQ(crc32c(nullptr, 0), 0U);
+}
+
+TEST(CdfEncoding, TwoComponentsRoundTripBitExact) {
+  const ComponentDataFile cdf = sample_cdf();
+  const auto bytes = encode(cdf);
+  const ComponentDataFile back = decode_cdf(bytes, "TAPE10");
+  expect_bit_equal(cdf, back);
+  EXPECT_EQ(encode(back), bytes);  // one canonical byte form
+  EXPECT_TRUE(std::signbit(back.components[0].model.damping(0, 0)));
+}
+
+TEST(CdfEncoding, EmptyFileRoundTrips) {
+  const auto bytes = encode(ComponentDataFile{});
+  EXPECT_EQ(bytes.size(), header_size + 4 + trailer_size);  // the component count only
+  EXPECT_TRUE(decode_cdf(bytes, "TAPE10").components.empty());
+}
+
+TEST(CdfEncoding, HeaderIsLittleEndianAsDocumented) {
+  const auto bytes = encode(sample_cdf());
+  EXPECT_EQ(std::string(bytes.begin(), bytes.begin() + 8), "DYNALIST");
+  EXPECT_EQ(std::string(bytes.begin() + 8, bytes.begin() + 12), std::string("CDF\0", 4));
+  EXPECT_EQ(bytes[12], 1);  // version 1, least significant byte first
+  EXPECT_EQ(bytes[13] | bytes[14] | bytes[15], 0);
+  std::uint64_t length = 0;
+  for (int i = 7; i >= 0; --i) length = length << 8 | bytes[16 + static_cast<std::size_t>(i)];
+  EXPECT_EQ(length, bytes.size() - header_size - trailer_size);
+  EXPECT_EQ(bytes[24], 2);  // component count
+  // Component 1's name 1.0 = 0x3FF0000000000000, little-endian.
+  EXPECT_EQ(bytes[28 + 6], 0xF0);
+  EXPECT_EQ(bytes[28 + 7], 0x3F);
+  const std::uint32_t crc = crc32c(bytes.data(), bytes.size() - 4);
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(bytes[bytes.size() - 4 + static_cast<std::size_t>(i)], (crc >> (8 * i)) & 0xFF);
+}
+
+TEST(MdfEncoding, SystemWithSparseMatricesRoundTripsBitExact) {
+  const solve::ModalData mdf = sample_mdf();
+  const auto bytes = encode(mdf);
+  EXPECT_EQ(std::string(bytes.begin() + 8, bytes.begin() + 12), std::string("MDF\0", 4));
+  const solve::ModalData back = decode_mdf(bytes, "TAPE12");
+  expect_bit_equal(mdf, back);
+  EXPECT_EQ(back.beta.nonZeros(), 4);  // the explicit zero is kept
+  EXPECT_EQ(encode(back), bytes);
+}
+
+TEST(MdfEncoding, SingleComponentWithoutAssembledBlockRoundTrips) {
+  solve::ModalData mdf = sample_mdf();
+  mdf.system = false;
+  mdf.component_names = {2.0};
+  mdf.phi = mdf.beta = mdf.mass = mdf.damping = mdf.stiffness = SpMat();
+  expect_bit_equal(mdf, decode_mdf(encode(mdf), "TAPE12"));
+  EXPECT_NO_THROW(decode_mdf(encode(solve::ModalData{}), "TAPE12"));
+}
+
+TEST(Encoding, RefusesToWriteWhatItCouldNotRead) {
+  ComponentDataFile cdf = sample_cdf();
+  cdf.components[1].model.mass = Mat::Zero(2, 3);
+  EXPECT_EQ(testing::refusal([&] { (void)encode(cdf); }),
+            "cannot write: component 2 (2.00): the mass matrix is 2 x 3, expected 3 x 3");
+
+  cdf = sample_cdf();
+  cdf.components[1].model.name = 1.0;
+  EXPECT_EQ(testing::refusal([&] { (void)encode(cdf); }), "cannot write: component name 1.00 appears twice");
+
+  cdf = sample_cdf();
+  cdf.components[1].modes.right(0, 0) = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_NE(testing::refusal([&] { (void)encode(cdf); }).find("non-finite"), std::string::npos);
+
+  solve::ModalData mdf = sample_mdf();
+  mdf.beta = testing::sparse_from(3, 2, {});
+  EXPECT_EQ(testing::refusal([&] { (void)encode(mdf); }), "cannot write: beta is 3 x 2, expected 4 x 2");
+}
+
+}  // namespace
+}  // namespace dynalist::datafile

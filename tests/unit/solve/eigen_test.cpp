@@ -1,0 +1,176 @@
+// The eigen core: closed-form roots, invariants (trace, biorthogonality), ordering, failures.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "dynalist/core/error.hpp"
+#include "dynalist/solve/eigen.hpp"
+
+using namespace dynalist;
+using solve::EigenResult;
+
+namespace {
+
+// One-DOF oscillator m p'' + c p' + k p = 0 in the first-order form of formulation.md.
+EigenResult oscillator(double m, double c, double k) {
+  Mat E(2, 2), F(2, 2);
+  E << 1, 0, 0, m;
+  F << 0, 1, -k, -c;
+  return solve::solve_real(E, F, "test");
+}
+
+Mat random_matrix(int n, unsigned seed) {
+  std::mt19937 gen(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Mat a(n, n);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) a(i, j) = u(gen);
+  return a;
+}
+
+void expect_invariants(const EigenResult& r, const CMat& E, const CMat& F) {
+  const auto m = r.modes.eigenvalues.size();
+  // trace(D) = sum of eigenvalues (similar matrices).
+  EXPECT_NEAR(std::abs(r.trace - r.modes.eigenvalues.sum()), 0.0, 1e-10 * (1 + std::abs(r.trace)));
+  // chi^T E psi = I.
+  CMat bi = r.modes.left.transpose() * E * r.modes.right;
+  EXPECT_LT((bi - CMat::Identity(m, m)).norm(), 1e-10);
+  // Right and left eigen-equations: F psi = E psi Lambda, chi^T F = Lambda chi^T E.
+  CMat lam = r.modes.eigenvalues.asDiagonal();
+  EXPECT_LT((F * r.modes.right - E * r.modes.right * lam).norm(), 1e-10 * (1 + F.norm()));
+  EXPECT_LT((r.modes.left.transpose() * F - lam * r.modes.left.transpose() * E).norm(),
+            1e-9 * (1 + F.norm()) * r.modes.left.norm());
+  // Ordering: |lambda| never decreases.
+  for (Eigen::Index k = 1; k < m; ++k)
+    EXPECT_LE(std::abs(r.modes.eigenvalues(k - 1)), std::abs(r.modes.eigenvalues(k)) * (1 + 1e-10));
+}
+
+}  // namespace
+
+TEST(SolveReal, UndampedOscillatorHasRootsPlusMinusIOmega) {
+  EigenResult r = oscillator(2.0, 0.0, 8.0);  // omega = 2
+  ASSERT_EQ(r.modes.eigenvalues.size(), 2);
+  EXPECT_NEAR(r.modes.eigenvalues(0).real(), 0.0, 1e-14);
+  EXPECT_NEAR(r.modes.eigenvalues(0).imag(), -2.0, 1e-14);  // negative-imaginary member first
+  EXPECT_EQ(r.modes.eigenvalues(1), std::conj(r.modes.eigenvalues(0)));
+  EXPECT_TRUE(r.diagonalizes);
+}
+
+TEST(SolveReal, DampedOscillatorMatchesClosedForm) {
+  const double m = 3.0, k = 27.0, zeta = 0.05;
+  const double w = std::sqrt(k / m), c = 2 * zeta * w * m;
+  EigenResult r = oscillator(m, c, k);
+  cplx expected(-zeta * w, -w * std::sqrt(1 - zeta * zeta));
+  EXPECT_NEAR(std::abs(r.modes.eigenvalues(0) - expected), 0.0, 1e-13);
+  EXPECT_NEAR(std::abs(r.modes.eigenvalues(1) - std::conj(expected)), 0.0, 1e-13);
+  EXPECT_NEAR(r.trace.real(), -c / m, 1e-14);
+  EXPECT_EQ(r.trace.imag(), 0.0);
+  // The pair's vectors are exact conjugates.
+  EXPECT_EQ(r.modes.right.col(1), r.modes.right.col(0).conjugate());
+  EXPECT_EQ(r.modes.left.col(1), r.modes.left.col(0).conjugate());
+}
+
+TEST(SolveReal, OverdampedOscillatorHasTwoRealRootsBySize) {
+  const double m = 1.0, c = 5.0, k = 4.0;  // roots -1 and -4
+  EigenResult r = oscillator(m, c, k);
+  EXPECT_NEAR(r.modes.eigenvalues(0).real(), -1.0, 1e-13);
+  EXPECT_NEAR(r.modes.eigenvalues(1).real(), -4.0, 1e-13);
+  EXPECT_EQ(r.modes.eigenvalues(0).imag(), 0.0);
+  EXPECT_TRUE(r.diagonalizes);
+}
+
+TEST(SolveReal, RandomNonSymmetricPencilSatisfiesInvariants) {
+  const int n = 8;
+  Mat E = random_matrix(n, 1) + 4 * Mat::Identity(n, n);
+  Mat F = random_matrix(n, 2) * 10;
+  EigenResult r = solve::solve_real(E, F, "test");
+  expect_invariants(r, E.cast<cplx>(), F.cast<cplx>());
+  EXPECT_TRUE(r.diagonalizes);
+  EXPECT_LT(r.off_diagonal, 1e-12);
+  EXPECT_NEAR(std::abs(r.trace - cplx((E.inverse() * F).trace(), 0)), 0.0, 1e-10);
+  EXPECT_EQ(r.trace.imag(), 0.0);
+  EXPECT_GE(r.condition, 1.0);
+}
+
+TEST(SolveComplex, RandomComplexPencilSatisfiesInvariants) {
+  const int n = 7;
+  CMat E = (random_matrix(n, 3) + 5 * Mat::Identity(n, n)).cast<cplx>() + cplx(0, 1) * random_matrix(n, 4);
+  CMat F = random_matrix(n, 5).cast<cplx>() * cplx(2, -1) + cplx(0, 3) * random_matrix(n, 6);
+  EigenResult r = solve::solve_complex(E, F, "test");
+  expect_invariants(r, E, F);
+  EXPECT_TRUE(r.diagonalizes);
+  // Ties in |lambda| aside, the diagonal of chi^T F psi is the eigenvalues.
+  EXPECT_LT((r.diagonalized.diagonal() - r.modes.eigenvalues).norm(), 1e-10);
+}
+
+TEST(SolveReal, SingularEIsANumericalError) {
+  Mat E = Mat::Identity(2, 2);
+  E(1, 1) = 0;
+  Mat F = Mat::Identity(2, 2);
+  EXPECT_THROW(solve::solve_real(E, F, "component 1.00"), NumericalError);
+  try {
+    solve::solve_real(E, F, "component 1.00");
+  } catch (const NumericalError& e) {
+    EXPECT_EQ(e.subject(), "component 1.00");
+  }
+}
+
+TEST(SolveReal, DefectiveMatrixDoesNotDiagonalize) {
+  // Jordan block: D = [[0, 1], [0, 0]] (a free mass without springs).
+  EigenResult r = oscillator(1.0, 0.0, 0.0);
+  EXPECT_FALSE(r.diagonalizes);
+  EXPECT_GT(r.condition, 1e10);
+  EXPECT_FALSE(r.warnings.empty());
+  EXPECT_EQ(r.diagonalized.rows(), 2);
+}
+
+TEST(SolveReal, NonFiniteInputIsANumericalError) {
+  Mat E = Mat::Identity(2, 2), F = Mat::Identity(2, 2);
+  F(0, 1) = std::nan("");
+  EXPECT_THROW(solve::solve_real(E, F, "x"), NumericalError);
+}
+
+TEST(OrderModes, MagnitudeThenNegativeImaginaryFirstRobustToRounding) {
+  CVec v(6);
+  v << cplx(3, 0), cplx(-1, 1), cplx(-1, -1), cplx(0.5, 0), cplx(-0.5, 0), cplx(-1, -1) * (1 - 1e-12);
+  std::vector<int> order = solve::mode_order(v);
+  // |0.5| tie: imag equal, real ascending -> -0.5 first. Then the three of |lambda| = sqrt 2 by
+  // imaginary part, although v(5) is smaller by rounding (a strict sort would put it first); then 3.
+  std::vector<int> expected = {4, 3, 2, 5, 1, 0};
+  EXPECT_EQ(order, expected);
+
+  solve::ModalBasis b;
+  b.eigenvalues = v;
+  b.right = CMat::Identity(6, 6);
+  solve::order_modes(b);
+  for (int k = 0; k < 6; ++k) {
+    EXPECT_EQ(b.eigenvalues(k), v(expected[static_cast<std::size_t>(k)]));
+    EXPECT_EQ(b.right(expected[static_cast<std::size_t>(k)], k), cplx(1, 0));
+  }
+}
+
+TEST(OrderModes, NearConjugatePairKeepsNegativeImaginaryFirst) {
+  // |lambda| of the partners differs by 1e-9 relative (beyond the tie tolerance), as rounding in
+  // a synthesised complex dynamic matrix can leave them.
+  CVec v(3);
+  v << cplx(-1, -1) * (1 + 1e-9), cplx(-1, 1), cplx(0.1, 0);
+  EXPECT_EQ(solve::mode_order(v), (std::vector<int>{2, 0, 1}));
+}
+
+TEST(Scaling, UnitMaxAndPrincipalIndices) {
+  CVec v(4);
+  v << cplx(0.1, 0), cplx(0, -2), cplx(1, 1), cplx(-0.5, 0);
+  CVec original = v;
+  cplx f = solve::scale_to_unit_max(v);
+  EXPECT_EQ(v(1), cplx(1, 0));
+  EXPECT_NEAR(std::abs(f - cplx(0, 0.5)), 0.0, 1e-15);
+  EXPECT_NEAR(std::abs(v(2) - original(2) * f), 0.0, 1e-15);
+  EXPECT_EQ(solve::principal_indices(v), (std::vector<int>{1, 2, 3}));
+  EXPECT_EQ(solve::principal_indices(v, 10).size(), 4u);
+  CVec ties(3);
+  ties << cplx(1, 0), cplx(0, 1), cplx(-1, 0);
+  EXPECT_EQ(solve::principal_indices(ties, 2), (std::vector<int>{0, 1}));
+  CVec zero = CVec::Zero(2);
+  EXPECT_EQ(solve::scale_to_unit_max(zero), cplx(1, 0));
+}
