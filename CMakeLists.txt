@@ -96,7 +96,7 @@ dynalist_tests(plot)
 dynalist_tests(cli)
 
 # Whole-deck golden regressions and the bad-deck walk run the real executable.
-file(GLOB_RECURSE regression_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/regression/*_test.cpp)
+file(GLOB_RECURSE regression_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/regression/*.cpp)
 if(regression_srcs)
   add_executable(regression_tests ${regression_srcs})
   target_include_directories(regression_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
@@ -115,4 +115,21 @@ if(DYNALIST_BENCHMARKS)
     target_link_libraries(dynalist_bench PRIVATE dynalist_cli benchmark::benchmark)
     target_compile_definitions(dynalist_bench PRIVATE DYNALIST_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   endif()
+endif()
+
+# libFuzzer targets (tests/fuzz). Configure a separate folder with clang and
+# CMAKE_CXX_FLAGS=-fsanitize=fuzzer-no-link,address,undefined so the libraries are instrumented;
+# scripts/fuzz.sh does this in build-fuzz.
+if(DYNALIST_FUZZ)
+  foreach(target deck cdf mdf)
+    add_executable(${target}_fuzz ${CMAKE_SOURCE_DIR}/tests/fuzz/${target}_fuzz.cpp)
+    target_compile_options(${target}_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_options(${target}_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
+  endforeach()
+  target_link_libraries(deck_fuzz PRIVATE dynalist_deck)
+  target_link_libraries(cdf_fuzz PRIVATE dynalist_datafile)
+  target_link_libraries(mdf_fuzz PRIVATE dynalist_datafile)
+  add_executable(fuzz_seed_tapes ${CMAKE_SOURCE_DIR}/tests/fuzz/seed_tapes.cpp)
+  target_include_directories(fuzz_seed_tapes PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+  target_link_libraries(fuzz_seed_tapes PRIVATE dynalist_datafile GTest::gtest)
 endif()

@@ -76,8 +76,14 @@ std::vector<std::vector<int>> table_groups(const CVec& eigenvalues, TableRows ro
   return groups;
 }
 
+// 1PE12.5: the OCR's "(-0.18704E-01, -0.36709E-00)" for eigenvalue 1 = (-0.81578, -4.3675) keeps
+// the 1P exponents (E-01, E+00), and eigenvalue 31 reads (-1.12901E+02, -3.13128E+02).
+std::string complex_1pe(cplx v) {
+  return "(" + trim(fmt_1pe(v.real(), 12, 5)) + ", " + trim(fmt_1pe(v.imag(), 12, 5)) + ")";
+}
+
 std::string eigenvalue_line(int number, cplx lambda) {
-  return " EIGENVALUE NO. " + std::to_string(number) + " = " + fmt_complex(lambda, 12, 5);
+  return " EIGENVALUE NO. " + std::to_string(number) + " = " + complex_1pe(lambda);
 }
 
 std::string principal_line(const std::vector<int>& principal) {
@@ -144,8 +150,8 @@ void print_eigenvalue_table(Listing& out, const ModesListing& modes) {
   int row = 0;
   for (const auto& group : table_groups(values, modes.rows)) {
     const ModeSummary& s = summary[static_cast<std::size_t>(group.front())];
-    std::string line = fmt_i(++row, 8) + std::string(5, ' ') + pad_left(fmt_e(s.eigenvalue.real(), 12, 5), 14) +
-                       pad_left(fmt_e(s.eigenvalue.imag(), 12, 5), 14) + pad_left(fmt_1pe(s.magnitude, 11, 4), 14) +
+    std::string line = fmt_i(++row, 8) + std::string(5, ' ') + pad_left(fmt_1pe(s.eigenvalue.real(), 12, 5), 14) +
+                       pad_left(fmt_1pe(s.eigenvalue.imag(), 12, 5), 14) + pad_left(fmt_1pe(s.magnitude, 11, 4), 14) +
                        pad_left(fmt_f(s.frequency_hz, 10, 3), 17) + pad_left(fmt_f(s.damping_ratio, 8, 3), 15) + "  ";
     for (int p : s.principal_u) line += fmt_i(p, 4);
     out.line(line);

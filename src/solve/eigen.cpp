@@ -207,11 +207,23 @@ cplx scale_to_unit_max(CVec& v) {
 }
 
 std::vector<int> principal_indices(const CVec& v, int count) {
-  std::vector<int> idx(static_cast<std::size_t>(v.size()));
-  std::iota(idx.begin(), idx.end(), 0);
-  std::stable_sort(idx.begin(), idx.end(), [&](int a, int b) { return std::abs(v(a)) > std::abs(v(b)); });
-  if (count >= 0 && idx.size() > static_cast<std::size_t>(count)) idx.resize(static_cast<std::size_t>(count));
-  return idx;
+  // Picked one at a time like the 1976 scan: amplitudes equal within rounding (u14 = u16 tied by a
+  // constraint) go to the higher coordinate number first, as Appendix C lists "10, 16, 14".
+  constexpr double kAmplitudeTie = 1e-9;
+  std::vector<int> out;
+  std::vector<bool> taken(static_cast<std::size_t>(v.size()), false);
+  const int wanted = count < 0 ? static_cast<int>(v.size()) : std::min(count, static_cast<int>(v.size()));
+  for (int r = 0; r < wanted; ++r) {
+    double top = -1;
+    for (Eigen::Index i = 0; i < v.size(); ++i)
+      if (!taken[static_cast<std::size_t>(i)]) top = std::max(top, std::abs(v(i)));
+    int pick = -1;
+    for (Eigen::Index i = 0; i < v.size(); ++i)
+      if (!taken[static_cast<std::size_t>(i)] && std::abs(v(i)) >= top * (1 - kAmplitudeTie)) pick = static_cast<int>(i);
+    taken[static_cast<std::size_t>(pick)] = true;
+    out.push_back(pick);
+  }
+  return out;
 }
 
 }  // namespace dynalist::solve

@@ -48,7 +48,7 @@ void print_orthogonality(Listing& out, const ModesListing& modes, const PrintFla
 void print_eigenvalue_table(Listing& out, const ModesListing& modes);
 
 // Single lines, for reuse and tests.
-std::string eigenvalue_line(int number, cplx lambda);           // " EIGENVALUE NO. 1 = (-0.18704E-01, -0.36709E+00)"
+std::string eigenvalue_line(int number, cplx lambda);           // " EIGENVALUE NO. 31 = (-1.12901E+02, -3.13128E+02)"
 std::string principal_line(const std::vector<int>& principal);  // " PRINCIPAL U-COORDINATES = 10, 16, 14"
 std::string vector_row(int coordinate, cplx value);             // number, 1PE13.5 re/im, F8.5 amplitude, I5 phase
 std::string trace_line(cplx trace);                             // " TRACE OF MATRIX = (-2.063962860E+03, 0.)"

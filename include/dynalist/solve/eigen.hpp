@@ -47,7 +47,8 @@ std::vector<int> mode_order(const CVec& eigenvalues);
 cplx scale_to_unit_max(CVec& v);
 // Index (0-based) of the largest-magnitude entry (first on ties); -1 for an empty vector.
 int largest_index(const CVec& v);
-// Indices (0-based) of the `count` largest-magnitude entries, decreasing amplitude; ties by index.
+// Indices (0-based) of the `count` largest-magnitude entries, decreasing amplitude; amplitudes
+// equal within 1e-9 relative go higher index first (the 1976 printout: "10, 16, 14").
 std::vector<int> principal_indices(const CVec& v, int count = 3);
 
 }  // namespace dynalist::solve

@@ -46,8 +46,10 @@ std::string segment1_text(const model::ComponentModel& c, const solve::Component
 }  // namespace
 
 TEST(ModesListing, AppendixCLineFormats) {
-  EXPECT_EQ(eigenvalue_line(1, cplx(-0.018704, -0.36709)), " EIGENVALUE NO. 1 = (-0.18704E-01, -0.36709E+00)");
-  EXPECT_EQ(eigenvalue_line(31, cplx(-112.901, -313.128)), " EIGENVALUE NO. 31 = (-0.11290E+03, -0.31313E+03)");
+  // Appendix C: eigenvalue 31 (legible) and eigenvalue 1 of Sample Problem 1 (OCR "(-0.18704E-01,
+  // -0.36709E-00)" keeps the 1P exponents of (-0.81578, -4.3675)).
+  EXPECT_EQ(eigenvalue_line(31, cplx(-112.901, -313.128)), " EIGENVALUE NO. 31 = (-1.12901E+02, -3.13128E+02)");
+  EXPECT_EQ(eigenvalue_line(1, cplx(-0.81578, -4.3675)), " EIGENVALUE NO. 1 = (-8.15780E-01, -4.36750E+00)");
   EXPECT_EQ(principal_line({10, 16, 14}), " PRINCIPAL U-COORDINATES = 10, 16, 14");
   EXPECT_EQ(trace_line(cplx(-2063.962860, 0.0)), " TRACE OF MATRIX = (-2.063962860E+03, 0.)");
   // Rounding noise of a synthesised complex trace is not printed as a value.
@@ -105,8 +107,8 @@ TEST(ModesListing, Segment1OscillatorPrintsModesTraceAndTable) {
   std::istringstream tokens(row);
   std::string number, re, im, mag, freq, zeta, p1, p2;
   tokens >> number >> re >> im >> mag >> freq >> zeta >> p1 >> p2;
-  EXPECT_EQ(re, "-0.94248E+00");
-  EXPECT_EQ(im, "-0.93775E+01");
+  EXPECT_EQ(re, "-9.42478E-01");
+  EXPECT_EQ(im, "-9.37754E+00");
   EXPECT_EQ(mag, "9.4248E+00");
   EXPECT_EQ(freq, "1.492");
   EXPECT_EQ(zeta, "0.100");

@@ -170,7 +170,12 @@ TEST(Scaling, UnitMaxAndPrincipalIndices) {
   EXPECT_EQ(solve::principal_indices(v, 10).size(), 4u);
   CVec ties(3);
   ties << cplx(1, 0), cplx(0, 1), cplx(-1, 0);
-  EXPECT_EQ(solve::principal_indices(ties, 2), (std::vector<int>{0, 1}));
+  EXPECT_EQ(solve::principal_indices(ties, 2), (std::vector<int>{2, 1}));
+  // Within rounding counts as a tie; a real difference does not.
+  ties(0) = cplx(1 + 1e-13, 0);
+  EXPECT_EQ(solve::principal_indices(ties, 3), (std::vector<int>{2, 1, 0}));
+  ties(0) = cplx(1 + 1e-6, 0);
+  EXPECT_EQ(solve::principal_indices(ties, 3), (std::vector<int>{0, 2, 1}));
   CVec zero = CVec::Zero(2);
   EXPECT_EQ(solve::scale_to_unit_max(zero), cplx(1, 0));
 }

@@ -1,0 +1,37 @@
+// Running the real executable on a deck in a fresh tapes folder.
+#pragma once
+#include <filesystem>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "support/golden.hpp"
+
+namespace dynalist::testing {
+
+struct DeckRun {
+  int status = -1;
+  std::string listing;  // the -o file
+  std::string output;   // stdout + stderr
+  nlohmann::json json;  // the --json file (null when not written)
+};
+
+// A fresh folder under the system temp folder, removed by the destructor.
+class TempFolder {
+ public:
+  explicit TempFolder(const std::string& name);
+  ~TempFolder();
+  TempFolder(const TempFolder&) = delete;
+  TempFolder& operator=(const TempFolder&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+// Runs `dynalist [extra] --tapes TAPES -o OUT/<stem>.lst --json OUT/<stem>.json DECK` from the
+// source folder (deck paths relative to it).
+DeckRun run_deck(const std::string& deck, const std::filesystem::path& tapes, const std::filesystem::path& out,
+                 const std::string& extra = "--no-plots");
+
+}  // namespace dynalist::testing
