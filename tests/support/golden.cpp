@@ -67,7 +67,9 @@ bool parse_number(const std::string& t, double& value, double& ulp) {
     if (s != std::string::npos) mant = mant.substr(0, s);
   }
   value = std::strtod(mant.c_str(), nullptr) * std::pow(10.0, exponent);
-  ulp = std::pow(10.0, exponent - static_cast<int>(point ? digits_after : 0));
+  // Whole numbers (coordinate numbers, tape numbers, counts, degrees) must match exactly.
+  bool whole = !point && t.find_first_of("EeD") == std::string::npos && exponent == 0;
+  ulp = whole ? 0.0 : std::pow(10.0, exponent - static_cast<int>(point ? digits_after : 0));
   return true;
 }
 

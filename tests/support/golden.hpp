@@ -13,7 +13,7 @@ struct GoldenMismatch {
 // Tokens that parse as numbers (Fortran forms like -0.18704E-01, 1.021E+00, .0, 450.0000, 2)
 // must agree within `digits_slack` units of their last printed digit (a mantissa printed with
 // 4 digits may differ by slack in the 4th), with a floor `abs_floor` for values that print as
-// near-zero noise. Everything else must match exactly. Blank-line differences are not ignored.
+// near-zero noise. Whole numbers (no point, no exponent) and text must match exactly. Blank-line differences are not ignored.
 std::vector<GoldenMismatch> compare_listings(const std::string& expected, const std::string& actual,
                                              double digits_slack = 2.0, double abs_floor = 0.0);
 
