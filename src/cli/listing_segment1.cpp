@@ -23,6 +23,8 @@ void print_segment1(RunContext& ctx, const deck::Case& c, const report::PrintFla
     modes.eigen = &what.modes->eigen;
     modes.u_vectors = &what.modes->u_vectors;
     modes.p_vectors = &what.modes->p_vectors;
+    // Segment 2 selects component modes by eigenvalue number, so every eigenvalue gets its row.
+    modes.rows = report::TableRows::per_eigenvalue;
     report::print_modes(out, modes, flags);
   }
   report::print_cdf_tape(out, what.latest_tape);

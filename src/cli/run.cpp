@@ -7,6 +7,7 @@
 
 #include "dynalist/cli/driver.hpp"
 #include "dynalist/cli/options.hpp"
+#include "dynalist/cli/sweep.hpp"
 #include "dynalist/report/check_echo.hpp"
 
 namespace dynalist::cli {
@@ -44,6 +45,8 @@ nlohmann::json diagnostics_json(const Diagnostics& diags) {
 
 int run(int argc, char** argv, std::ostream& out, std::ostream& err) {
   std::vector<std::string> args(argv + 1, argv + argc);
+  if (!args.empty() && args.front() == "sweep")  // issue 10: `dynalist sweep ...` (src/cli/sweep_command.cpp)
+    return run_sweep_command(std::vector<std::string>(args.begin() + 1, args.end()), out, err);
   ParsedOptions parsed = parse_options(args);
   if (!parsed.error.empty()) {
     err << "dynalist: error: " << parsed.error << '\n';

@@ -131,8 +131,10 @@ std::vector<SynthesisProblem> check_synthesis(const std::vector<ComponentData>& 
                         "the dependent p-coordinates " + list_1based(in.kdep) +
                             " cannot be solved from constraint rows " + list_1based(all_rows) +
                             ": (G PHI)_d is singular (rank " + std::to_string(rank) + " of " +
-                            std::to_string(nrowg) + "); row" + (bad.size() > 1 ? "s " : " ") + list_1based(bad) +
-                            (bad.size() > 1 ? " depend" : " depends") + " on the others"});
+                            std::to_string(nrowg) + ")" +
+                            (rank == 0 ? std::string("; the constraint rows do not involve them")
+                                       : "; row" + std::string(bad.size() > 1 ? "s " : " ") + list_1based(bad) +
+                                             (bad.size() > 1 ? " depend" : " depends") + " on the others")});
   }
   return problems;
 }

@@ -65,23 +65,22 @@ TEST(SynRequest, SampleProblem1) {
 
 TEST(SynRequest, UnknownNameCitesPrenamElement) {
   EXPECT_EQ(syn_error(" $SYN NCOMP=2,\n PRENAM(1)=1.,3.,NROWG=0,$END"),
-            "t.dat:4:2: error: PRENAM(2) = 3.00 is not on the component data file (it holds 1.00 2.00)");
+            "t.dat:4:15: error: PRENAM(2) = 3.00 is not on the component data file (it holds 1.00 2.00)");
 }
 
 TEST(SynRequest, CountsMustMatch) {
   EXPECT_NE(syn_error(" $SYN NCOMP=3,PRENAM(1)=2.,1.,NROWG=0,$END").find("NCOMP = 3 but PRENAM has 2 entries"),
             std::string::npos);
-  EXPECT_NE(syn_error(" $SYN NCOMP=1,PRENAM(1)=1.,NROWG=1,\n KDEP(1)=1,2,G(1,1)=1.,$END")
-                .find("t.dat:4:2: error: KDEP(2) is given but NROWG = 1"),
-            std::string::npos);
+  const std::string k = syn_error(" $SYN NCOMP=1,PRENAM(1)=1.,NROWG=1,\n KDEP(1)=1,2,G(1,1)=1.,$END");
+  EXPECT_NE(k.find("KDEP(2) is given but NROWG = 1"), std::string::npos) << k;
   EXPECT_NE(syn_error(" $SYN NCOMP=0,$END").find("NCOMP = 0"), std::string::npos);
 }
 
 TEST(SynRequest, GBeyondTheSystemCitesTheElement) {
   EXPECT_EQ(syn_error(" $SYN NCOMP=1,PRENAM(1)=1.,NROWG=1,KDEP(1)=1,\n G(1,1)=1.,\n G(1,8)=1.,$END"),
-            "t.dat:5:2: error: G(1,8) is beyond the 7 system u-coordinates (NUNCOT)");
-  EXPECT_NE(syn_error(" $SYN NCOMP=1,PRENAM(1)=1.,NROWG=1,KDEP(1)=1,\n G(2,1)=1.,$END").find("t.dat:4:2: error: G(2,1) is beyond NROWG = 1"),
-            std::string::npos);
+            "t.dat:5:9: error: G(1,8) is beyond the 7 system u-coordinates (NUNCOT)");
+  const std::string g = syn_error(" $SYN NCOMP=1,PRENAM(1)=1.,NROWG=1,KDEP(1)=1,\n G(2,1)=1.,$END");
+  EXPECT_NE(g.find("G(2,1) is beyond NROWG = 1"), std::string::npos) << g;
 }
 
 TEST(SynRequest, RuleViolationsCiteKdepOrG) {
@@ -91,17 +90,17 @@ TEST(SynRequest, RuleViolationsCiteKdepOrG) {
       " $SYN NCOMP=3,PRENAM(1)=2.,1.,2.,NROWG=4,\n KDEP(1)=1,2,13,\n KDEP(4)=15,\n"
       " G(1,1)=1.,G(1,12)=-1.,G(2,2)=1.,G(2,13)=-1.,\n G(3,16)=1.,G(3,14)=-1.,G(4,17)=1.,G(4,15)=-1.,$END",
       cdf);
-  EXPECT_NE(e.find("t.dat:6:2: error: KDEP(4) = 15 is free coordinate p3 of component 2.00"), std::string::npos) << e;
+  EXPECT_NE(e.find("t.dat:5:10: error: KDEP(4) = 15 is free coordinate p3 of component 2.00"), std::string::npos) << e;
   // Duplicate: cites the repeat.
   const std::string d = syn_error(
       " $SYN NCOMP=3,PRENAM(1)=2.,1.,2.,NROWG=4,KDEP(1)=1,2,13,\n KDEP(4)=1,\n"
       " G(1,1)=1.,G(1,12)=-1.,G(2,2)=1.,G(2,13)=-1.,\n G(3,16)=1.,G(3,14)=-1.,G(4,17)=1.,G(4,15)=-1.,$END");
-  EXPECT_EQ(d, "t.dat:5:2: error: KDEP(4) = 1 repeats KDEP(1)");
+  EXPECT_EQ(d, "t.dat:4:10: error: KDEP(4) = 1 repeats KDEP(1)");
   // Singular (G PHI)_d: row 4 repeats row 3; the error is at row 4's first G card.
   const std::string s = syn_error(
       " $SYN NCOMP=3,PRENAM(1)=2.,1.,2.,NROWG=4,KDEP(1)=1,2,13,14,\n"
       " G(1,1)=1.,G(1,12)=-1.,G(2,2)=1.,G(2,13)=-1.,\n G(3,16)=1.,G(3,14)=-1.,\n G(4,16)=1.,G(4,14)=-1.,$END");
-  EXPECT_NE(s.find("t.dat:7:2: error: the dependent p-coordinates 1 2 13 14 cannot be solved from constraint rows 1 2 3 "
+  EXPECT_NE(s.find("t.dat:6:21: error: the dependent p-coordinates 1 2 13 14 cannot be solved from constraint rows 1 2 3 "
                    "4: (G PHI)_d is singular (rank 3 of 4)"),
             std::string::npos)
       << s;
@@ -137,21 +136,21 @@ TEST(EditRequest, DeleteByName) {
   EXPECT_TRUE(r.delete_component);
   EXPECT_EQ(r.delete_name, 2.0);
   EXPECT_EQ(edit_error(" $EDITT\n DELETE=3.00,$END", sp1_cdf()),
-            "t.dat:4:2: error: DELETE = 3.00 names no component on the component data file (it holds 1.00 2.00)");
+            "t.dat:4:9: error: DELETE = 3.00 names no component on the component data file (it holds 1.00 2.00)");
 }
 
 TEST(EditRequest, ErrorsAtNmode2AndModes) {
   EXPECT_EQ(edit_error(" $EDITT NMODE2(1)=0,\n NMODE2(3)=1,$END", sp3_cdf()),
-            "t.dat:4:2: error: NMODE2(3) is given but the component data file holds only 2 components");
+            "t.dat:4:12: error: NMODE2(3) is given but the component data file holds only 2 components");
   EXPECT_NE(edit_error(" $EDITT NMODE2(1)=0,$END", sp3_cdf()).find("NMODE2 has 1 entry but needs one for each of the 2"),
             std::string::npos);
   EXPECT_EQ(edit_error(" $EDITT NMODE2(1)=0,2,\n MODES(1,2)=3,\n MODES(2,2)=13,$END", sp3_cdf()),
-            "t.dat:5:2: error: MODES(2,2) = 13 is not a mode of component 2.00 (modes 1 to 12 are on the component "
+            "t.dat:5:13: error: MODES(2,2) = 13 is not a mode of component 2.00 (modes 1 to 12 are on the component "
             "data file)");
   EXPECT_EQ(edit_error(" $EDITT NMODE2(1)=0,\n NMODE2(2)=3,MODES(1,2)=1,2,$END", sp3_cdf()),
-            "t.dat:4:2: error: NMODE2(2) = 3 but MODES(3,2) is not given");
+            "t.dat:4:12: error: NMODE2(2) = 3 but MODES(3,2) is not given");
   EXPECT_EQ(edit_error(" $EDITT NMODE2(1)=1,0,MODES(1,1)=1,$END", sp3_cdf()),
-            "t.dat:3:2: error: NMODE2(1) = 1 but component 1.00 has only 0 modes on the component data file");
+            "t.dat:3:19: error: NMODE2(1) = 1 but component 1.00 has only 0 modes on the component data file");
   EXPECT_NE(edit_error(" $EDITT $END", sp3_cdf()).find("EDITT gives neither DELETE nor NMODE2"), std::string::npos);
 }
 

@@ -1,0 +1,75 @@
+// `dynalist sweep`: critical (hunting) speed sweep of a deck's Segment 1-3 cases, run in memory
+// (no tapes are read or written), with root locus plots and eigenvalue sensitivities.
+#pragma once
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "dynalist/core/error.hpp"
+#include "dynalist/deck/deck.hpp"
+#include "dynalist/solve/sweep.hpp"
+#include "dynalist/solve/synthesis.hpp"
+
+namespace dynalist::cli {
+
+// Every wheelset element velocity (COMGEN wheelset cards, TRAIN wheelset card) set to v.
+void set_wheelset_velocity(std::vector<deck::Case>& cases, double v);
+// True when the deck has at least one wheelset element (otherwise speed changes nothing).
+bool has_wheelsets(const std::vector<deck::Case>& cases);
+
+// Segments 1-3 in memory, through the last NTYPE=3 case (Segment 4 and later cases are skipped).
+struct DeckSystem {
+  std::vector<solve::ComponentData> cdf;  // the C.D.F. the Segment 3 case synthesised
+  solve::SynthesisInput syn;
+  solve::SystemModel system;
+  solve::SystemModes modes;
+};
+// Throws InputError when the deck has no Segment 3 case. Warnings go to diags.
+DeckSystem evaluate_deck(const std::vector<deck::Case>& cases, Diagnostics& diags);
+// The system modes at velocity v as a sweep sample (u-vectors unscaled, chi^T E psi = I).
+solve::SweepSample sweep_sample(const std::vector<deck::Case>& cases, double v);
+
+// A physical parameter of the deck records that sensitivities are taken with respect to.
+struct DeckParameter {
+  std::string name;   // e.g. "case 2 spring 1 stiffness", "case 1 node 2 mass Izz", "case 1 truck_mass"
+  int case_index = 0;  // 0-based into Deck::cases
+  enum class Kind { spring_stiffness, spring_damping, nodal_mass, train } kind = Kind::spring_stiffness;
+  int record = 0;  // spring / nodal-mass card index, or TRAIN parameter index
+  int field = 0;   // nodal mass component 0..5
+  double value = 0;
+};
+// Every non-zero COMGEN spring stiffness/damping, nodal mass and TRAIN parameter (not the wheelset).
+std::vector<DeckParameter> deck_parameters(const std::vector<deck::Case>& cases);
+double& parameter_ref(std::vector<deck::Case>& cases, const DeckParameter& p);
+
+struct Sensitivity {
+  DeckParameter parameter;
+  cplx derivative{0, 0};  // d lambda / d p
+  double relative = 0;    // d Re(lambda)/dp * p
+};
+// Sensitivities of mode `column` of the system at velocity v, component modes held fixed
+// (exact for untruncated components). dE/dp, dF/dp by central differences of the re-assembled
+// system matrices (linear in each parameter, so exact). Sorted by |relative|, largest first.
+std::vector<Sensitivity> sensitivities(const std::vector<deck::Case>& cases, double v, int column);
+
+struct SweepOptions {
+  std::string deck;
+  double from = 0, to = 0;  // 0,0: 0.1x..2x the deck's first wheelset velocity
+  int steps = 50;
+  double tolerance = 1e-6;
+  unsigned threads = 0;
+  std::string json, csv, plots;
+  bool sensitivities = true;
+};
+struct ParsedSweep {
+  SweepOptions options;
+  std::string error;
+  bool help = false;
+};
+ParsedSweep parse_sweep_options(const std::vector<std::string>& args);  // args after "sweep"
+std::string sweep_usage();
+
+// The whole command; returns the exit status (ExitStatus values).
+int run_sweep_command(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+
+}  // namespace dynalist::cli

@@ -1,0 +1,250 @@
+// `dynalist sweep`: options, the sweep, the summary on stdout and the JSON/CSV/plot files.
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <new>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "dynalist/cli/sweep.hpp"
+#include "dynalist/plot/root_locus.hpp"
+
+namespace dynalist::cli {
+namespace {
+
+std::string num(double v) {
+  char b[40];
+  std::snprintf(b, sizeof b, "%.9g", v);
+  return b;
+}
+
+bool to_double(const std::string& s, double& out) {
+  try {
+    std::size_t used = 0;
+    out = std::stod(s, &used);
+    return used == s.size();
+  } catch (...) {
+    return false;
+  }
+}
+
+void write_atomic(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
+    if (!f) throw DataFileError(path, "cannot create " + tmp);
+    f << text;
+    f.flush();
+    if (!f) throw DataFileError(path, "write failed");
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::filesystem::remove(tmp, ec);
+    throw DataFileError(path, "cannot rename the temporary file into place");
+  }
+}
+
+double first_velocity(const std::vector<deck::Case>& cases) {
+  for (const auto& c : cases) {
+    if (c.comgen && !c.comgen->wheelsets.empty()) return c.comgen->wheelsets.front().velocity;
+    if (c.train) return c.train->wheelset.velocity;
+  }
+  return 0;
+}
+
+}  // namespace
+
+std::string sweep_usage() {
+  return "usage: dynalist sweep [--from V0 --to V1 --steps N] [--tolerance T] [--threads N]\n"
+         "                      [--json F] [--csv F] [--plots P] [--no-sensitivities] DECK\n"
+         "Runs the deck's Segment 1-3 cases in memory at each velocity (every wheelset element),\n"
+         "tracks the system modes by eigenvector correlation and reports the critical speed.\n"
+         "Defaults: 0.1x to 2x the deck's wheelset velocity, 50 steps, tolerance 1e-6 relative.\n";
+}
+
+ParsedSweep parse_sweep_options(const std::vector<std::string>& args) {
+  ParsedSweep p;
+  auto& o = p.options;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto value = [&](std::string& out) {
+      if (i + 1 >= args.size()) {
+        p.error = a + " needs a value";
+        return false;
+      }
+      out = args[++i];
+      return true;
+    };
+    std::string v;
+    if (a == "-h" || a == "--help") {
+      p.help = true;
+    } else if (a == "--from" || a == "--to" || a == "--tolerance") {
+      if (!value(v)) return p;
+      double d = 0;
+      if (!to_double(v, d)) {
+        p.error = a + " needs a number, not '" + v + "'";
+        return p;
+      }
+      (a == "--from" ? o.from : a == "--to" ? o.to : o.tolerance) = d;
+    } else if (a == "--steps" || a == "--threads") {
+      if (!value(v)) return p;
+      double d = 0;
+      if (!to_double(v, d) || d != static_cast<double>(static_cast<long>(d)) || d < (a == "--steps" ? 1 : 0) || d > 1e6) {
+        p.error = a + " needs a " + (a == "--steps" ? "positive" : "non-negative") + " whole number, not '" + v + "'";
+        return p;
+      }
+      if (a == "--steps") o.steps = static_cast<int>(d); else o.threads = static_cast<unsigned>(d);
+    } else if (a == "--json") {
+      if (!value(o.json)) return p;
+    } else if (a == "--csv") {
+      if (!value(o.csv)) return p;
+    } else if (a == "--plots") {
+      if (!value(o.plots)) return p;
+    } else if (a == "--no-sensitivities") {
+      o.sensitivities = false;
+    } else if (!a.empty() && a[0] == '-') {
+      p.error = "unknown sweep option " + a;
+      return p;
+    } else if (o.deck.empty()) {
+      o.deck = a;
+    } else {
+      p.error = "more than one deck given ('" + o.deck + "' and '" + a + "')";
+      return p;
+    }
+  }
+  if (p.help) return p;
+  if (o.deck.empty()) p.error = "no deck given";
+  else if (!(o.tolerance > 0 && o.tolerance < 0.1)) p.error = "--tolerance must be between 0 and 0.1";
+  else if ((o.from != 0 || o.to != 0) && !(o.from > 0 && o.to > o.from))
+    p.error = "the sweep needs 0 < --from < --to";
+  return p;
+}
+
+int run_sweep_command(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+  ParsedSweep parsed = parse_sweep_options(args);
+  if (parsed.help) {
+    out << sweep_usage();
+    return 0;
+  }
+  if (!parsed.error.empty()) {
+    err << "dynalist sweep: error: " << parsed.error << '\n' << sweep_usage();
+    return static_cast<int>(ExitStatus::input_error);
+  }
+  SweepOptions o = parsed.options;
+  Diagnostics diags;
+  try {
+    deck::Deck deck = deck::read_deck(o.deck, diags);
+    for (const auto& d : diags.items()) err << format(d) << '\n';
+    if (!has_wheelsets(deck.cases))
+      err << o.deck << ": warning: the deck has no wheelset element; its modes do not depend on speed\n";
+    if (o.from == 0 && o.to == 0) {
+      const double v0 = first_velocity(deck.cases);
+      if (v0 <= 0) throw InputError(SourceLoc{o.deck, 0, 0}, "give --from and --to: the deck has no wheelset velocity");
+      o.from = 0.1 * v0;
+      o.to = 2.0 * v0;
+    }
+    const std::vector<deck::Case>& cases = deck.cases;
+    solve::SweepEvaluator eval = [&cases](double v) { return sweep_sample(cases, v); };
+    const solve::TrackedSweep sweep = solve::run_sweep(eval, solve::velocity_grid(o.from, o.to, o.steps), o.threads);
+    const solve::CriticalSpeed crit = solve::find_critical_speed(eval, sweep, o.tolerance);
+
+    std::vector<Sensitivity> sens;
+    if (o.sensitivities && crit.kind != solve::CriticalSpeed::Kind::stable)
+      sens = sensitivities(cases, crit.velocity, crit.column);
+
+    // Summary.
+    out << " DYNALIST SWEEP  " << deck.title << '\n';
+    out << " VELOCITY " << num(o.from) << " TO " << num(o.to) << " IN " << o.steps << " STEPS, " << sweep.modes()
+        << " SYSTEM MODES TRACKED\n";
+    nlohmann::json jc;
+    auto principal = [&] {
+      std::string s;
+      for (std::size_t k = 0; k < crit.principal_u.size(); ++k) s += (k ? ", " : "") + std::to_string(crit.principal_u[k]);
+      return s;
+    };
+    if (crit.kind == solve::CriticalSpeed::Kind::stable) {
+      out << " STABLE OVER THE WHOLE RANGE " << num(o.from) << " TO " << num(o.to) << '\n';
+      jc = {{"kind", "stable"}};
+    } else {
+      const bool everywhere = crit.kind == solve::CriticalSpeed::Kind::unstable_everywhere;
+      if (everywhere)
+        out << " UNSTABLE AT EVERY SPEED: MODE " << crit.mode + 1 << " HAS A POSITIVE REAL PART AT " << num(o.from);
+      else
+        out << " CRITICAL SPEED " << num(crit.velocity) << " (MODE " << crit.mode + 1 << ", BRACKET " << num(crit.bracket_lo)
+            << " - " << num(crit.bracket_hi) << ")";
+      out << "\n   EIGENVALUE " << num(crit.eigenvalue.real()) << (crit.eigenvalue.imag() < 0 ? " - " : " + ")
+          << num(std::abs(crit.eigenvalue.imag())) << "i, FREQUENCY " << num(crit.frequency_hz)
+          << " HZ, PRINCIPAL U-COORDINATES " << principal() << '\n';
+      jc = {{"kind", everywhere ? "unstable_everywhere" : "critical"},
+            {"mode", crit.mode + 1},
+            {"velocity", crit.velocity},
+            {"re", crit.eigenvalue.real()},
+            {"im", crit.eigenvalue.imag()},
+            {"frequency_hz", crit.frequency_hz},
+            {"principal_u", crit.principal_u}};
+      if (!everywhere) jc["bracket"] = {crit.bracket_lo, crit.bracket_hi};
+    }
+    nlohmann::json js = nlohmann::json::array();
+    if (!sens.empty()) {
+      out << " SENSITIVITY OF THE CRITICAL MODE (D RE(LAMBDA)/DP * P, LARGEST FIRST)\n";
+      for (std::size_t k = 0; k < sens.size(); ++k) {
+        const auto& s = sens[k];
+        if (k < 20)
+          out << "   " << num(s.relative) << "   " << s.parameter.name << " = " << num(s.parameter.value) << '\n';
+        js.push_back({{"parameter", s.parameter.name},
+                      {"value", s.parameter.value},
+                      {"d_re", s.derivative.real()},
+                      {"d_im", s.derivative.imag()},
+                      {"relative", s.relative}});
+      }
+    }
+
+    // Tables.
+    nlohmann::json rows = nlohmann::json::array();
+    std::ostringstream csv;
+    csv << "velocity,mode,re,im,frequency_hz,damping_ratio\n";
+    plot::LocusJob job;
+    job.title = deck.title;
+    if (crit.kind == solve::CriticalSpeed::Kind::critical) job.critical_velocity = crit.velocity;
+    for (std::size_t k = 0; k < sweep.samples.size(); ++k)
+      for (int j = 0; j < sweep.modes(); ++j) {
+        const cplx l = sweep.eigenvalue(static_cast<int>(k), j);
+        const double v = sweep.samples[k].velocity, f = solve::frequency_hz(l), z = solve::damping_ratio(l);
+        rows.push_back({{"velocity", v}, {"mode", j + 1}, {"re", l.real()}, {"im", l.imag()}, {"frequency_hz", f},
+                        {"damping_ratio", z}});
+        csv << num(v) << ',' << j + 1 << ',' << num(l.real()) << ',' << num(l.imag()) << ',' << num(f) << ',' << num(z) << '\n';
+        job.points.push_back({v, j, l.real(), l.imag(), z});
+      }
+    if (!o.csv.empty()) write_atomic(o.csv, csv.str());
+    nlohmann::json files = nlohmann::json::array();
+    if (!o.plots.empty()) {
+      auto sink = plot::PlotSink::open(o.plots);
+      plot::render_sweep_plots(job, *sink);
+      sink->close();
+      for (const auto& f : sink->files()) files.push_back(f);
+    }
+    if (!o.json.empty()) {
+      nlohmann::json j = {{"program", "dynalist"}, {"command", "sweep"}, {"deck", o.deck}, {"title", deck.title},
+                          {"from", o.from}, {"to", o.to}, {"steps", o.steps}, {"tolerance", o.tolerance},
+                          {"critical", jc}, {"sensitivities", js}, {"modes", rows}, {"plots", files}};
+      write_atomic(o.json, j.dump(2) + "\n");
+    }
+  } catch (const InputError& e) {
+    err << e.formatted() << '\n';
+    return static_cast<int>(ExitStatus::input_error);
+  } catch (const DataFileError& e) {
+    err << e.formatted() << '\n';
+    return static_cast<int>(ExitStatus::datafile_error);
+  } catch (const NumericalError& e) {
+    err << e.formatted() << '\n';
+    return static_cast<int>(ExitStatus::numerical_failure);
+  } catch (const std::bad_alloc&) {
+    err << o.deck << ": error: out of memory\n";
+    return static_cast<int>(ExitStatus::numerical_failure);
+  }
+  return 0;
+}
+
+}  // namespace dynalist::cli
