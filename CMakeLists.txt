@@ -119,8 +119,11 @@ endif()
 
 # libFuzzer targets (tests/fuzz). Configure a separate folder with clang and
 # CMAKE_CXX_FLAGS=-fsanitize=fuzzer-no-link,address,undefined so the libraries are instrumented;
-# scripts/fuzz.sh does this in build-fuzz.
+# tests/fuzz/fuzz.sh does this in build-fuzz.
 if(DYNALIST_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "DYNALIST_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+  endif()
   foreach(target deck cdf mdf)
     add_executable(${target}_fuzz ${CMAKE_SOURCE_DIR}/tests/fuzz/${target}_fuzz.cpp)
     target_compile_options(${target}_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)

@@ -1,5 +1,6 @@
 #include "dynalist/cli/driver.hpp"
 
+#include "dynalist/cli/size_guards.hpp"
 #include "dynalist/cli/strict_limits.hpp"
 #include "dynalist/report/fortran_format.hpp"
 
@@ -24,6 +25,7 @@ void echo_cards(const deck::Deck& deck, report::Listing& listing) {
 void run_cases(RunContext& ctx) {
   for (const auto& c : ctx.deck.cases) {
     ++ctx.case_number;
+    check_size_limits(c, ctx.options.limits);
     if (ctx.options.strict_limits) check_legacy_limits(c);
     switch (c.ntype) {
       case 1: run_segment1(ctx, c); break;

@@ -28,6 +28,7 @@ std::string version_text() { return "dynalist 0.1.0 (DYNALIST II, FRA 1976, reim
 
 std::string usage_text() {
   return R"(usage: dynalist [options] DECK
+       dynalist sweep [sweep options] DECK   (critical-speed search: dynalist sweep --help)
 
 Runs a DYNALIST II card deck: Segment 1 (components), 2 (edit the component data file),
 3 (synthesis and system modes) and 4 (response), as its stacked cases say.
@@ -43,7 +44,8 @@ options:
   --strict-limits          enforce the 1976 program limits of Section 2.6 as errors
   --response-method M      modal (default) or direct: solve the assembled sparse system at
                            every frequency instead of modal superposition (no truncation error)
-  --max-size N             raise the guard on any single dimension (default 100000)
+  --max-size N             raise the size guards to at least N (defaults: 100000 per dimension,
+                           1000000 for NFREQ and NTIME, 100000 for NFOUR)
   --no-echo                do not echo the input cards at the top of the listing
   --version                print the version
   -h, --help               print this help
@@ -98,6 +100,9 @@ ParsedOptions parse_options(const std::vector<std::string>& args) {
       o.limits.max_dimension = n;
       if (o.limits.max_subscript < n) o.limits.max_subscript = n;
       if (o.limits.max_array_elements < n * 40) o.limits.max_array_elements = n * 40;
+      if (o.limits.max_frequencies < n) o.limits.max_frequencies = n;
+      if (o.limits.max_fourier_terms < n) o.limits.max_fourier_terms = n;
+      if (o.limits.max_time_points < n) o.limits.max_time_points = n;
     } else if (!a.empty() && a[0] == '-' && a != "-") {
       r.error = "unknown option '" + a + "' (see --help)";
       return r;

@@ -131,11 +131,11 @@ Token Lexer::lex() {
     ok = i > digits_at;
   }
   ok = ok && i == s.size();
-  if (ok) {
-    tok.value = std::strtod(s.c_str(), nullptr);
-    ok = std::isfinite(tok.value);
-  }
   if (!ok) throw InputError(tok.loc, "malformed number '" + tok.text + "'");
+  tok.value = std::strtod(s.c_str(), nullptr);
+  // Well formed but beyond double range (1E999): strtod gives Inf, which must never reach a matrix.
+  if (!std::isfinite(tok.value))
+    throw InputError(tok.loc, "number '" + tok.text + "' is too large (beyond 1.8E308)");
   tok.integer = !point && !exponent;
   return tok;
 }

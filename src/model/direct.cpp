@@ -109,10 +109,11 @@ void apply_update(ComponentModel& c, const deck::GroupValues& update, const Symm
                               "=1: update " + term(name, j, i) + " instead; this term is ignored");
         continue;
       }
+      const double value = e.value;  // clang < 16 cannot capture a structured binding
       auto set = [&](long r, long col) {
         double& ref = (*t.m)(r - 1, col - 1);
-        c.updates.push_back({t.code, static_cast<int>(r), static_cast<int>(col), ref, e.value});
-        ref = e.value;
+        c.updates.push_back({t.code, static_cast<int>(r), static_cast<int>(col), ref, value});
+        ref = value;
       };
       set(i, j);
       if (t.symmetric && i != j) set(j, i);

@@ -17,6 +17,7 @@ namespace {
 
 namespace fs = std::filesystem;
 constexpr double kPdfPointsPerInch = 72.0;
+constexpr const char* kFixedCreationDate = "1976-01-01T00:00:00Z";  // the year of DYNALIST II
 
 std::string cairo_reason(cairo_status_t st) { return cairo_status_to_string(st); }
 
@@ -37,6 +38,9 @@ class PdfSink final : public PlotSink {
       throw DataFileError(path, "cannot write plots: " + cairo_reason(st));
     }
     cairo_pdf_surface_restrict_to_version(surface_, CAIRO_PDF_VERSION_1_4);  // 1.4: no object streams, pages stay countable
+    // cairo stamps the current time as /CreationDate; a fixed date keeps the same deck giving a
+    // byte-identical PDF (cairo 1.16 writes no other time or random ID).
+    cairo_pdf_surface_set_metadata(surface_, CAIRO_PDF_METADATA_CREATE_DATE, kFixedCreationDate);
   }
   ~PdfSink() override {
     if (!closed_) {
