@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets in build-fuzz and runs each for SECONDS (default 60).
 # Exits non-zero on any finding (crash, sanitizer report, unexpected exception); the
-# reproducer is left in build-fuzz/findings/<target>/.
+# reproducer is left in build-fuzz/findings/<target>/. The seed is fixed (FUZZ_SEED, default 1) so a
+# CI run repeats what was run before submitting; set another seed to explore further.
 set -euo pipefail
 seconds="${1:-60}"
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
@@ -32,7 +33,7 @@ for target in deck cdf mdf; do
   echo "== ${target}_fuzz for ${seconds}s"
   # -rss_limit_mb: a small input that makes the reader allocate gigabytes is a finding too.
   if ! ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
-      "$build/${target}_fuzz" -max_total_time="$seconds" -rss_limit_mb=2048 -max_len=8192 \
+      "$build/${target}_fuzz" -max_total_time="$seconds" -seed="${FUZZ_SEED:-1}" -rss_limit_mb=2048 -max_len=8192 \
       -artifact_prefix="$findings/" -print_final_stats=1 \
       "$corpus/$target.work" "$corpus/$target" >"$build/${target}_fuzz.log" 2>&1; then
     echo "FINDING in ${target}_fuzz: see $build/${target}_fuzz.log and $findings/"
