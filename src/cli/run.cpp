@@ -7,6 +7,7 @@
 
 #include "dynalist/cli/driver.hpp"
 #include "dynalist/cli/options.hpp"
+#include "dynalist/cli/text_file.hpp"
 #include "dynalist/cli/sweep.hpp"
 #include "dynalist/report/check_echo.hpp"
 
@@ -15,24 +16,6 @@ namespace {
 
 void print_diagnostics(const Diagnostics& diags, std::ostream& err, std::size_t& printed) {
   for (; printed < diags.items().size(); ++printed) err << format(diags.items()[printed]) << '\n';
-}
-
-// Results files are written whole or not at all.
-void write_text_atomic(const std::string& path, const std::string& text) {
-  std::string tmp = path + ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    if (!f) throw DataFileError(path, "cannot create " + tmp);
-    f << text;
-    f.flush();
-    if (!f) throw DataFileError(path, "write failed");
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw DataFileError(path, "cannot rename the temporary file into place");
-  }
 }
 
 nlohmann::json diagnostics_json(const Diagnostics& diags) {

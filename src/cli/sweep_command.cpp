@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "dynalist/cli/sweep.hpp"
+#include "dynalist/cli/text_file.hpp"
 #include "dynalist/plot/root_locus.hpp"
 
 namespace dynalist::cli {
@@ -26,23 +27,6 @@ bool to_double(const std::string& s, double& out) {
     return used == s.size();
   } catch (...) {
     return false;
-  }
-}
-
-void write_atomic(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    if (!f) throw DataFileError(path, "cannot create " + tmp);
-    f << text;
-    f.flush();
-    if (!f) throw DataFileError(path, "write failed");
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw DataFileError(path, "cannot rename the temporary file into place");
   }
 }
 
@@ -217,7 +201,7 @@ int run_sweep_command(const std::vector<std::string>& args, std::ostream& out, s
         csv << num(v) << ',' << j + 1 << ',' << num(l.real()) << ',' << num(l.imag()) << ',' << num(f) << ',' << num(z) << '\n';
         job.points.push_back({v, j, l.real(), l.imag(), z});
       }
-    if (!o.csv.empty()) write_atomic(o.csv, csv.str());
+    if (!o.csv.empty()) write_text_atomic(o.csv, csv.str());
     nlohmann::json files = nlohmann::json::array();
     if (!o.plots.empty()) {
       auto sink = plot::PlotSink::open(o.plots);
@@ -229,7 +213,7 @@ int run_sweep_command(const std::vector<std::string>& args, std::ostream& out, s
       nlohmann::json j = {{"program", "dynalist"}, {"command", "sweep"}, {"deck", o.deck}, {"title", deck.title},
                           {"from", o.from}, {"to", o.to}, {"steps", o.steps}, {"tolerance", o.tolerance},
                           {"critical", jc}, {"sensitivities", js}, {"modes", rows}, {"plots", files}};
-      write_atomic(o.json, j.dump(2) + "\n");
+      write_text_atomic(o.json, j.dump(2) + "\n");
     }
   } catch (const InputError& e) {
     err << e.formatted() << '\n';
