@@ -80,6 +80,28 @@ class PdfSink final : public PlotSink {
   cairo_surface_t* surface_ = nullptr;
 };
 
+// One page drawn onto a new RGB image surface at kPngPixelsPerInch (drawing units are inches).
+// The caller owns the surface; `status` is the drawing's cairo status.
+cairo_surface_t* draw_image(double w, double h, const std::function<void(Canvas&)>& draw, cairo_status_t& status) {
+  const int wp = static_cast<int>(std::lround(w * kPngPixelsPerInch));
+  const int hp = static_cast<int>(std::lround(h * kPngPixelsPerInch));
+  cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_RGB24, wp, hp);
+  cairo_t* cr = cairo_create(surface);
+  cairo_scale(cr, kPngPixelsPerInch, kPngPixelsPerInch);
+  Canvas canvas(cr);
+  try {
+    draw(canvas);
+  } catch (...) {
+    cairo_destroy(cr);
+    cairo_surface_destroy(surface);
+    throw;
+  }
+  status = cairo_status(cr);
+  cairo_destroy(cr);
+  cairo_surface_flush(surface);
+  return surface;
+}
+
 class PngSink final : public PlotSink {
  public:
   explicit PngSink(const std::string& dir) : PlotSink(dir) {}
@@ -87,26 +109,10 @@ class PngSink final : public PlotSink {
  private:
   void draw_page(const std::string& stem, double w, double h,
                  const std::function<void(Canvas&)>& draw) override {
-    const int wp = static_cast<int>(std::lround(w * kPngPixelsPerInch));
-    const int hp = static_cast<int>(std::lround(h * kPngPixelsPerInch));
     const std::string file = (fs::path(path_) / (stem + ".png")).string();
-    cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_RGB24, wp, hp);
-    cairo_t* cr = cairo_create(surface);
-    cairo_scale(cr, kPngPixelsPerInch, kPngPixelsPerInch);
-    Canvas canvas(cr);
-    try {
-      draw(canvas);
-    } catch (...) {
-      cairo_destroy(cr);
-      cairo_surface_destroy(surface);
-      throw;
-    }
-    cairo_status_t st = cairo_status(cr);
-    cairo_destroy(cr);
-    if (st == CAIRO_STATUS_SUCCESS) {
-      cairo_surface_flush(surface);
-      st = cairo_surface_write_to_png(surface, file.c_str());
-    }
+    cairo_status_t st = CAIRO_STATUS_SUCCESS;
+    cairo_surface_t* surface = draw_image(w, h, draw, st);
+    if (st == CAIRO_STATUS_SUCCESS) st = cairo_surface_write_to_png(surface, file.c_str());
     cairo_surface_destroy(surface);
     if (st != CAIRO_STATUS_SUCCESS) throw DataFileError(file, "cannot write plot: " + cairo_reason(st));
     files_.push_back(file);
@@ -123,22 +129,10 @@ class RasterSink final : public PlotSink {
                  const std::function<void(Canvas&)>& draw) override {
     Raster r;
     r.stem = stem;
-    r.width = static_cast<int>(std::lround(w * kPngPixelsPerInch));
-    r.height = static_cast<int>(std::lround(h * kPngPixelsPerInch));
-    cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_RGB24, r.width, r.height);
-    cairo_t* cr = cairo_create(surface);
-    cairo_scale(cr, kPngPixelsPerInch, kPngPixelsPerInch);
-    Canvas canvas(cr);
-    try {
-      draw(canvas);
-    } catch (...) {
-      cairo_destroy(cr);
-      cairo_surface_destroy(surface);
-      throw;
-    }
-    const cairo_status_t st = cairo_status(cr);
-    cairo_destroy(cr);
-    cairo_surface_flush(surface);
+    cairo_status_t st = CAIRO_STATUS_SUCCESS;
+    cairo_surface_t* surface = draw_image(w, h, draw, st);
+    r.width = cairo_image_surface_get_width(surface);
+    r.height = cairo_image_surface_get_height(surface);
     if (st == CAIRO_STATUS_SUCCESS) {
       const unsigned char* data = cairo_image_surface_get_data(surface);
       const int stride = cairo_image_surface_get_stride(surface);
