@@ -5,5 +5,5 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
 mkdir -p out/tapes
-build/dynalist --tapes out/tapes -o out/sample1.lst --json out/sample1.json --plots out/sample1.pdf decks/sample1.dat
+"${DYNALIST_BUILD_DIR:-build}"/dynalist --tapes out/tapes -o out/sample1.lst --json out/sample1.json --plots out/sample1.pdf decks/sample1.dat
 echo "listing: out/sample1.lst  plots: out/sample1.pdf  json: out/sample1.json"

@@ -29,6 +29,7 @@ std::string version_text() { return "dynalist 0.1.0 (DYNALIST II, FRA 1976, reim
 std::string usage_text() {
   return R"(usage: dynalist [options] DECK
        dynalist sweep [sweep options] DECK   (critical-speed search: dynalist sweep --help)
+       dynalist train-deck --cars N [-o FILE] (write an N-car train deck: dynalist train-deck --help)
 
 Runs a DYNALIST II card deck: Segment 1 (components), 2 (edit the component data file),
 3 (synthesis and system modes) and 4 (response), as its stacked cases say.
@@ -44,6 +45,11 @@ options:
   --strict-limits          enforce the 1976 program limits of Section 2.6 as errors
   --response-method M      modal (default) or direct: solve the assembled sparse system at
                            every frequency instead of modal superposition (no truncation error)
+  --system-method M        dense (default) or sparse: Segment 3 keeps the assembled sparse
+                           system on the M.D.F. without a dense eigen solve (long trains);
+                           Segment 4 then uses the direct method automatically
+  --least-damped K         with --system-method sparse: list the K least-damped system
+                           eigenvalues (default 0 = none; a conjugate pair counts as two)
   --max-size N             raise the size guards to at least N (defaults: 100000 per dimension,
                            1000000 for NFREQ and NTIME, 100000 for NFOUR)
   --no-echo                do not echo the input cards at the top of the listing
@@ -57,6 +63,7 @@ exit status: 0 success, 1 input error, 2 data-file error, 3 numerical failure
 ParsedOptions parse_options(const std::vector<std::string>& args) {
   ParsedOptions r;
   Options& o = r.options;
+  bool least_damped_given = false;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto is = [&](const char* name) { return a == name || a.rfind(std::string(name) + "=", 0) == 0; };
@@ -89,6 +96,24 @@ ParsedOptions parse_options(const std::vector<std::string>& args) {
         r.error = "--response-method must be 'modal' or 'direct', not '" + v + "'";
         return r;
       }
+    } else if (is("--system-method")) {
+      if (!take_value(args, i, "--system-method", v, r.error)) return r;
+      if (v == "dense") o.system_method = SystemMethod::dense;
+      else if (v == "sparse") o.system_method = SystemMethod::sparse;
+      else {
+        r.error = "--system-method must be 'dense' or 'sparse', not '" + v + "'";
+        return r;
+      }
+    } else if (is("--least-damped")) {
+      if (!take_value(args, i, "--least-damped", v, r.error)) return r;
+      int n = -1;
+      auto [p, ec] = std::from_chars(v.data(), v.data() + v.size(), n);
+      if (ec != std::errc() || p != v.data() + v.size() || n < 0) {
+        r.error = "--least-damped needs a whole number >= 0, not '" + v + "'";
+        return r;
+      }
+      o.least_damped = n;
+      least_damped_given = true;
     } else if (is("--max-size")) {
       if (!take_value(args, i, "--max-size", v, r.error)) return r;
       long n = 0;
@@ -112,6 +137,10 @@ ParsedOptions parse_options(const std::vector<std::string>& args) {
       r.error = "only one deck may be given ('" + o.deck + "' and '" + a + "')";
       return r;
     }
+  }
+  if (least_damped_given && o.system_method != SystemMethod::sparse) {
+    r.error = "--least-damped applies to --system-method sparse only (the dense method finds every mode)";
+    return r;
   }
   if (o.deck.empty() && !o.show_help && !o.show_version) r.error = "no deck given (see --help)";
   return r;

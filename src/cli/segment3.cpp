@@ -1,16 +1,94 @@
-// Segment 3 (NTYPE=3): synthesise the C.D.F. components into a system and find its modes.
+// Segment 3 (NTYPE=3): synthesise the C.D.F. components into a system and find its modes, or
+// (--system-method sparse) keep the assembled sparse system and its few least-damped modes.
 #include "dynalist/cli/driver.hpp"
 #include "dynalist/cli/strict_limits.hpp"
 #include "dynalist/cli/syn_request.hpp"
 #include "dynalist/report/json_system.hpp"
 #include "dynalist/report/segment3_listing.hpp"
+#include "dynalist/solve/least_damped.hpp"
 #include "dynalist/solve/synthesis.hpp"
 
 namespace dynalist::cli {
+namespace {
+
+report::SystemSummary summary_of(const SynRequest& syn, int nu) {
+  report::SystemSummary summary;
+  summary.names = syn.names;
+  summary.nrowg = static_cast<int>(syn.input.kdep.size());
+  summary.nu = nu;
+  summary.kdep = syn.input.kdep;
+  return summary;
+}
+
+// The one place the sparse eigen solver is called: the `count` least-damped modes and their
+// u-vectors PHI beta q.
+struct FoundModes {
+  solve::LeastDampedModes modes;
+  CMat u_vectors;
+};
+FoundModes least_damped(const solve::ModalData& md, const solve::ReducedSystem& r, int count) {
+  FoundModes out;
+  solve::LeastDampedOptions options;
+  options.count = count;
+  out.modes = solve::least_damped_modes(r.mass, r.damping, r.stiffness, options, "system");
+  const SpMat phib = (md.phi * md.beta).pruned();
+  out.u_vectors = phib.cast<cplx>() * out.modes.vectors;
+  return out;
+}
+
+void run_sparse(RunContext& ctx, const deck::Case& c, const SynRequest& syn, const datafile::ComponentDataFile& cdf) {
+  solve::ModalData md = solve::assemble_sparse(cdf.components, syn.input);
+  const int np = static_cast<int>(md.beta.rows()), dof = static_cast<int>(md.beta.cols());
+  if (ctx.options.strict_limits) check_legacy_system_size(np, md.nu, 2 * dof, c.group->loc());
+  const solve::ReducedSystem reduced = solve::reduce(md);
+
+  report::SparseSystemSizes sizes;
+  sizes.nctots = np;
+  sizes.nuncot = md.nu;
+  sizes.nrowg = static_cast<int>(syn.input.kdep.size());
+  sizes.dof = dof;
+  sizes.nnz_k = reduced.stiffness.nonZeros();
+  sizes.nnz_c = reduced.damping.nonZeros();
+  sizes.nnz_m = reduced.mass.nonZeros();
+  sizes.least_damped_requested = dof > 0 ? std::min(ctx.options.least_damped, 2 * dof) : 0;
+  FoundModes found;
+  report::LeastDampedTable table;
+  if (sizes.least_damped_requested > 0) {
+    found = least_damped(md, reduced, sizes.least_damped_requested);
+    for (const auto& w : found.modes.warnings) ctx.diags.warn("system", w);
+    table = {&found.modes, &found.u_vectors};
+  }
+
+  // The sparse M.D.F.: the assembled block and no modes (NCOLT = 0), so Segment 4 cannot
+  // superpose a partial mode set; it solves the system directly.
+  md.title = ctx.deck.title;
+  md.component_names = syn.names;
+  md.truncated = false;
+  md.eigenvalues = CVec(0);
+  md.u_vectors = CMat(md.nu, 0);
+  md.force_projection = CMat(0, md.nu);
+  ctx.tapes.write_mdf(md);
+
+  const report::SystemSummary summary = summary_of(syn, md.nu);
+  ctx.listing.blank();
+  ctx.listing.line(" " + ctx.deck.title);
+  report::print_segment3_sparse(ctx.listing, summary, solve::constraint_matrix(syn.input, md.nu), sizes, table,
+                                print_flags(c.start));
+
+  nlohmann::json j = {{"case", ctx.case_number}, {"ntype", 3}, {"mdf_tape", 12}};
+  j.update(report::sparse_system_json(summary, sizes, table));
+  ctx.json_cases.push_back(std::move(j));
+}
+
+}  // namespace
 
 void run_segment3(RunContext& ctx, const deck::Case& c) {
   datafile::ComponentDataFile cdf = ctx.tapes.read_cdf();
   SynRequest syn = syn_request(*c.group, cdf.components);
+  if (ctx.options.system_method == SystemMethod::sparse) {
+    run_sparse(ctx, c, syn, cdf);
+    return;
+  }
   solve::SystemModel system = solve::synthesize(cdf.components, syn.input);
   if (ctx.options.strict_limits) check_legacy_system_size(system.np, system.nu, system.ncolt, c.group->loc());
 
@@ -20,14 +98,11 @@ void run_segment3(RunContext& ctx, const deck::Case& c) {
   modes.modal.component_names = syn.names;
   ctx.tapes.write_mdf(modes.modal);
 
-  report::SystemSummary summary;
-  summary.names = syn.names;
-  summary.nrowg = static_cast<int>(syn.input.kdep.size());
-  summary.nu = system.nu;
-  summary.kdep = syn.input.kdep;
+  const report::SystemSummary summary = summary_of(syn, system.nu);
   ctx.listing.blank();
   ctx.listing.line(" " + ctx.deck.title);
-  report::print_segment3(ctx.listing, summary, syn.input.g, modes, print_flags(c.start));
+  report::print_segment3(ctx.listing, summary, Mat(solve::constraint_matrix(syn.input, system.nu)), modes,
+                         print_flags(c.start));
 
   nlohmann::json j = {{"case", ctx.case_number}, {"ntype", 3}, {"mdf_tape", 12}};
   j.update(report::system_json(summary, modes));

@@ -53,6 +53,9 @@ void run_segment4(RunContext& ctx, const deck::Case& c) {
   if (ctx.options.strict_limits)
     check_legacy_response_size(shake.request.nfreq, static_cast<int>(mdf.eigenvalues.size()), c.group->loc_of("NFREQ"));
 
+  // A sparse-path M.D.F. holds no modes: the direct method is the only correct one.
+  const bool automatic_direct = solve::holds_assembled_only(mdf) && ctx.options.response_method != solve::ResponseMethod::direct;
+  shake.request.method = solve::effective_method(mdf, shake.request.method);
   solve::ResponseResult result = solve::compute_response(mdf, shake.request);
   for (const auto& w : result.warnings) ctx.diags.warn("system", w);
 
@@ -63,10 +66,18 @@ void run_segment4(RunContext& ctx, const deck::Case& c) {
   what.result = &result;
   ctx.listing.blank();
   ctx.listing.line(" " + ctx.deck.title);
+  if (automatic_direct) {
+    ctx.listing.blank();
+    ctx.listing.line(" THE MODAL DATA FILE HOLDS THE SPARSE SYSTEM (SEGMENT 3 --SYSTEM-METHOD SPARSE) AND NO MODES:");
+    ctx.listing.line(" THE RESPONSE IS COMPUTED BY THE DIRECT METHOD (A SPARSE SOLVE AT EVERY FREQUENCY).");
+  }
   report::print_segment4(ctx.listing, what);
 
   nlohmann::json j = {{"case", ctx.case_number}, {"ntype", 4}, {"segment", 4},
-                      {"method", shake.request.method == solve::ResponseMethod::direct ? "direct" : "modal"}};
+                      {"method", shake.request.method == solve::ResponseMethod::direct ? "direct" : "modal"},
+                      {"method_reason", automatic_direct ? "sparse M.D.F. (no modes)"
+                                        : shake.request.method == solve::ResponseMethod::direct ? "--response-method direct"
+                                                                                               : "default"}};
   j.update(report::response_json(shake.request, result));
   ctx.json_cases.push_back(std::move(j));
 

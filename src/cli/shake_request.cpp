@@ -1,4 +1,5 @@
 // SHAKE -> solve::ResponseRequest, with the validation of Section 3.3 at the offending element.
+#include "dynalist/core/format.hpp"
 #include "dynalist/cli/shake_request.hpp"
 
 #include <cmath>
@@ -9,13 +10,6 @@
 
 namespace dynalist::cli {
 namespace {
-
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
-
 class Reader {
  public:
   explicit Reader(const deck::GroupValues& g) : g_(g) {}
@@ -115,8 +109,8 @@ ShakeRequest shake_request(const deck::GroupValues& shake, const std::vector<dec
   rq.omin = shake.real("OMIN");
   rq.omax = shake.real("OMAX");
   if (nfreq > 0) {
-    if (!(rq.omin > 0)) r.fail("OMIN", 1, "OMIN = " + num(rq.omin) + " must be greater than zero (logarithmic spectrum)");
-    if (!(rq.omax > rq.omin)) r.fail("OMAX", 1, "OMAX = " + num(rq.omax) + " must be greater than OMIN = " + num(rq.omin));
+    if (!(rq.omin > 0)) r.fail("OMIN", 1, "OMIN = " + format_double("%g", rq.omin) + " must be greater than zero (logarithmic spectrum)");
+    if (!(rq.omax > rq.omin)) r.fail("OMAX", 1, "OMAX = " + format_double("%g", rq.omax) + " must be greater than OMIN = " + format_double("%g", rq.omin));
   }
   const long npsd = shake.integer("NPSD"), nsine = shake.integer("NSINE");
   if (npsd != 0 && nsine != 0) r.fail("NSINE", 1, "NPSD and NSINE must not both be given");
@@ -129,21 +123,21 @@ ShakeRequest shake_request(const deck::GroupValues& shake, const std::vector<dec
     rq.amplitude = shake.vector("AMP", npts);
     for (long i = 1; i <= npts; ++i) {
       const double c = rq.cycles(i - 1);
-      if (!(c > 0)) r.fail("CYCLS", i, "CYCLS(" + std::to_string(i) + ") = " + num(c) + " must be greater than zero");
+      if (!(c > 0)) r.fail("CYCLS", i, "CYCLS(" + std::to_string(i) + ") = " + format_double("%g", c) + " must be greater than zero");
       if (i > 1 && !(c > rq.cycles(i - 2)))
-        r.fail("CYCLS", i, "CYCLS must increase: CYCLS(" + std::to_string(i) + ") = " + num(c) + " follows " +
-                               num(rq.cycles(i - 2)));
+        r.fail("CYCLS", i, "CYCLS must increase: CYCLS(" + std::to_string(i) + ") = " + format_double("%g", c) + " follows " +
+                               format_double("%g", rq.cycles(i - 2)));
     }
     if (rq.cycles(0) > rq.omin)
-      r.fail("CYCLS", 1, "CYCLS(1) = " + num(rq.cycles(0)) + " must not exceed OMIN = " + num(rq.omin));
+      r.fail("CYCLS", 1, "CYCLS(1) = " + format_double("%g", rq.cycles(0)) + " must not exceed OMIN = " + format_double("%g", rq.omin));
     if (rq.cycles(npts - 1) < rq.omax)
-      r.fail("CYCLS", npts, "CYCLS(" + std::to_string(npts) + ") = " + num(rq.cycles(npts - 1)) +
-                                " must not be below OMAX = " + num(rq.omax));
+      r.fail("CYCLS", npts, "CYCLS(" + std::to_string(npts) + ") = " + format_double("%g", rq.cycles(npts - 1)) +
+                                " must not be below OMAX = " + format_double("%g", rq.omax));
     rq.psd = npsd != 0;
     rq.sine = nsine != 0;
     rq.flim = shake.real("FLIM");
     if (rq.psd && (rq.flim < 0 || (rq.flim > 0 && rq.flim <= rq.omin)))
-      r.fail("FLIM", 1, "FLIM = " + num(rq.flim) + " must lie above OMIN = " + num(rq.omin));
+      r.fail("FLIM", 1, "FLIM = " + format_double("%g", rq.flim) + " must lie above OMIN = " + format_double("%g", rq.omin));
   }
 
   // ---- periodic input ----
@@ -152,22 +146,22 @@ ShakeRequest shake_request(const deck::GroupValues& shake, const std::vector<dec
   rq.nfour = static_cast<int>(nfour);
   if (nfour > 0) {
     rq.period = shake.real("PERIOD");
-    if (!(rq.period > 0)) r.fail("PERIOD", 1, "PERIOD = " + num(rq.period) + " must be greater than zero");
+    if (!(rq.period > 0)) r.fail("PERIOD", 1, "PERIOD = " + format_double("%g", rq.period) + " must be greater than zero");
     const long ntime = shake.integer("NTIME");
     out.ntime = static_cast<int>(ntime);
     if (ntime == 1 || ntime < 0) r.fail("NTIME", 1, "NTIME = " + std::to_string(ntime) + " must be 0 or at least 2");
     if (ntime >= 2) {
       rq.wave_time = shake.vector("TIME", ntime);
       rq.wave = shake.vector("WAVE", ntime);
-      if (rq.wave_time(0) != 0.0) r.fail("TIME", 1, "TIME(1) = " + num(rq.wave_time(0)) + " must be 0");
+      if (rq.wave_time(0) != 0.0) r.fail("TIME", 1, "TIME(1) = " + format_double("%g", rq.wave_time(0)) + " must be 0");
       for (long i = 2; i <= ntime; ++i)
         if (rq.wave_time(i - 1) < rq.wave_time(i - 2))  // equal times make a jump
-          r.fail("TIME", i, "TIME must increase: TIME(" + std::to_string(i) + ") = " + num(rq.wave_time(i - 1)) +
-                                " follows " + num(rq.wave_time(i - 2)));
+          r.fail("TIME", i, "TIME must increase: TIME(" + std::to_string(i) + ") = " + format_double("%g", rq.wave_time(i - 1)) +
+                                " follows " + format_double("%g", rq.wave_time(i - 2)));
       const double tend = rq.wave_time(ntime - 1);
       if (std::abs(tend - rq.period) > 1e-9 * rq.period)
-        r.fail("TIME", ntime, "TIME(" + std::to_string(ntime) + ") = " + num(tend) + " must equal PERIOD = " +
-                                  num(rq.period));
+        r.fail("TIME", ntime, "TIME(" + std::to_string(ntime) + ") = " + format_double("%g", tend) + " must equal PERIOD = " +
+                                  format_double("%g", rq.period));
     } else {
       rq.a0_over_2 = shake.real("AOVER2");
       rq.a = shake.vector("A", nfour);

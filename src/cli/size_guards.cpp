@@ -24,6 +24,15 @@ void guard_product(const deck::GroupValues& g, const char* count, long max) {
                                           std::to_string(max) + " (raise it with --max-size)");
 }
 
+// NCON and NFREE may each pass while their sum, the order of every component matrix, does not.
+void guard_order(const deck::GroupValues& g, long max) {
+  const double n = g.real("NCON") + g.real("NFREE");
+  if (n > static_cast<double>(max))
+    throw InputError(g.loc_of(g.has("NFREE") ? "NFREE" : "NCON"),
+                     "NCON+NFREE = " + std::to_string(g.integer("NCON") + g.integer("NFREE")) +
+                         " exceeds the size limit " + std::to_string(max) + " (raise it with --max-size)");
+}
+
 }  // namespace
 
 void check_size_limits(const deck::Case& c, const SizeLimits& limits) {
@@ -34,6 +43,7 @@ void check_size_limits(const deck::Case& c, const SizeLimits& limits) {
       guard(g, "NU", limits.max_dimension);
       guard(g, "NCON", limits.max_dimension);
       guard(g, "NFREE", limits.max_dimension);
+      guard_order(g, limits.max_dimension);
       break;
     case 3:
       guard(g, "NCOMP", limits.max_dimension);

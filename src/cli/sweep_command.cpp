@@ -7,19 +7,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include "dynalist/core/format.hpp"
 #include "dynalist/cli/sweep.hpp"
 #include "dynalist/cli/text_file.hpp"
 #include "dynalist/plot/root_locus.hpp"
 
 namespace dynalist::cli {
 namespace {
-
-std::string num(double v) {
-  char b[40];
-  std::snprintf(b, sizeof b, "%.9g", v);
-  return b;
-}
-
 bool to_double(const std::string& s, double& out) {
   try {
     std::size_t used = 0;
@@ -140,7 +134,7 @@ int run_sweep_command(const std::vector<std::string>& args, std::ostream& out, s
 
     // Summary.
     out << " DYNALIST SWEEP  " << deck.title << '\n';
-    out << " VELOCITY " << num(o.from) << " TO " << num(o.to) << " IN " << o.steps << " STEPS, " << sweep.modes()
+    out << " VELOCITY " << format_double("%.9g", o.from) << " TO " << format_double("%.9g", o.to) << " IN " << o.steps << " STEPS, " << sweep.modes()
         << " SYSTEM MODES TRACKED\n";
     nlohmann::json jc;
     auto principal = [&] {
@@ -149,17 +143,17 @@ int run_sweep_command(const std::vector<std::string>& args, std::ostream& out, s
       return s;
     };
     if (crit.kind == solve::CriticalSpeed::Kind::stable) {
-      out << " STABLE OVER THE WHOLE RANGE " << num(o.from) << " TO " << num(o.to) << '\n';
+      out << " STABLE OVER THE WHOLE RANGE " << format_double("%.9g", o.from) << " TO " << format_double("%.9g", o.to) << '\n';
       jc = {{"kind", "stable"}};
     } else {
       const bool everywhere = crit.kind == solve::CriticalSpeed::Kind::unstable_everywhere;
       if (everywhere)
-        out << " UNSTABLE AT EVERY SPEED: MODE " << crit.mode + 1 << " HAS A POSITIVE REAL PART AT " << num(o.from);
+        out << " UNSTABLE AT EVERY SPEED: MODE " << crit.mode + 1 << " HAS A POSITIVE REAL PART AT " << format_double("%.9g", o.from);
       else
-        out << " CRITICAL SPEED " << num(crit.velocity) << " (MODE " << crit.mode + 1 << ", BRACKET " << num(crit.bracket_lo)
-            << " - " << num(crit.bracket_hi) << ")";
-      out << "\n   EIGENVALUE " << num(crit.eigenvalue.real()) << (crit.eigenvalue.imag() < 0 ? " - " : " + ")
-          << num(std::abs(crit.eigenvalue.imag())) << "i, FREQUENCY " << num(crit.frequency_hz)
+        out << " CRITICAL SPEED " << format_double("%.9g", crit.velocity) << " (MODE " << crit.mode + 1 << ", BRACKET " << format_double("%.9g", crit.bracket_lo)
+            << " - " << format_double("%.9g", crit.bracket_hi) << ")";
+      out << "\n   EIGENVALUE " << format_double("%.9g", crit.eigenvalue.real()) << (crit.eigenvalue.imag() < 0 ? " - " : " + ")
+          << format_double("%.9g", std::abs(crit.eigenvalue.imag())) << "i, FREQUENCY " << format_double("%.9g", crit.frequency_hz)
           << " HZ, PRINCIPAL U-COORDINATES " << principal() << '\n';
       jc = {{"kind", everywhere ? "unstable_everywhere" : "critical"},
             {"mode", crit.mode + 1},
@@ -176,7 +170,7 @@ int run_sweep_command(const std::vector<std::string>& args, std::ostream& out, s
       for (std::size_t k = 0; k < sens.size(); ++k) {
         const auto& s = sens[k];
         if (k < 20)
-          out << "   " << num(s.relative) << "   " << s.parameter.name << " = " << num(s.parameter.value) << '\n';
+          out << "   " << format_double("%.9g", s.relative) << "   " << s.parameter.name << " = " << format_double("%.9g", s.parameter.value) << '\n';
         js.push_back({{"parameter", s.parameter.name},
                       {"value", s.parameter.value},
                       {"d_re", s.derivative.real()},
@@ -198,7 +192,7 @@ int run_sweep_command(const std::vector<std::string>& args, std::ostream& out, s
         const double v = sweep.samples[k].velocity, f = solve::frequency_hz(l), z = solve::damping_ratio(l);
         rows.push_back({{"velocity", v}, {"mode", j + 1}, {"re", l.real()}, {"im", l.imag()}, {"frequency_hz", f},
                         {"damping_ratio", z}});
-        csv << num(v) << ',' << j + 1 << ',' << num(l.real()) << ',' << num(l.imag()) << ',' << num(f) << ',' << num(z) << '\n';
+        csv << format_double("%.9g", v) << ',' << j + 1 << ',' << format_double("%.9g", l.real()) << ',' << format_double("%.9g", l.imag()) << ',' << format_double("%.9g", f) << ',' << format_double("%.9g", z) << '\n';
         job.points.push_back({v, j, l.real(), l.imag(), z});
       }
     if (!o.csv.empty()) write_text_atomic(o.csv, csv.str());

@@ -68,7 +68,7 @@ SynRequest syn_request(const deck::GroupValues& syn, const std::vector<solve::Co
                                             : el + " is beyond the " + std::to_string(nu) +
                                                   " system u-coordinates (NUNCOT)");
   }
-  in.g = syn.matrix("G", nrowg, nu);
+  in.g_sparse = syn.sparse_matrix("G", nrowg, nu);  // O(nnz): long trains have thousands of columns
   for (long k = 1; k <= nrowg; ++k) in.kdep.push_back(static_cast<int>(syn.integer("KDEP", k) - 1));
 
   for (const auto& p : solve::check_synthesis(cdf, in)) {

@@ -1,6 +1,8 @@
 // Text -> 80-column cards, as the 1976 card reader saw them.
 #include "dynalist/deck/cards.hpp"
 
+#include <algorithm>
+
 namespace dynalist::deck {
 
 namespace {
@@ -51,6 +53,14 @@ void check_column1(const Card& card, const std::string& deck_name, Diagnostics& 
   if (!card.text.empty() && card.text[0] != ' ')
     diags.warn(SourceLoc{deck_name, card.number, 1},
                "column 1 should be blank (the 1976 reader skipped it); read anyway");
+}
+
+SourceLoc end_of_deck(const std::vector<Card>& cards, const std::string& deck_name) {
+  if (cards.empty()) return SourceLoc{deck_name, 0, 0};
+  const Card& last = cards.back();
+  const auto text_end = last.text.find_last_not_of(' ');
+  const int column = text_end == std::string::npos ? 1 : std::min(static_cast<int>(text_end) + 2, 80);
+  return SourceLoc{deck_name, last.number, column};
 }
 
 }  // namespace dynalist::deck

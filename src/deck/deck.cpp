@@ -4,7 +4,6 @@
 
 #include <cmath>
 #include <fstream>
-#include <sstream>
 
 #include "dynalist/deck/namelist.hpp"
 #include "fixed_cards.hpp"
@@ -121,8 +120,7 @@ class DeckParser {
 
   GroupValues expect_group(const std::string& group, const std::string& after) {
     if (!next_nonblank())
-      throw InputError(SourceLoc{d_.name, d_.cards.back().number, 0},
-                       "deck ends after " + after + ": expected $" + group);
+      throw InputError(end_of_deck(d_.cards, d_.name), "deck ends after " + after + ": expected $" + group);
     const Card& c = d_.cards[i_];
     const auto ns = namelist_start(c);
     const bool alias = group == "EDITT" && ns && ns->group == "EDIT";
@@ -179,10 +177,13 @@ Deck parse_deck(const std::string& text, const std::string& deck_name, Diagnosti
 Deck read_deck(const std::string& path, Diagnostics& diags, const ReadOptions& options) {
   std::ifstream f(path, std::ios::binary);
   if (!f) throw InputError(SourceLoc{path, 0, 0}, "cannot read the deck file");
-  std::ostringstream s;
-  s << f.rdbuf();
+  // istream::read, not `s << f.rdbuf()`: a failed read (a folder, a failing disk) then sets badbit
+  // on f instead of being taken for the end of an empty deck.
+  std::string text;
+  char buf[65536];
+  while (f.read(buf, sizeof buf) || f.gcount() > 0) text.append(buf, static_cast<std::size_t>(f.gcount()));
   if (f.bad()) throw InputError(SourceLoc{path, 0, 0}, "error while reading the deck file");
-  return parse_deck(s.str(), path, diags, options);
+  return parse_deck(text, path, diags, options);
 }
 
 }  // namespace dynalist::deck

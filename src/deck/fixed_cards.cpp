@@ -57,8 +57,7 @@ WheelsetElement wheelset_from(const std::vector<Field>& f, std::size_t first, co
 
 const Card& CardStream::take(const std::string& what, long remaining) {
   if (index_ >= cards_.size()) {
-    const int last = cards_.empty() ? 0 : cards_.back().number;
-    throw InputError(SourceLoc{deck_, last, 0},
+    throw InputError(end_of_deck(cards_, deck_),
                      "deck ends before the " + what + " cards (expected " + cards_word(remaining) + ")");
   }
   const Card& c = cards_[index_];

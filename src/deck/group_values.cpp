@@ -51,6 +51,19 @@ Mat GroupValues::matrix(const std::string& name, long rows, long cols) const {
   return m;
 }
 
+SpMat GroupValues::sparse_matrix(const std::string& name, long rows, long cols) const {
+  if (default_of(group_, name) != 0.0) return matrix(name, rows, cols).sparseView();
+  std::vector<Eigen::Triplet<double>> t;
+  if (auto it = vars_.find(name); it != vars_.end())
+    for (const auto& [ij, e] : it->second.elements)
+      if (ij.first >= 1 && ij.first <= rows && ij.second >= 1 && ij.second <= cols && e.value != 0.0)
+        t.emplace_back(static_cast<int>(ij.first - 1), static_cast<int>(ij.second - 1), e.value);
+  SpMat m(rows, cols);
+  m.setFromTriplets(t.begin(), t.end());  // one element per (i, j): the map holds the last assignment
+  m.makeCompressed();
+  return m;
+}
+
 SourceLoc GroupValues::loc_of(const std::string& name, long i, long j) const {
   auto it = vars_.find(name);
   if (it == vars_.end()) return loc_;

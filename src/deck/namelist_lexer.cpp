@@ -31,10 +31,7 @@ Lexer::Lexer(const std::vector<Card>& cards, std::size_t first_card, const std::
              Diagnostics& diags)
     : cards_(cards), card_(first_card), deck_(deck_name), diags_(diags) {}
 
-SourceLoc Lexer::end_loc() const {
-  if (cards_.empty()) return SourceLoc{deck_, 0, 0};
-  return SourceLoc{deck_, cards_.back().number, 0};
-}
+SourceLoc Lexer::end_loc() const { return end_of_deck(cards_, deck_); }
 
 bool Lexer::advance_to_text() {
   while (card_ < cards_.size()) {

@@ -369,8 +369,9 @@ std::vector<GroupValues> read_namelists(const std::string& text, const std::stri
       continue;
     }
     if (!namelist_start(cards[index]))
-      throw InputError(SourceLoc{deck_name, cards[index].number, 0}, "card " + std::to_string(cards[index].number) +
-                                                                         " is not the start of a namelist group");
+      throw InputError(SourceLoc{deck_name, cards[index].number,
+                                 static_cast<int>(cards[index].text.find_first_not_of(' ')) + 1},
+                       "card " + std::to_string(cards[index].number) + " is not the start of a namelist group");
     groups.push_back(read_namelist(cards, index, deck_name, diags, options));
   }
   return groups;

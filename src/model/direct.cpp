@@ -39,16 +39,16 @@ void check_inside(const deck::GroupValues& g, const std::string& name, long rows
                                       size_text + ")");
 }
 
-long checked_count(const deck::GroupValues& g, const std::string& name, long min_value) {
+long checked_count(const deck::GroupValues& g, const std::string& name, long min_value, const SizeLimits& limits) {
   double v = g.real(name);
   if (!std::isfinite(v) || v != std::trunc(v))
     throw InputError(g.loc_of(name), name + " = " + num(v) + " is not a whole number");
   long n = g.integer(name);
   if (n < min_value)
     throw InputError(g.loc_of(name), name + " = " + std::to_string(n) + " must be at least " + std::to_string(min_value));
-  if (n > SizeLimits{}.max_dimension)
+  if (n > limits.max_dimension)
     throw InputError(g.loc_of(name), name + " = " + std::to_string(n) + " exceeds the size guard of " +
-                                         std::to_string(SizeLimits{}.max_dimension));
+                                         std::to_string(limits.max_dimension));
   return n;
 }
 
@@ -121,20 +121,37 @@ void apply_update(ComponentModel& c, const deck::GroupValues& update, const Symm
   }
 }
 
-ComponentModel build_direct(const deck::GroupValues& compo, const deck::GroupValues* update, Diagnostics& diags) {
+namespace {
+
+// Where an AMASS term came from: UPDATE's card when it replaced it, else COMPO's (either triangle
+// when ISYMM mirrored it).
+SourceLoc mass_term_loc(const deck::GroupValues& compo, const deck::GroupValues* update, long i, long j) {
+  for (const deck::GroupValues* g : {update, &compo}) {
+    if (!g) continue;
+    if (const deck::ArrayValue* a = find_array(*g, "AMASS"))
+      for (const auto& ij : {std::pair{i, j}, std::pair{j, i}})
+        if (auto it = a->elements.find(ij); it != a->elements.end()) return it->second.loc;
+  }
+  return compo.has("AMASS") ? compo.loc_of("AMASS") : compo.loc();
+}
+
+}  // namespace
+
+ComponentModel build_direct(const deck::GroupValues& compo, const deck::GroupValues* update, Diagnostics& diags,
+                            const SizeLimits& limits) {
   ComponentModel c;
   c.name = compo.real("COMNAM");
   if (!std::isfinite(c.name)) throw InputError(compo.loc_of("COMNAM"), "COMNAM is not a finite number");
-  c.nu = static_cast<int>(checked_count(compo, "NU", 1));
-  c.ncon = static_cast<int>(checked_count(compo, "NCON", 0));
-  c.nfree = static_cast<int>(checked_count(compo, "NFREE", 0));
+  c.nu = static_cast<int>(checked_count(compo, "NU", 1, limits));
+  c.ncon = static_cast<int>(checked_count(compo, "NCON", 0, limits));
+  c.nfree = static_cast<int>(checked_count(compo, "NFREE", 0, limits));
   const long n = static_cast<long>(c.ncon) + c.nfree;
   if (n < 1)
     throw InputError(compo.has("NFREE") ? compo.loc_of("NFREE") : compo.loc_of("NCON"),
                      "the component has no p-coordinates: NCON+NFREE must be at least 1");
-  if (n > SizeLimits{}.max_dimension)
+  if (n > limits.max_dimension)
     throw InputError(compo.loc_of("NFREE"), "NCON+NFREE = " + std::to_string(n) + " exceeds the size guard of " +
-                                                std::to_string(SizeLimits{}.max_dimension));
+                                                std::to_string(limits.max_dimension));
 
   const std::string order = "NCON+NFREE = " + std::to_string(n);
   for (const char* name : {"AMASS", "DAMP", "STIFF"}) {
@@ -161,6 +178,9 @@ ComponentModel build_direct(const deck::GroupValues& compo, const deck::GroupVal
   } else if (update) {
     diags.warn(update->loc(), "namelist UPDATE is ignored because NEWDAT is not 1 in COMPO");
   }
+  if (const auto bad = mass_scale_problem(c))
+    throw InputError(mass_term_loc(compo, newdat == 1 ? update : nullptr, bad->row, bad->col),
+                     mass_scale_message(*bad));
   return c;
 }
 

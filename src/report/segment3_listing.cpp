@@ -51,6 +51,57 @@ void print_constraint_matrix(Listing& out, const Mat& g, const PrintFlags& flags
   out.matrix_by_rows("THE CONSTRAINT MATRIX (G) LISTED BY ROWS.", g);
 }
 
+void print_constraint_matrix(Listing& out, const SpMat& g, const PrintFlags& flags) {
+  if (flags.imatx != 0 || g.rows() == 0) return;
+  // Listing::matrix_by_rows's layout, row by row from the row-major copy.
+  const Eigen::SparseMatrix<double, Eigen::RowMajor> rows = g;
+  out.heading("THE CONSTRAINT MATRIX (G) LISTED BY ROWS.");
+  constexpr int per_line = 10;
+  Vec dense_row(g.cols());
+  for (Eigen::Index i = 0; i < rows.rows(); ++i) {
+    dense_row.setZero();
+    for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(rows, i); it; ++it) dense_row(it.col()) = it.value();
+    std::string row = " ROW" + fmt_i(static_cast<long>(i + 1), 5);
+    for (Eigen::Index j = 0; j < g.cols(); ++j) {
+      if (j > 0 && j % per_line == 0) {
+        out.line(row);
+        row = std::string(9, ' ');
+      }
+      const double v = dense_row(j);
+      row += v == 0.0 ? pad_left(".0", 11) : " " + fmt_1pe(v, 10, 3);
+    }
+    out.line(row);
+  }
+}
+
+void print_segment3_sparse(Listing& out, const SystemSummary& s, const SpMat& g, const SparseSystemSizes& sizes,
+                           const LeastDampedTable& table, const PrintFlags& flags) {
+  print_system_summary(out, s);
+  print_constraint_matrix(out, g, flags);
+  out.heading("THE SPARSE SYSTEM (--SYSTEM-METHOD SPARSE): NO DENSE EIGEN SOLVE");
+  out.line(" THE NUMBER OF SYSTEM P-COORDINATES (NCTOTS) IS " + std::to_string(sizes.nctots));
+  out.line(" THE NUMBER OF SYSTEM U-COORDINATES (NUNCOT) IS " + std::to_string(sizes.nuncot));
+  out.line(" THE NUMBER OF CONSTRAINT ROWS (NROWG) IS " + std::to_string(sizes.nrowg));
+  out.line(" THE NUMBER OF DEGREES OF FREEDOM (NCTOTS - NROWG) IS " + std::to_string(sizes.dof));
+  out.line(" NON-ZEROS OF THE REDUCED K, C, M ARE " + std::to_string(sizes.nnz_k) + ", " + std::to_string(sizes.nnz_c) +
+           ", " + std::to_string(sizes.nnz_m));
+  out.blank();
+  out.line(" THE MODAL DATA FILE HOLDS THE ASSEMBLED SYSTEM AND NO MODES:");
+  out.line(" SEGMENT 4 SOLVES IT DIRECTLY AT EVERY FREQUENCY.");
+  if (!table.modes || !table.u_vectors || sizes.least_damped_requested == 0) return;
+  out.blank();
+  out.line(" THE " + std::to_string(sizes.least_damped_requested) +
+           " LEAST-DAMPED EIGENVALUES WERE ASKED FOR (SPARSE SHIFT-INVERT SOLVER).");
+  solve::EigenResult eigen;
+  eigen.modes.eigenvalues = table.modes->eigenvalues;
+  ModesListing ml;
+  ml.subject = "LEAST-DAMPED SYSTEM";
+  ml.eigen = &eigen;
+  ml.u_vectors = table.u_vectors;
+  ml.rows = TableRows::per_pair;
+  print_eigenvalue_table(out, ml);
+}
+
 void print_segment3(Listing& out, const SystemSummary& s, const Mat& g, const solve::SystemModes& modes,
                     const PrintFlags& flags) {
   print_system_summary(out, s);

@@ -1,4 +1,17 @@
 // Complex modes of E x' = F x: D = E^-1 F, Hessenberg-QR (Eigen), biorthogonal left vectors.
+// From the crossover state dimension up, the LAPACK path of eigen_lapack.cpp runs instead.
+// Measured crossover (best of 2-5, seconds, damped chains of bench/bench_matrices.hpp, shared
+// 2-core machine, whole solve_* calls; Eigen path / LAPACK path):
+//   n      real, 1 thread   complex, 1 thread   real, default    complex, default
+//   16     0.0001/0.0001    0.0002/0.0002
+//   24     0.0003/0.0002    0.0005/0.0004
+//   48     0.0019/0.0009    0.0056/0.0019       0.0018/0.0009    0.0116/0.0280
+//   64     0.0042/0.0018    0.0123/0.0081       0.0142/0.0142    0.0241/0.0392
+//   96     0.0277/0.0101    0.0496/0.0253       0.0457/0.0357    0.0929/0.1027
+//   128    0.0740/0.0214    0.1168/0.0485       0.0717/0.0385    0.1163/0.0858
+//   200    0.2214/0.0622    0.4298/0.1179       0.2128/0.1398    0.4344/0.1629
+//   400    1.6833/0.3294    3.5505/1.3753       1.5056/0.4810    3.7584/0.8659
+#include "dynalist/core/format.hpp"
 #include "dynalist/solve/eigen.hpp"
 
 #include <algorithm>
@@ -12,26 +25,103 @@
 #include <Eigen/QR>
 
 #include "dynalist/core/error.hpp"
+#include "eigen_internal.hpp"
 
 namespace dynalist::solve {
+namespace detail {
+
+void order_real_modes(ModalBasis& modes) {
+  const Eigen::Index m = modes.eigenvalues.size();
+  const CVec& lam = modes.eigenvalues;
+  std::vector<Eigen::Index> first;  // first raw index of each unit (a real value or a pair)
+  std::vector<char> is_pair;
+  for (Eigen::Index k = 0; k < m; ++k) {
+    const bool pair = lam(k).imag() != 0 && k + 1 < m && lam(k + 1) == std::conj(lam(k));
+    first.push_back(k);
+    is_pair.push_back(pair ? 1 : 0);
+    if (pair) ++k;
+  }
+  // Key of a unit: its negative-imaginary member.
+  CVec key(static_cast<Eigen::Index>(first.size()));
+  for (std::size_t u = 0; u < first.size(); ++u) {
+    const cplx v = lam(first[u]);
+    key(static_cast<Eigen::Index>(u)) = is_pair[u] ? cplx(v.real(), -std::abs(v.imag())) : v;
+  }
+  std::vector<int> raw;  // raw index placed k-th
+  for (int u : mode_order(key)) {
+    const Eigen::Index f = first[static_cast<std::size_t>(u)];
+    if (!is_pair[static_cast<std::size_t>(u)]) {
+      raw.push_back(static_cast<int>(f));
+    } else if (lam(f).imag() < 0) {
+      raw.push_back(static_cast<int>(f));
+      raw.push_back(static_cast<int>(f + 1));
+    } else {
+      raw.push_back(static_cast<int>(f + 1));
+      raw.push_back(static_cast<int>(f));
+    }
+  }
+  const bool with_right = modes.right.cols() == m, with_left = modes.left.cols() == m;
+  CVec values(m);
+  CMat right(modes.right.rows(), with_right ? m : 0), left(modes.left.rows(), with_left ? m : 0);
+  for (Eigen::Index k = 0; k < m; ++k) {
+    const Eigen::Index from = raw[static_cast<std::size_t>(k)];
+    values(k) = lam(from);
+    if (with_right) right.col(k) = modes.right.col(from);
+    if (with_left) left.col(k) = modes.left.col(from);
+  }
+  modes.eigenvalues = std::move(values);
+  if (with_right) modes.right = std::move(right);
+  if (with_left) modes.left = std::move(left);
+}
+
+std::vector<bool> make_exact_pairs(ModalBasis& modes) {
+  const Eigen::Index m = modes.eigenvalues.size();
+  const bool with_left = modes.left.cols() == m;
+  std::vector<bool> pair_second(static_cast<std::size_t>(m), false);
+  for (Eigen::Index k = 0; k + 1 < m; ++k) {
+    cplx a = modes.eigenvalues(k), b = modes.eigenvalues(k + 1);
+    if (a.imag() < 0 && std::abs(b - std::conj(a)) <= 1e-12 * std::abs(a)) {
+      modes.eigenvalues(k + 1) = std::conj(a);
+      modes.right.col(k + 1) = modes.right.col(k).conjugate();
+      if (with_left) modes.left.col(k + 1) = modes.left.col(k).conjugate();
+      pair_second[static_cast<std::size_t>(k + 1)] = true;
+      ++k;
+    }
+  }
+  return pair_second;
+}
+
+double off_diagonal_measure(const CMat& X, const CVec& eigenvalues, double tolerance) {
+  const Eigen::Index m = eigenvalues.size();
+  double max_lambda = 0;
+  for (Eigen::Index k = 0; k < m; ++k) max_lambda = std::max(max_lambda, std::abs(eigenvalues(k)));
+  const double floor = tolerance * max_lambda;
+  double worst = 0;
+  for (Eigen::Index j = 0; j < m; ++j)
+    for (Eigen::Index i = 0; i < m; ++i) {
+      if (i == j) continue;
+      double a = std::abs(X(i, j));
+      if (a == 0) continue;
+      double scale = std::max({std::abs(eigenvalues(i)), std::abs(eigenvalues(j)), floor});
+      worst = std::max(worst, scale > 0 ? a / scale : std::numeric_limits<double>::infinity());
+    }
+  return worst;
+}
+
+void add_condition_warning(EigenResult& r, const EigenOptions& options) {
+  if (r.condition > options.condition_warning)
+    r.warnings.push_back("the eigenvector matrix is ill-conditioned (condition estimate " + format_double("%.3e", r.condition) +
+                         "): the modes are nearly dependent");
+}
+
+}  // namespace detail
+
 namespace {
+
+using detail::check_pencil;
 
 constexpr double kTieTolerance = 1e-10;  // |lambda| equal within this relative size: same magnitude
 constexpr double kPairTolerance = 1e-8;  // lambda_b = conj(lambda_a) within this: one conjugate pair
-
-template <class M>
-void check_pencil(const M& E, const M& F, const std::string& subject) {
-  if (E.rows() == 0 || E.rows() != E.cols() || F.rows() != E.rows() || F.cols() != E.cols())
-    throw NumericalError(subject, "the E and F matrices of the eigenproblem are not square of one size");
-  if (!E.allFinite() || !F.allFinite())
-    throw NumericalError(subject, "the eigenproblem matrices contain a non-finite value");
-}
-
-std::string sci(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3e", v);
-  return buf;
-}
 
 // Shared tail of solve_real / solve_complex: scale, order, pair, left vectors, check.
 EigenResult finish(const CMat& E, const CMat& F, const CMat& D, CVec values, CMat vectors, bool real_system,
@@ -44,22 +134,15 @@ EigenResult finish(const CMat& E, const CMat& F, const CMat& D, CVec values, CMa
   EigenResult r;
   r.modes.eigenvalues = std::move(values);
   r.modes.right = std::move(vectors);
-  order_modes(r.modes);
+  if (real_system)
+    detail::order_real_modes(r.modes);
+  else
+    order_modes(r.modes);
 
   // A real D has conjugate pairs; make the members exact conjugates so printed pairs agree digit
   // for digit and the trace stays real.
   std::vector<bool> pair_second(static_cast<std::size_t>(m), false);
-  if (real_system) {
-    for (Eigen::Index k = 0; k + 1 < m; ++k) {
-      cplx a = r.modes.eigenvalues(k), b = r.modes.eigenvalues(k + 1);
-      if (a.imag() < 0 && std::abs(b - std::conj(a)) <= 1e-12 * std::abs(a)) {
-        r.modes.eigenvalues(k + 1) = std::conj(a);
-        r.modes.right.col(k + 1) = r.modes.right.col(k).conjugate();
-        pair_second[static_cast<std::size_t>(k + 1)] = true;
-        ++k;
-      }
-    }
-  }
+  if (real_system) pair_second = detail::make_exact_pairs(r.modes);
   r.trace = D.trace();
 
   // chi^T E psi = I  <=>  chi = E^-T (psi^-1)^T. A defective D gives a (nearly) singular psi:
@@ -86,23 +169,10 @@ EigenResult finish(const CMat& E, const CMat& F, const CMat& D, CVec values, CMa
   // measured against the eigenvalues it couples, so a nearly defective block (a free-free pair
   // split into +-1e-9 i by rounding) fails even when it is tiny beside the largest eigenvalue.
   r.diagonalized = r.modes.left.transpose() * (F * psi);
-  double max_lambda = 0;
-  for (Eigen::Index k = 0; k < m; ++k) max_lambda = std::max(max_lambda, std::abs(r.modes.eigenvalues(k)));
-  const double floor = options.orthogonality_tolerance * max_lambda;
-  double worst = 0;
-  for (Eigen::Index i = 0; i < m; ++i)
-    for (Eigen::Index j = 0; j < m; ++j) {
-      if (i == j) continue;
-      double a = std::abs(r.diagonalized(i, j));
-      if (a == 0) continue;
-      double scale = std::max({std::abs(r.modes.eigenvalues(i)), std::abs(r.modes.eigenvalues(j)), floor});
-      worst = std::max(worst, scale > 0 ? a / scale : std::numeric_limits<double>::infinity());
-    }
-  r.off_diagonal = worst;
+  r.off_diagonal = detail::off_diagonal_measure(r.diagonalized, r.modes.eigenvalues, options.orthogonality_tolerance);
   r.diagonalizes = invertible && r.off_diagonal <= options.orthogonality_tolerance;
-  if (r.condition > options.condition_warning)
-    r.warnings.push_back("the eigenvector matrix is ill-conditioned (condition estimate " + sci(r.condition) +
-                         "): the modes are nearly dependent");
+  detail::add_condition_warning(r, options);
+  r.backend = "eigen";
   return r;
 }
 
@@ -159,13 +229,23 @@ void order_modes(ModalBasis& modes) {
   if (left.cols() == m) modes.left = std::move(left);
 }
 
+EigenBackend choose_backend(Eigen::Index n, bool real_system, const EigenOptions& options) {
+  if (options.backend != EigenBackend::automatic) return options.backend;
+  const int crossover = real_system ? options.lapack_crossover_real : options.lapack_crossover_complex;
+  return n >= crossover ? EigenBackend::lapack : EigenBackend::eigen;
+}
+
 EigenResult solve_real(const Mat& E, const Mat& F, const std::string& subject, const EigenOptions& options) {
   check_pencil(E, F, subject);
+  if (choose_backend(E.rows(), true, options) == EigenBackend::lapack)
+    return detail::solve_real_lapack(E, F, subject, options);
   Eigen::FullPivLU<Mat> lu(E);
   if (!lu.isInvertible()) throw NumericalError(subject, "the E matrix of the eigenproblem is singular");
   Mat D = lu.solve(F);
   if (!D.allFinite()) throw NumericalError(subject, "the dynamic matrix E^-1 F is not finite");
-  Eigen::EigenSolver<Mat> es(D, true);
+  Eigen::EigenSolver<Mat> es;
+  if (options.max_iterations > 0) es.setMaxIterations(options.max_iterations);
+  es.compute(D, true);
   if (es.info() != Eigen::Success)
     throw NumericalError(subject, "the QR algorithm did not converge for the dynamic matrix");
   return finish(E.cast<cplx>(), F.cast<cplx>(), D.cast<cplx>(), es.eigenvalues(), es.eigenvectors(), true, subject,
@@ -174,11 +254,15 @@ EigenResult solve_real(const Mat& E, const Mat& F, const std::string& subject, c
 
 EigenResult solve_complex(const CMat& E, const CMat& F, const std::string& subject, const EigenOptions& options) {
   check_pencil(E, F, subject);
+  if (choose_backend(E.rows(), false, options) == EigenBackend::lapack)
+    return detail::solve_complex_lapack(E, F, subject, options);
   Eigen::FullPivLU<CMat> lu(E);
   if (!lu.isInvertible()) throw NumericalError(subject, "the E matrix of the eigenproblem is singular");
   CMat D = lu.solve(F);
   if (!D.allFinite()) throw NumericalError(subject, "the dynamic matrix E^-1 F is not finite");
-  Eigen::ComplexEigenSolver<CMat> es(D, true);
+  Eigen::ComplexEigenSolver<CMat> es;
+  if (options.max_iterations > 0) es.setMaxIterations(options.max_iterations);
+  es.compute(D, true);
   if (es.info() != Eigen::Success)
     throw NumericalError(subject, "the QR algorithm did not converge for the dynamic matrix");
   return finish(E, F, D, es.eigenvalues(), es.eigenvectors(), false, subject, options);

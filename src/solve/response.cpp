@@ -3,11 +3,13 @@
 // solve of the assembled system (formulation.md, "M.D.F. contents and Segment 4").
 #include "dynalist/solve/response.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
 #include "dynalist/core/error.hpp"
 #include "dynalist/solve/sparse_direct.hpp"
+#include "dynalist/solve/synthesis.hpp"
 
 namespace dynalist::solve {
 namespace {
@@ -21,12 +23,35 @@ cplx kind_factor(double omega, int kind) {
   return f;
 }
 
-// Dense rows of a sparse matrix product restricted to the given rows.
-Mat rows_of(const SpMat& a, const std::vector<int>& rows) {
-  Mat out(static_cast<Eigen::Index>(rows.size()), a.cols());
-  const Mat dense = Mat(a);
-  for (std::size_t i = 0; i < rows.size(); ++i) out.row(static_cast<Eigen::Index>(i)) = dense.row(rows[i]);
+// The given rows of a sparse matrix, in that order, as a sparse matrix (O(nnz), no dense copy).
+SpMat rows_of(const SpMat& a, const std::vector<int>& rows) {
+  const Eigen::SparseMatrix<double, Eigen::RowMajor> by_rows = a;
+  std::vector<Eigen::Triplet<double>> t;
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(by_rows, rows[i]); it; ++it)
+      t.emplace_back(static_cast<int>(i), static_cast<int>(it.col()), it.value());
+  SpMat out(static_cast<Eigen::Index>(rows.size()), a.cols());
+  out.setFromTriplets(t.begin(), t.end());
+  out.makeCompressed();
   return out;
+}
+
+// Positions of s's entries in the value array of `pattern` (same size, s's pattern a subset of
+// it, both compressed): a column-by-column merge of sorted row indices.
+std::vector<Eigen::Index> scatter_map(const SpMat& s, const CSpMat& pattern) {
+  std::vector<Eigen::Index> map;
+  map.reserve(static_cast<std::size_t>(s.nonZeros()));
+  for (Eigen::Index j = 0; j < s.outerSize(); ++j) {
+    Eigen::Index p = pattern.outerIndexPtr()[j];
+    const Eigen::Index end = pattern.outerIndexPtr()[j + 1];
+    for (Eigen::Index k = s.outerIndexPtr()[j]; k < s.outerIndexPtr()[j + 1]; ++k) {
+      while (p < end && pattern.innerIndexPtr()[p] < s.innerIndexPtr()[k]) ++p;
+      if (p == end || pattern.innerIndexPtr()[p] != s.innerIndexPtr()[k])
+        throw NumericalError(kSubject, "the direct method's matrix pattern does not hold K, C and M");
+      map.push_back(p);
+    }
+  }
+  return map;
 }
 
 void check_request(const ModalData& mdf, const ResponseRequest& rq) {
@@ -47,14 +72,15 @@ void check_request(const ModalData& mdf, const ResponseRequest& rq) {
 // Evaluates U(iW) at the LOOK rows for the request's force distribution, KIND included.
 class LookResponse {
  public:
-  LookResponse(const ModalData& mdf, const ResponseRequest& rq, ResponseResult& result) : mdf_(mdf), rq_(rq) {
+  LookResponse(const ModalData& mdf, const ResponseRequest& rq, ResponseResult& result)
+      : mdf_(mdf), rq_(rq), direct_(effective_method(mdf, rq.method) == ResponseMethod::direct) {
     const auto nc = mdf.eigenvalues.size();
     if (mdf.u_vectors.rows() != mdf.nu || mdf.u_vectors.cols() != nc || mdf.force_projection.rows() != nc ||
         mdf.force_projection.cols() != mdf.nu)
       throw NumericalError(kSubject, "modal data sizes are inconsistent (NUNCOT, NCOLT)");
     const auto nl = static_cast<Eigen::Index>(rq.look.size());
     const auto na = static_cast<Eigen::Index>(rq.forces.u.size());
-    if (rq.method == ResponseMethod::direct) {
+    if (direct_) {
       setup_direct();
       return;
     }
@@ -68,12 +94,11 @@ class LookResponse {
   CVec at(double omega) {
     const CVec f = force_vector(rq_.forces, omega);
     CVec u;
-    if (rq_.method == ResponseMethod::direct) {
-      CSpMat a = pattern_;  // same pattern at every frequency: symbolic analysis is re-used
-      fill_values(a, omega);
-      lu_.factor(a);
-      const CVec q = lu_.solve(rhs_ * f);
-      u = out_ * q;
+    if (direct_) {
+      fill_values(omega);  // same pattern at every frequency: symbolic analysis is re-used
+      lu_.factor(dynamic_);
+      const CVec q = lu_.solve(rhs_c_ * f);
+      u = out_c_ * q;
     } else {
       CVec r = p_axle_ * f;
       for (Eigen::Index k = 0; k < r.size(); ++k) r(k) /= (cplx(0, omega) - mdf_.eigenvalues(k));
@@ -86,7 +111,7 @@ class LookResponse {
   bool corrected() const { return correction_.size() > 0; }
   // W = 0 can be evaluated (no rigid-body mode / non-singular stiffness).
   bool static_defined() const {
-    if (rq_.method == ResponseMethod::direct) return true;  // the factorisation decides
+    if (direct_) return true;  // the factorisation decides
     const double scale = mdf_.eigenvalues.size() ? mdf_.eigenvalues.cwiseAbs().maxCoeff() : 0.0;
     for (Eigen::Index k = 0; k < mdf_.eigenvalues.size(); ++k)
       if (std::abs(mdf_.eigenvalues(k)) <= 1e-12 * scale) return false;
@@ -100,12 +125,12 @@ class LookResponse {
       throw NumericalError(kSubject, std::string(what) + " needs the assembled PHI, beta and K on the M.D.F.");
   }
 
-  // beta^T phi^T restricted to the LAXLE columns, and (phi beta) restricted to the LOOK rows.
+  // beta^T phi^T restricted to the LAXLE columns, and (phi beta) restricted to the LOOK rows:
+  // sparse, so a frequency costs O(nnz) beyond the factorisation.
   void setup_projections() {
-    const SpMat phib = (mdf_.phi * mdf_.beta).eval();
+    const SpMat phib = (mdf_.phi * mdf_.beta).pruned();
     out_ = rows_of(phib, rq_.look);
-    const Mat at = rows_of(phib, rq_.forces.u);  // NAXLE x NINDEP
-    rhs_ = at.transpose();
+    rhs_ = SpMat(rows_of(phib, rq_.forces.u).transpose());  // NINDEP x NAXLE
   }
 
   void setup_direct() {
@@ -113,29 +138,36 @@ class LookResponse {
     if (mdf_.mass.rows() != mdf_.stiffness.rows() || mdf_.damping.rows() != mdf_.stiffness.rows())
       throw NumericalError(kSubject, "the direct method needs the assembled M, C and K on the M.D.F.");
     setup_projections();
-    const SpMat bt = mdf_.beta.transpose();
-    k_red_ = (bt * mdf_.stiffness * mdf_.beta).eval();
-    c_red_ = (bt * mdf_.damping * mdf_.beta).eval();
-    m_red_ = (bt * mdf_.mass * mdf_.beta).eval();
-    // One pattern for every frequency: the union of K, C and M (explicit zeros kept).
+    out_c_ = out_.cast<cplx>();
+    rhs_c_ = rhs_.cast<cplx>();
+    const ReducedSystem r = reduce(mdf_);
+    k_red_ = r.stiffness;
+    c_red_ = r.damping;
+    m_red_ = r.mass;
+    // One pattern for every frequency: the union of K, C and M; each term's values are scattered
+    // into it through a precomputed map.
     SpMat ones_k = k_red_, ones_c = c_red_, ones_m = m_red_;
-    for (SpMat* s : {&ones_k, &ones_c, &ones_m}) s->coeffs().setOnes();
+    for (SpMat* x : {&ones_k, &ones_c, &ones_m}) x->coeffs().setOnes();
     SpMat uni = (ones_k + ones_c + ones_m).eval();
     uni.makeCompressed();
-    pattern_ = uni.cast<cplx>();
-    pattern_.makeCompressed();
-    lu_.analyze(pattern_);
+    dynamic_ = uni.cast<cplx>();
+    dynamic_.makeCompressed();
+    k_map_ = scatter_map(k_red_, dynamic_);
+    c_map_ = scatter_map(c_red_, dynamic_);
+    m_map_ = scatter_map(m_red_, dynamic_);
+    lu_.analyze(dynamic_);
   }
 
-  void fill_values(CSpMat& a, double omega) const {
-    a.coeffs().setZero();
-    auto add = [&](const SpMat& s, cplx w) {
-      for (Eigen::Index j = 0; j < s.outerSize(); ++j)
-        for (SpMat::InnerIterator it(s, j); it; ++it) a.coeffRef(it.row(), it.col()) += w * it.value();
+  void fill_values(double omega) {
+    cplx* v = dynamic_.valuePtr();
+    std::fill(v, v + dynamic_.nonZeros(), cplx(0, 0));
+    auto add = [v](const SpMat& x, const std::vector<Eigen::Index>& map, cplx w) {
+      const double* xv = x.valuePtr();
+      for (std::size_t k = 0; k < map.size(); ++k) v[map[k]] += w * xv[k];
     };
-    add(k_red_, 1.0);
-    add(c_red_, cplx(0, omega));
-    add(m_red_, -omega * omega);
+    add(k_red_, k_map_, 1.0);
+    add(c_red_, c_map_, cplx(0, omega));
+    add(m_red_, m_map_, -omega * omega);
   }
 
   void setup_static_correction(ResponseResult& result) {
@@ -160,7 +192,7 @@ class LookResponse {
       result.warnings.push_back(std::string("beta^T K beta is singular (") + e.what() + "); static correction not applied");
       return;
     }
-    const Mat g = out_ * lu.solve(rhs_);  // NLOOK x NAXLE
+    const Mat g = out_ * lu.solve(Mat(rhs_));  // NLOOK x NAXLE
     CMat p0 = p_axle_;
     for (Eigen::Index k = 0; k < p0.rows(); ++k) p0.row(k) /= -mdf_.eigenvalues(k);
     correction_ = g.cast<cplx>() - psi_look_ * p0;
@@ -168,10 +200,13 @@ class LookResponse {
 
   const ModalData& mdf_;
   const ResponseRequest& rq_;
+  bool direct_ = false;
   CMat psi_look_, p_axle_, correction_;
-  Mat out_, rhs_;
+  SpMat out_, rhs_;
+  CSpMat out_c_, rhs_c_;
   SpMat k_red_, c_red_, m_red_;
-  CSpMat pattern_;
+  CSpMat dynamic_;  // K + iW C - W^2 M on the union pattern, refilled per frequency
+  std::vector<Eigen::Index> k_map_, c_map_, m_map_;
   ComplexSparseLu lu_{kSubject};
 };
 
@@ -207,6 +242,14 @@ double phase_lag_degrees(cplx value) {
   if (lag <= -180.0) lag += 360.0;
   if (lag > 180.0) lag -= 360.0;
   return lag;
+}
+
+bool holds_assembled_only(const ModalData& mdf) {
+  return mdf.eigenvalues.size() == 0 && mdf.beta.rows() > 0 && mdf.phi.rows() == mdf.nu;
+}
+
+ResponseMethod effective_method(const ModalData& mdf, ResponseMethod requested) {
+  return holds_assembled_only(mdf) ? ResponseMethod::direct : requested;
 }
 
 ResponseResult compute_response(const ModalData& mdf, const ResponseRequest& rq) {

@@ -11,8 +11,6 @@ namespace dynalist::solve {
 
 namespace {
 
-SpMat to_sparse(const Mat& m) { return m.sparseView(); }
-
 // One assembled component in z-coordinates.
 struct ComponentBlocks {
   CMat e, f;       // (2nc+m) square
@@ -188,43 +186,9 @@ SystemModel synthesize(const std::vector<ComponentData>& cdf, const SynthesisInp
   }
   sys.truncated = truncated;
 
-  // Assembled uncoupled matrices and the displacement-level elimination p = beta q.
-  ModalData& md = sys.assembled;
-  md.system = true;
-  md.nu = lay.nu;
-  md.truncated = truncated;
-  Mat mm = Mat::Zero(lay.np, lay.np), cc = mm, kk = mm;
-  for (std::size_t a = 0; a < ncomp; ++a) {
-    const auto& m = cdf[static_cast<std::size_t>(in.components[a])].model;
-    md.component_names.push_back(m.name);
-    mm.block(lay.p_offset[a], lay.p_offset[a], m.n(), m.n()) = m.mass;
-    cc.block(lay.p_offset[a], lay.p_offset[a], m.n(), m.n()) = m.damping;
-    kk.block(lay.p_offset[a], lay.p_offset[a], m.n(), m.n()) = m.stiffness;
-  }
-  const Mat phi = detail::system_phi(cdf, in, lay);
-  std::vector<char> is_dep(static_cast<std::size_t>(lay.np), 0);
-  for (int p : in.kdep) is_dep[static_cast<std::size_t>(p)] = 1;
-  std::vector<int> indep;
-  for (int p = 0; p < lay.np; ++p)
-    if (!is_dep[static_cast<std::size_t>(p)]) indep.push_back(p);
-  Mat beta = Mat::Zero(lay.np, static_cast<Eigen::Index>(indep.size()));
-  for (std::size_t j = 0; j < indep.size(); ++j) beta(indep[j], static_cast<Eigen::Index>(j)) = 1.0;
-  if (nrowg > 0) {
-    const Mat gphi = detail::constraint_g(in, lay.nu) * phi;
-    Mat ad(nrowg, nrowg), aq(nrowg, static_cast<Eigen::Index>(indep.size()));
-    for (int k = 0; k < nrowg; ++k) ad.col(k) = gphi.col(in.kdep[static_cast<std::size_t>(k)]);
-    for (std::size_t j = 0; j < indep.size(); ++j) aq.col(static_cast<Eigen::Index>(j)) = gphi.col(indep[j]);
-    Eigen::FullPivLU<Mat> lu(ad);
-    lu.setThreshold(1e-10);
-    if (!lu.isInvertible()) throw NumericalError("system", "(G PHI)_d is singular");
-    const Mat rd = -lu.solve(aq);
-    for (int k = 0; k < nrowg; ++k) beta.row(in.kdep[static_cast<std::size_t>(k)]) = rd.row(k);
-  }
-  md.phi = to_sparse(phi);
-  md.beta = to_sparse(beta);
-  md.mass = to_sparse(mm);
-  md.damping = to_sparse(cc);
-  md.stiffness = to_sparse(kk);
+  // Assembled uncoupled matrices and the displacement-level elimination p = beta q, in O(nnz).
+  sys.assembled = detail::assemble_checked(cdf, in);
+  sys.assembled.truncated = truncated;
   return sys;
 }
 

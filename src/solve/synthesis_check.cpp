@@ -5,12 +5,17 @@
 #include <Eigen/LU>
 #include <Eigen/QR>
 
+#include "dynalist/core/error.hpp"
+#include "dynalist/solve/sparse_direct.hpp"
 #include "dynalist/solve/synthesis.hpp"
 #include "synthesis_internal.hpp"
 
 namespace dynalist::solve {
 
 namespace {
+
+// Up to this NROWG the rank test is the dense QR (with its 1e-10 threshold) alone.
+constexpr int kDenseRankCheckRows = 400;
 
 std::string list_1based(const std::vector<int>& v) {
   std::string s;
@@ -34,21 +39,7 @@ Layout layout_of(const std::vector<ComponentData>& cdf, const SynthesisInput& in
   return l;
 }
 
-Mat system_phi(const std::vector<ComponentData>& cdf, const SynthesisInput& in, const Layout& l) {
-  Mat phi = Mat::Zero(l.nu, l.np);
-  for (std::size_t a = 0; a < in.components.size(); ++a) {
-    const auto& m = cdf[static_cast<std::size_t>(in.components[a])].model;
-    phi.block(l.u_offset[a], l.p_offset[a], m.nu, m.n()) = m.phi;
-  }
-  return phi;
-}
-
-Mat constraint_g(const SynthesisInput& in, int nu) {
-  Mat g = Mat::Zero(in.g.rows(), nu);
-  const auto cols = std::min<Eigen::Index>(in.g.cols(), nu);
-  g.leftCols(cols) = in.g.leftCols(cols);
-  return g;
-}
+Mat constraint_g(const SynthesisInput& in, int nu) { return Mat(constraint_matrix(in, nu)); }
 
 }  // namespace detail
 
@@ -67,15 +58,23 @@ std::vector<SynthesisProblem> check_synthesis(const std::vector<ComponentData>& 
   if (!problems.empty()) return problems;
 
   const detail::Layout l = detail::layout_of(cdf, in);
-  const int nrowg = static_cast<int>(in.g.rows());
+  const int nrowg = constraint_rows(in);
 
-  // G columns beyond the system u-coordinates.
-  for (Eigen::Index j = l.nu; j < in.g.cols(); ++j)
-    for (Eigen::Index i = 0; i < in.g.rows(); ++i)
-      if (in.g(i, j) != 0.0)
-        problems.push_back({{static_cast<int>(i)}, {},
-                            "G(" + std::to_string(i + 1) + "," + std::to_string(j + 1) +
-                                ") is beyond the " + std::to_string(l.nu) + " system u-coordinates (NUNCOT)"});
+  // G columns beyond the system u-coordinates (column by column, rows ascending).
+  auto beyond = [&](Eigen::Index i, Eigen::Index j) {
+    problems.push_back({{static_cast<int>(i)}, {},
+                        "G(" + std::to_string(i + 1) + "," + std::to_string(j + 1) + ") is beyond the " +
+                            std::to_string(l.nu) + " system u-coordinates (NUNCOT)"});
+  };
+  if (in.g_sparse.rows() > 0 || in.g_sparse.cols() > 0) {
+    for (Eigen::Index j = l.nu; j < in.g_sparse.outerSize(); ++j)
+      for (SpMat::InnerIterator it(in.g_sparse, j); it; ++it)
+        if (it.value() != 0.0) beyond(it.row(), j);
+  } else {
+    for (Eigen::Index j = l.nu; j < in.g.cols(); ++j)
+      for (Eigen::Index i = 0; i < in.g.rows(); ++i)
+        if (in.g(i, j) != 0.0) beyond(i, j);
+  }
 
   // Rule 1: one dependent p-coordinate per constraint row.
   if (static_cast<int>(in.kdep.size()) != nrowg)
@@ -114,10 +113,19 @@ std::vector<SynthesisProblem> check_synthesis(const std::vector<ComponentData>& 
   }
   if (!problems.empty() || !kdep_ok || nrowg == 0) return problems;
 
-  // Rule 2: the dependent coordinates must be solvable from the constraints.
-  const Mat gphi = detail::constraint_g(in, l.nu) * detail::system_phi(cdf, in, l);
-  Mat ad(nrowg, nrowg);
-  for (int k = 0; k < nrowg; ++k) ad.col(k) = gphi.col(in.kdep[static_cast<std::size_t>(k)]);
+  // Rule 2: the dependent coordinates must be solvable from the constraints. (G PHI)_d is built
+  // sparse; a large one is tested by sparse LU and only a failing one is taken dense to name rows.
+  const SpMat gphi = (constraint_matrix(in, l.nu) * detail::system_phi_sparse(cdf, in, l)).pruned();
+  const SpMat ad_sparse = detail::dependent_block(gphi, in.kdep);
+  if (nrowg > kDenseRankCheckRows) {
+    try {
+      RealSparseLu lu("system");
+      lu.factor(ad_sparse);
+      return problems;
+    } catch (const NumericalError&) {
+    }  // singular: the dense rank check below names the dependent rows
+  }
+  const Mat ad(ad_sparse);
   Eigen::ColPivHouseholderQR<Mat> qr(ad.transpose());  // columns = G rows: finds the dependent rows
   qr.setThreshold(1e-10);
   const int rank = static_cast<int>(qr.rank());

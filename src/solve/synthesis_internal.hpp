@@ -12,9 +12,14 @@ struct Layout {
 };
 
 Layout layout_of(const std::vector<ComponentData>& cdf, const SynthesisInput& in);
-// Block-diagonal PHI (NUNCOT x NCTOTS), dense.
-Mat system_phi(const std::vector<ComponentData>& cdf, const SynthesisInput& in, const Layout& l);
-// G widened or cut to exactly nu columns (checked columns beyond are zero).
+// G widened or cut to exactly nu columns (checked columns beyond are zero), dense.
 Mat constraint_g(const SynthesisInput& in, int nu);
+// Block-diagonal PHI, sparse (exact zeros dropped, as sparseView does).
+SpMat system_phi_sparse(const std::vector<ComponentData>& cdf, const SynthesisInput& in, const Layout& l);
+// (G PHI) restricted to the KDEP columns, in KDEP order (NROWG x NROWG), compressed.
+SpMat dependent_block(const SpMat& gphi, const std::vector<int>& kdep);
+
+// assemble_sparse without repeating check_synthesis (the caller has checked).
+ModalData assemble_checked(const std::vector<ComponentData>& cdf, const SynthesisInput& in);
 
 }  // namespace dynalist::solve::detail

@@ -1,10 +1,13 @@
 // docs/errors.md is the catalogue of every diagnostic. These tests keep it honest:
 // (a) every bad deck it names exists, (b) every message a bad deck expects appears in it (as one of
 // its patterns, `*` standing for the variable parts), (c) there are at least as many catalogued
-// input diagnostics as `throw InputError(` sites in src/, so a new diagnostic without an entry fails.
+// input diagnostics as `throw InputError(` sites in src/, so a new diagnostic without an entry fails,
+// (d) per entry: every input diagnostic has a bad deck whose expected message is one of its
+// messages, or says why no deck can reach it and names the unit test that shows it.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -23,7 +26,10 @@ const fs::path source_dir{DYNALIST_SOURCE_DIR};
 
 struct Entry {
   char kind = '?';      // I, D, N, W
+  std::string id;       // "I-012"
   std::string pattern;  // the message with `*` for its variable parts
+  std::vector<std::string> bad_decks;  // "- bad deck: `tests/bad/x/y.dat`" lines
+  std::vector<std::string> no_deck;    // "- bad deck: none: why; tested in `file` (`Suite.Name`)" lines
 };
 
 struct Catalogue {
@@ -51,13 +57,19 @@ Catalogue read_catalogue() {
   while (std::getline(in, line)) {
     if (line.rfind("#### ", 0) == 0 && line.size() > 7 && line[6] == '-') {
       const auto open = line.find('`'), close = line.rfind('`');
-      if (open != std::string::npos && close > open) c.entries.push_back({line[5], line.substr(open + 1, close - open - 1)});
+      if (open != std::string::npos && close > open)
+        c.entries.push_back({line[5], line.substr(5, 5), line.substr(open + 1, close - open - 1), {}, {}});
     } else if ((line.rfind("- raised in: ", 0) == 0 && !c.entries.empty() && c.entries.back().kind == 'I') ||
                line.rfind("- relays: ", 0) == 0) {
       add_sites(line, c.input_sites);
     } else if (line.rfind("- bad deck: `", 0) == 0) {
       const auto open = line.find('`'), close = line.rfind('`');
-      if (close > open) c.bad_decks.push_back(line.substr(open + 1, close - open - 1));
+      if (close > open) {
+        c.bad_decks.push_back(line.substr(open + 1, close - open - 1));
+        if (!c.entries.empty()) c.entries.back().bad_decks.push_back(c.bad_decks.back());
+      }
+    } else if (line.rfind("- bad deck: ", 0) == 0 && !c.entries.empty()) {
+      c.entries.back().no_deck.push_back(line.substr(12));
     }
   }
   return c;
@@ -194,6 +206,97 @@ TEST(ErrorCatalogue, EveryEntryHasAKindAndAPattern) {
     EXPECT_NE(std::string("IDNW").find(e.kind), std::string::npos) << e.pattern;
     EXPECT_FALSE(e.pattern.empty());
     EXPECT_NE(e.pattern, "*") << "a pattern that matches everything proves nothing";
+  }
+}
+
+// The longest run of pattern text between `*`s: what a test showing the message must contain.
+std::string longest_literal(const std::string& pattern) {
+  std::string best, run;
+  for (char ch : pattern + "*") {
+    if (ch == '*') {
+      if (run.size() > best.size()) best = run;
+      run.clear();
+    } else {
+      run += ch;
+    }
+  }
+  return best;
+}
+
+// "`tests/unit/x_test.cpp` (`Suite.Name`)" -> file and TEST(Suite, Name); empty when absent.
+bool named_test(const std::string& text, std::string& file, std::string& test) {
+  const auto at = text.find("tested in `");
+  if (at == std::string::npos) return false;
+  const auto open = at + 10, close = text.find('`', open + 1);
+  const auto name_open = text.find("(`", close), name_close = text.find("`)", name_open);
+  if (close == std::string::npos || name_open == std::string::npos || name_close == std::string::npos) return false;
+  file = text.substr(open + 1, close - open - 1);
+  const std::string dotted = text.substr(name_open + 2, name_close - name_open - 2);
+  const auto dot = dotted.find('.');
+  if (dot == std::string::npos) return false;
+  test = "TEST(" + dotted.substr(0, dot) + ", " + dotted.substr(dot + 1) + ")";
+  return true;
+}
+
+TEST(ErrorCatalogue, LongestLiteralAndNamedTestAreRead) {
+  EXPECT_EQ(longest_literal("* is beyond NCON+NFREE = *"), " is beyond NCON+NFREE = ");
+  EXPECT_EQ(longest_literal("exact"), "exact");
+  std::string file, test;
+  ASSERT_TRUE(named_test("none: why; tested in `tests/unit/a_test.cpp` (`Suite.Name`)", file, test));
+  EXPECT_EQ(file, "tests/unit/a_test.cpp");
+  EXPECT_EQ(test, "TEST(Suite, Name)");
+  EXPECT_FALSE(named_test("none yet", file, test));
+}
+
+// Each input diagnostic is shown: by a bad deck whose .expected message it is, or, when no deck
+// can reach it, by a unit test that exists and holds the message text.
+TEST(ErrorCatalogue, EveryInputEntryHasABadDeckOrANamedUnitTest) {
+  const Catalogue c = read_catalogue();
+  std::size_t input = 0;
+  for (const auto& e : c.entries) {
+    if (e.kind != 'I') continue;
+    ++input;
+    SCOPED_TRACE(e.id + " `" + e.pattern + "`");
+    for (const auto& deck : e.bad_decks) {
+      fs::path expected = source_dir / deck;
+      expected.replace_extension(".expected");
+      if (!fs::is_regular_file(expected)) continue;  // EveryNamedBadDeckExists reports it
+      bool warning = false;
+      const std::string message = bare_message(first_line(read_file(expected.string())), warning);
+      EXPECT_TRUE(matches(e.pattern, message)) << deck << " expects '" << message << "', not this entry's message";
+    }
+    if (!e.bad_decks.empty()) continue;
+    ASSERT_FALSE(e.no_deck.empty()) << "no bad deck and no reason why none can reach it";
+    for (const auto& why : e.no_deck) {
+      EXPECT_EQ(why.rfind("none: ", 0), 0U) << "'" << why << "': give a bad deck or 'none: <why>; tested in ...'";
+      std::string file, test;
+      if (!named_test(why, file, test)) {
+        ADD_FAILURE() << "'" << why << "' names no unit test (`tests/unit/...` (`Suite.Name`))";
+        continue;
+      }
+      ASSERT_TRUE(fs::is_regular_file(source_dir / file)) << file << " does not exist";
+      const std::string text = read_file((source_dir / file).string());
+      EXPECT_NE(text.find(test), std::string::npos) << file << " has no " << test;
+      EXPECT_NE(text.find(longest_literal(e.pattern)), std::string::npos)
+          << file << " never mentions '" << longest_literal(e.pattern) << "'";
+    }
+  }
+  EXPECT_GT(input, 100U);
+}
+
+// Input errors name deck:card:column; only a deck with no card at all has nothing to point at.
+TEST(ErrorCatalogue, EveryBadDeckInputErrorIsLocated) {
+  for (const auto& file : files_under(source_dir / "tests" / "bad", {".expected"})) {
+    const std::string line = first_line(read_file(file.string()));
+    fs::path deck = file;
+    deck.replace_extension(".dat");
+    const std::string rel = fs::relative(deck, source_dir).string();
+    if (line.rfind(rel + ":", 0) != 0) continue;  // a tape or component subject, not the deck
+    const std::string rest = line.substr(rel.size());
+    const bool empty_deck = fs::is_regular_file(deck) && fs::file_size(deck) == 0;
+    std::size_t card = 0, column = 0;
+    const int read = std::sscanf(rest.c_str(), ":%zu:%zu: ", &card, &column);
+    EXPECT_TRUE(empty_deck || (read == 2 && card > 0 && column > 0)) << line << ": no card and column";
   }
 }
 

@@ -9,6 +9,14 @@
 
 namespace dynalist::cli {
 
+// How Segment 3 builds the system (docs/theory.md, "The sparse system path").
+enum class SystemMethod {
+  dense,   // state-space synthesis and the full dense eigen solve (the 1976 method)
+  sparse,  // the assembled sparse system only; the few least-damped modes; Segment 4 direct
+};
+// --least-damped default in sparse mode (each conjugate pair counts as two).
+inline constexpr int kDefaultLeastDamped = 0;  // response runs stay fast; a stability study asks
+
 struct Options {
   std::string deck;              // the deck file
   std::string output;            // -o/--output listing file; empty = stdout
@@ -20,6 +28,8 @@ struct Options {
   bool strict_limits = false;    // --strict-limits: the 1976 limits of Section 2.6 are errors
   bool no_echo = false;          // --no-echo: do not echo the cards at the top of the listing
   solve::ResponseMethod response_method = solve::ResponseMethod::modal;  // --response-method
+  SystemMethod system_method = SystemMethod::dense;  // --system-method
+  int least_damped = kDefaultLeastDamped;            // --least-damped K (sparse mode; 0 = none)
   SizeLimits limits;             // --max-size N raises the guards
   bool show_help = false, show_version = false;
 };

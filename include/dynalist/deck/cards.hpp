@@ -18,4 +18,8 @@ struct Card {
 std::vector<Card> split_cards(const std::string& text, const std::string& deck_name, Diagnostics& diags);
 void check_column1(const Card& card, const std::string& deck_name, Diagnostics& diags);
 
+// Where a deck that ends too early ends, for "deck ends ..." errors: the last card, at the column
+// just past its text (column 1 when it is blank; no card when the deck has none).
+SourceLoc end_of_deck(const std::vector<Card>& cards, const std::string& deck_name);
+
 }  // namespace dynalist::deck

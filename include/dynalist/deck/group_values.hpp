@@ -40,6 +40,8 @@ class GroupValues {
   // Dense copies of the requested size; unassigned elements take the default.
   Vec vector(const std::string& name, long n) const;
   Mat matrix(const std::string& name, long rows, long cols) const;
+  // The same values as matrix(), sparse: O(assigned elements) when the default is 0 (zeros dropped).
+  SpMat sparse_matrix(const std::string& name, long rows, long cols) const;
   // Where an element (or the variable, or the group) was given, for error messages.
   SourceLoc loc_of(const std::string& name, long i = 1, long j = 1) const;
   // Largest subscripts assigned: (max i, max j); (0,0) when unassigned.

@@ -2,10 +2,12 @@
 // They validate the model and throw InputError naming the card; warnings go to diags.
 #pragma once
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "dynalist/core/error.hpp"
+#include "dynalist/core/limits.hpp"
 #include "dynalist/deck/fixed_inputs.hpp"
 #include "dynalist/deck/group_values.hpp"
 #include "dynalist/model/component.hpp"
@@ -13,8 +15,26 @@
 namespace dynalist::model {
 
 // IGEN=0: AMASS, DAMP, STIFF, PHI from COMPO; ISYMM/ISYMC/ISYMK mirror the upper triangle;
-// NEWDAT=1 applies UPDATE (recorded in ComponentModel::updates).
-ComponentModel build_direct(const deck::GroupValues& compo, const deck::GroupValues* update, Diagnostics& diags);
+// NEWDAT=1 applies UPDATE (recorded in ComponentModel::updates). NU, NCON, NFREE and
+// NCON+NFREE are held to limits.max_dimension (the --max-size guard). A free mass term out of
+// scale for the eigen solution (mass_scale_problem) is an input error at its card.
+ComponentModel build_direct(const deck::GroupValues& compo, const deck::GroupValues* update, Diagnostics& diags,
+                            const SizeLimits& limits = {});
+
+// The component eigenproblem's first-order matrix is E = diag(I, M_ff) (formulation.md), solved by a
+// full-pivot LU that treats a pivot as zero below 2 NFREE eps times the largest one (Eigen's rank
+// rule). A free mass term >= 1 / (2 NFREE eps) therefore makes the unit block look singular, and a
+// decoupled diagonal term <= 2 NFREE eps x max(1, largest term) looks like zero: E is then reported
+// singular although M_ff is not. This finds such a term (1-based p indices), so the user is told
+// which one, and why, instead.
+struct MassScaleProblem {
+  long row = 0, col = 0;  // 1-based p-coordinates of the AMASS term
+  double value = 0;
+  bool too_large = false;
+  double limit = 0;  // the magnitude it crosses
+};
+std::optional<MassScaleProblem> mass_scale_problem(const ComponentModel& c);
+std::string mass_scale_message(const MassScaleProblem& p);
 
 // What COMGEN derived, for the Appendix C printout (everything else prints from the cards).
 struct SpringFrame {

@@ -12,4 +12,10 @@ namespace dynalist::report {
 // conjugate pair, as the eigenvalue table prints them.
 nlohmann::json system_json(const SystemSummary& s, const solve::SystemModes& modes);
 
+// --system-method sparse: {"segment": 3, "system_method": "sparse", "components", "nrowg", "nu",
+// "nctots", "dof", "nnz": {"stiffness", "damping", "mass"}, "ncolt": 0 (no modes on the M.D.F.),
+// "dependent_p", "truncated": false, "least_damped": [{"number", "eigenvalue", "magnitude",
+// "frequency_hz", "damping_ratio", "principal_u", "residual"}]} one entry per eigenvalue.
+nlohmann::json sparse_system_json(const SystemSummary& s, const SparseSystemSizes& sizes, const LeastDampedTable& table);
+
 }  // namespace dynalist::report

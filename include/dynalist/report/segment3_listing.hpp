@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "dynalist/report/listing.hpp"
+#include "dynalist/solve/least_damped.hpp"
 #include "dynalist/solve/synthesis.hpp"
 
 namespace dynalist::report {
@@ -21,6 +22,24 @@ struct SystemSummary {
 void print_system_summary(Listing& out, const SystemSummary& s);
 // "THE CONSTRAINT MATRIX (G) LISTED BY ROWS." (nothing when IMATX=1 or NROWG=0).
 void print_constraint_matrix(Listing& out, const Mat& g, const PrintFlags& flags);
+// The same text from a sparse G, one dense row at a time (memory O(NUNCOT + nnz)).
+void print_constraint_matrix(Listing& out, const SpMat& g, const PrintFlags& flags);
+
+// ---- the sparse system path (--system-method sparse) ----
+struct SparseSystemSizes {
+  int nctots = 0, nuncot = 0, nrowg = 0, dof = 0;  // dof = NINDEP = NCTOTS - NROWG
+  long nnz_k = 0, nnz_c = 0, nnz_m = 0;            // of beta^T K beta, beta^T C beta, beta^T M beta
+  int least_damped_requested = 0;
+};
+// The modes found, with their u-vectors (PHI beta q, NUNCOT x count).
+struct LeastDampedTable {
+  const solve::LeastDampedModes* modes = nullptr;  // null: none asked for
+  const CMat* u_vectors = nullptr;
+};
+// Summary (as the dense path), G, the sparse system sizes (no timings: listings are repeatable)
+// and "*** LEAST-DAMPED SYSTEM EIGENVALUES ***" in the dense eigenvalue table's layout.
+void print_segment3_sparse(Listing& out, const SystemSummary& s, const SpMat& g, const SparseSystemSizes& sizes,
+                           const LeastDampedTable& table, const PrintFlags& flags);
 // Summary, G, then eigenvectors, trace, orthogonality and the per-pair eigenvalue table.
 void print_segment3(Listing& out, const SystemSummary& s, const Mat& g, const solve::SystemModes& modes,
                     const PrintFlags& flags);

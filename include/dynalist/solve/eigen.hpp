@@ -9,9 +9,29 @@
 
 namespace dynalist::solve {
 
+// Which dense eigen solver runs. automatic: Eigen below the crossover state dimension (it is the
+// faster one there, and the Appendix C listings were blessed with it), LAPACK (OpenBLAS
+// dgeev/zgeev) from the crossover up.
+enum class EigenBackend { automatic, eigen, lapack };
+
+// Crossover state dimension n (= 2N). Measured (issue 9 machine, damped chains, whole
+// solve_real/solve_complex): the LAPACK path overtakes the Eigen path at n ~ 24 with one
+// OpenBLAS thread and n ~ 64 (real) / 80-128 (complex) with the default 2 threads, because the
+// Eigen path inverts psi with FullPivLU. The default is set above that, at 128, so every blessed
+// deck (Appendix C samples, n <= 64) keeps the Eigen path bit for bit; below 128 the Eigen path
+// costs at most ~50 ms more. Table in src/solve/eigen.cpp.
+inline constexpr int kLapackCrossoverReal = 128;
+inline constexpr int kLapackCrossoverComplex = 128;
+
 struct EigenOptions {
   double orthogonality_tolerance = 1e-8;  // relative off-diagonal size of chi^T E D psi (see off_diagonal)
   double condition_warning = 1e10;        // warn when the eigenvector matrix is worse than this
+  EigenBackend backend = EigenBackend::automatic;
+  int lapack_crossover_real = kLapackCrossoverReal;        // automatic: LAPACK when n >= this (real D)
+  int lapack_crossover_complex = kLapackCrossoverComplex;  // the same for a complex D
+  // Eigen path only: total QR iterations allowed (EigenSolver/ComplexEigenSolver::setMaxIterations);
+  // 0 = Eigen's default (40 per row for the real, 30 per row for the complex Schur form).
+  int max_iterations = 0;
 };
 
 struct ModalBasis {
@@ -29,7 +49,11 @@ struct EigenResult {
   CMat diagonalized;           // chi^T E D psi (printed when it does not diagonalize)
   double condition = 1;        // condition estimate of the right eigenvector matrix
   std::vector<std::string> warnings;  // e.g. an ill-conditioned eigenvector matrix (for Diagnostics)
+  std::string backend;         // which solver ran: "eigen" or "lapack"
 };
+
+// The backend `automatic` picks for a state dimension n (never returns automatic).
+EigenBackend choose_backend(Eigen::Index n, bool real_system, const EigenOptions& options);
 
 // Both throw NumericalError(subject, ...) on a singular E or a solver that does not converge.
 EigenResult solve_real(const Mat& E, const Mat& F, const std::string& subject, const EigenOptions& options = {});

@@ -13,16 +13,26 @@ namespace dynalist::solve {
 
 struct LeastDampedOptions {
   int count = 10;                  // modes wanted (each conjugate pair counts as two)
-  std::vector<double> shifts_hz;   // shift frequencies; empty = a default spread (documented)
+  // Shift frequencies; empty = the default spread 0.1, 0.3, 0.6, 1, 1.5, 2, 3, 4.5, 6, 8, 10, 13,
+  // 16, 20 Hz. Shifts are added between them (and below the lowest) until the least-damped strip
+  // is covered (see least_damped.cpp).
+  std::vector<double> shifts_hz;
   double tolerance = 1e-10;        // relative residual accepted
   int max_iterations = 1000;       // Krylov restarts per shift
+  // Shifts added to close coverage gaps; 0 = only the given shifts (a warning if a gap remains).
+  // A long train with its least-damped modes near 0 Hz needs many: the 1600-mass chain takes ~90.
+  int max_added_shifts = 200;
 };
 
 struct LeastDampedModes {
-  CVec eigenvalues;                // ordered by decreasing real part (least damped first)
-  CMat vectors;                    // q-level displacement vectors, one column per eigenvalue
-  Vec residuals;                   // ||P(lambda) q|| / ((|lambda|^2 ||M|| + |lambda| ||C|| + ||K||) ||q||)
+  // Ordered by decreasing real part (least damped first); a conjugate pair is adjacent with its
+  // negative-imaginary member first, and a pair cut by `count` is kept whole (count + 1 values).
+  CVec eigenvalues;
+  CMat vectors;                    // q-level displacement vectors, one column per eigenvalue: unit norm, largest entry real > 0
+  Vec residuals;                   // ||P(lambda) q|| / ((|lambda|^2 ||M|| + |lambda| ||C|| + ||K||) ||q||), Frobenius norms
   std::vector<std::string> warnings;
+  int shifts = 0;                  // shifts factorised (the given or default spread plus those added to close gaps)
+  int operator_applications = 0;   // sparse solves with P(sigma), all shifts together
 };
 
 // Throws NumericalError(subject, ...) when M, C, K do not match, a shifted matrix is singular

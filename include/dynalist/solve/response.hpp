@@ -109,6 +109,12 @@ PeriodicCurve sample_series(const FourierSeries& series, double period, int u);
 // Response series of one output whose transfer at harmonic n is h(n) (n = 0..N, h(0) static).
 FourierSeries respond(const FourierSeries& input, const CVec& transfer);
 
+// A sparse-path M.D.F. (Segment 3 --system-method sparse): the assembled system and no modes
+// (NCOLT = 0). Modal superposition is impossible on it; the direct method is used.
+bool holds_assembled_only(const ModalData& mdf);
+// The method compute_response uses: direct for holds_assembled_only, else the requested one.
+ResponseMethod effective_method(const ModalData& mdf, ResponseMethod requested);
+
 // Throws NumericalError for a singular direct solve; warns (in result) for a singular
 // static-correction stiffness and skips the correction.
 ResponseResult compute_response(const ModalData& mdf, const ResponseRequest& request);

@@ -33,9 +33,15 @@ int find_component(const std::vector<ComponentData>& cdf, double name);
 // ---- Segment 3 ----
 struct SynthesisInput {
   std::vector<int> components;  // indices into the C.D.F., PRENAM order (may repeat)
-  Mat g;                        // NROWG x NUNCOT (system u-coordinates)
+  Mat g;                        // NROWG x NUNCOT (system u-coordinates), dense; used when g_sparse is unset
+  SpMat g_sparse;               // the same G, sparse (the deck reader fills this one); set = has rows or cols
   std::vector<int> kdep;        // NROWG dependent system p-coordinates, 0-based
 };
+
+// G as given (g_sparse when set, else g), compressed, widened or cut to exactly nu columns
+// (check_synthesis reports non-zero columns beyond nu).
+SpMat constraint_matrix(const SynthesisInput& in, int nu);
+int constraint_rows(const SynthesisInput& in);  // NROWG
 
 // A rule of Section 2.3 broken; names the G rows / p-coordinates involved (1-based in text).
 struct SynthesisProblem {
@@ -60,6 +66,20 @@ struct SystemModel {
 // Validates (returns problems instead of throwing) then assembles.
 std::vector<SynthesisProblem> check_synthesis(const std::vector<ComponentData>& cdf, const SynthesisInput& in);
 SystemModel synthesize(const std::vector<ComponentData>& cdf, const SynthesisInput& in);
+
+// ---- the sparse system path (docs/theory.md "The sparse system path") ----
+// The assembled uncoupled system and the displacement-level elimination p = beta q, built in
+// O(nnz) from triplets (no dense NCTOTS x NCTOTS matrix): phi, beta, M, C, K, names, nu.
+// beta's dependent rows come from a sparse LU of (G PHI)_d. Every component enters with all its
+// physical coordinates (component modes are not used, so Segment 2 truncation does not apply).
+// Checks (check_synthesis) first; throws NumericalError("system", ...) like synthesize.
+ModalData assemble_sparse(const std::vector<ComponentData>& cdf, const SynthesisInput& in);
+
+// beta^T X beta for X = M, C, K of an assembled block (compressed, explicit zeros dropped).
+struct ReducedSystem {
+  SpMat mass, damping, stiffness;  // NINDEP x NINDEP
+};
+ReducedSystem reduce(const ModalData& assembled);
 
 struct SystemModes {
   EigenResult eigen;

@@ -37,6 +37,24 @@ TEST(Options, UsageErrorsAreReported) {
   EXPECT_EQ(parse_options({"--max-size", "0", "d.dat"}).error, "--max-size needs a positive whole number, not '0'");
 }
 
+TEST(Options, SystemMethodAndLeastDamped) {
+  auto d = parse_options({"d.dat"});
+  EXPECT_EQ(d.options.system_method, SystemMethod::dense);
+  EXPECT_EQ(d.options.least_damped, kDefaultLeastDamped);
+  auto s = parse_options({"--system-method=sparse", "--least-damped", "4", "d.dat"});
+  ASSERT_TRUE(s.error.empty()) << s.error;
+  EXPECT_EQ(s.options.system_method, SystemMethod::sparse);
+  EXPECT_EQ(s.options.least_damped, 4);
+  EXPECT_EQ(parse_options({"--least-damped=0", "--system-method", "sparse", "d.dat"}).options.least_damped, 0);
+  EXPECT_EQ(parse_options({"--system-method=fast", "d.dat"}).error,
+            "--system-method must be 'dense' or 'sparse', not 'fast'");
+  EXPECT_EQ(parse_options({"--system-method=sparse", "--least-damped=-1", "d.dat"}).error,
+            "--least-damped needs a whole number >= 0, not '-1'");
+  EXPECT_EQ(parse_options({"--least-damped=3", "d.dat"}).error,
+            "--least-damped applies to --system-method sparse only (the dense method finds every mode)");
+  EXPECT_NE(usage_text().find("--system-method M"), std::string::npos);
+}
+
 TEST(Options, HelpAndVersionNeedNoDeck) {
   EXPECT_TRUE(parse_options({"--help"}).error.empty());
   EXPECT_TRUE(parse_options({"--version"}).options.show_version);

@@ -56,11 +56,14 @@ TEST(SynRequest, SampleProblem1) {
   EXPECT_EQ(r.input.components, (std::vector<int>{1, 0, 1}));
   EXPECT_EQ(r.names, (std::vector<double>{2.0, 1.0, 2.0}));
   EXPECT_EQ(r.input.kdep, (std::vector<int>{0, 1, 12, 13}));
-  ASSERT_EQ(r.input.g.rows(), 4);
-  ASSERT_EQ(r.input.g.cols(), 23);
-  EXPECT_EQ(r.input.g(0, 11), -1.0);
-  EXPECT_EQ(r.input.g(3, 16), 1.0);
-  EXPECT_EQ(r.input.g.cwiseAbs().sum(), 8.0);
+  const Mat g(r.input.g_sparse);  // the reader fills the sparse G only
+  EXPECT_EQ(r.input.g.size(), 0);
+  ASSERT_EQ(g.rows(), 4);
+  ASSERT_EQ(g.cols(), 23);
+  EXPECT_EQ(g(0, 11), -1.0);
+  EXPECT_EQ(g(3, 16), 1.0);
+  EXPECT_EQ(g.cwiseAbs().sum(), 8.0);
+  EXPECT_EQ(r.input.g_sparse.nonZeros(), 8);
 }
 
 TEST(SynRequest, UnknownNameCitesPrenamElement) {

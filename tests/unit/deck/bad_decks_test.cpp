@@ -61,7 +61,7 @@ TEST(BadDecks, InlineCases) {
   EXPECT_EQ(error_of(" T\n $START IFOUT=1,$END\n"), "x.dat:2:2: error: NTYPE must be 1, 2, 3, 4 or 5, found 0");
   EXPECT_EQ(error_of(" T\n $START NTYPE=1,$END\n $COMPO IGEN=7,$END\n"),
             "x.dat:3:14: error: IGEN must be 0, 1, 2 or 3, found 7");
-  EXPECT_EQ(error_of(" T\n $START NTYPE=1,$END\n"), "x.dat:2: error: deck ends after $START NTYPE=1 at card 2: expected $COMPO");
+  EXPECT_EQ(error_of(" T\n $START NTYPE=1,$END\n"), "x.dat:2:21: error: deck ends after $START NTYPE=1 at card 2: expected $COMPO");
   EXPECT_EQ(error_of(" T\n $START NTYPE=1,$END\n $COMPO NEWDAT=1,$END\n $START NTYPE=5,$END\n"),
             "x.dat:4:2: error: expected $UPDATE after $COMPO NEWDAT=1 at card 3, found $START");
   EXPECT_EQ(error_of(" T\n $START NTYPE=4,$END\n $SHAKE NWHEEL=2,$END\n    4       5.0\n $START NTYPE=5,$END\n"),

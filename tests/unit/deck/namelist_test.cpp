@@ -171,7 +171,7 @@ TEST(Namelist, ErrorsCarryDeckCardColumn) {
   EXPECT_EQ(message(" $SHAKE LAXLE(999999)=1,2,3,$END\n"),
             "t.dat:1:27: error: values for LAXLE run past element LAXLE(1000001), beyond the size limit 1000000");
   EXPECT_EQ(message(" $SHAKE LAXLE=0*1,$END\n"), "t.dat:1:15: error: repeat count must be a positive integer, found '0'");
-  EXPECT_EQ(message(" $START NTYPE=1,\n"), "t.dat:1: error: deck ends inside namelist $START started at card 1 (no $END)");
+  EXPECT_EQ(message(" $START NTYPE=1,\n"), "t.dat:1:17: error: deck ends inside namelist $START started at card 1 (no $END)");
 }
 
 TEST(Namelist, TextAfterTheTerminatorIsWarnedAndIgnored) {

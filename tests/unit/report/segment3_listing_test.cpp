@@ -48,6 +48,45 @@ TEST(Segment3Listing, SummaryLinesAsAppendixC) {
   EXPECT_TRUE(has_line(lines, " THE MODAL DATA FILE TO GENERATE SYSTEM RESPONSE IS ON TAPE 12"));
 }
 
+TEST(Segment3Listing, SparseConstraintMatrixPrintsAsTheDenseOne) {
+  const Sp1 sp;
+  std::ostringstream dense_text, sparse_text;
+  Listing dense(dense_text), sparse(sparse_text);
+  print_constraint_matrix(dense, sp.in.g, PrintFlags{});
+  print_constraint_matrix(sparse, SpMat(sp.in.g.sparseView()), PrintFlags{});
+  EXPECT_EQ(dense_text.str(), sparse_text.str());
+  EXPECT_NE(sparse_text.str().find(" ROW    1"), std::string::npos);
+  PrintFlags no_matrix;
+  no_matrix.imatx = 1;
+  std::ostringstream none;
+  Listing quiet(none);
+  print_constraint_matrix(quiet, SpMat(sp.in.g.sparseView()), no_matrix);
+  EXPECT_TRUE(none.str().empty());
+}
+
+TEST(Segment3Listing, SparseSystemSizesAndLeastDampedTable) {
+  const Sp1 sp;
+  solve::LeastDampedModes ld;
+  ld.eigenvalues = sp.modes.eigen.modes.eigenvalues.head(4);  // two conjugate pairs
+  ld.residuals = Vec::Zero(4);
+  const CMat u = sp.modes.u_vectors.leftCols(4);
+  SparseSystemSizes sizes{20, 23, 4, 16, 80, 34, 20, 4};
+  std::ostringstream os;
+  Listing out(os);
+  print_segment3_sparse(out, sp.summary, SpMat(sp.in.g.sparseView()), sizes, {&ld, &u}, PrintFlags{});
+  const auto lines = lines_of(os.str());
+  EXPECT_TRUE(has_line(lines, " THE NUMBER OF DEGREES OF FREEDOM (NCTOTS - NROWG) IS 16"));
+  EXPECT_TRUE(has_line(lines, " NON-ZEROS OF THE REDUCED K, C, M ARE 80, 34, 20"));
+  EXPECT_TRUE(has_line(lines, " *** LEAST-DAMPED SYSTEM EIGENVALUES ***"));
+  // Appendix C's first system mode, one row per conjugate pair as the dense table prints it.
+  EXPECT_TRUE(has_line(lines, "       1       -8.15784E-01  -4.36749E+00    4.4430E+00            0.695          0.184    10  16  14"));
+  const nlohmann::json j = sparse_system_json(sp.summary, sizes, {&ld, &u});
+  EXPECT_EQ(j["system_method"], "sparse");
+  EXPECT_EQ(j["dof"], 16);
+  EXPECT_EQ(j["least_damped"].size(), 4u);
+  EXPECT_EQ(j["least_damped"][0]["principal_u"], (std::vector<int>{10, 16, 14}));
+}
+
 TEST(Segment3Listing, ConstraintMatrixAndModes) {
   const Sp1 sp;
   std::ostringstream os;

@@ -1,0 +1,182 @@
+// Dense eigen solvers on damped-chain state matrices (N masses, state n = 2N): Eigen's
+// EigenSolver/ComplexEigenSolver, raw LAPACKE dgeev/zgeev, and our dispatched solve_real /
+// solve_complex (whole: LU of E, eigenvectors both sides, ordering, checks); and the sparse
+// least_damped_modes on chains of n = 1600 and 5000 masses.
+// Eigen at N >= 800 takes minutes: registered only when DYNALIST_BENCH_LARGE=1.
+// No main() here: bench/main.cpp holds BENCHMARK_MAIN().
+#include <benchmark/benchmark.h>
+
+#include <complex>
+#define lapack_complex_float std::complex<float>
+#define lapack_complex_double std::complex<double>
+#include <lapacke.h>
+
+#include <cstdlib>
+#include <map>
+#include <memory>
+#include <string>
+
+#include <Eigen/Eigenvalues>
+
+#include "bench_matrices.hpp"
+#include "dynalist/solve/eigen.hpp"
+#include "dynalist/solve/least_damped.hpp"
+
+extern "C" {
+char* openblas_get_corename(void);
+int openblas_get_num_threads(void);
+}
+
+namespace {
+
+using namespace dynalist;
+
+// Matrices are built once per size and shared by the cases.
+const bench::Chain& chain(int masses) {
+  static std::map<int, std::unique_ptr<bench::Chain>> cache;
+  auto& slot = cache[masses];
+  if (!slot) slot = std::make_unique<bench::Chain>(bench::damped_chain(masses));
+  return *slot;
+}
+
+void set_size(benchmark::State& state, int masses) {
+  state.counters["N"] = masses;
+  state.counters["n"] = 2 * masses;
+}
+
+void eigen_real(benchmark::State& state) {
+  const int masses = static_cast<int>(state.range(0));
+  const Mat d = bench::state_matrix(chain(masses));
+  for (auto _ : state) {
+    Eigen::EigenSolver<Mat> es(d, true);
+    if (es.info() != Eigen::Success) state.SkipWithError("EigenSolver did not converge");
+    benchmark::DoNotOptimize(es.eigenvectors().data());
+  }
+  set_size(state, masses);
+}
+
+void lapack_dgeev(benchmark::State& state) {
+  const int masses = static_cast<int>(state.range(0));
+  const Mat d = bench::state_matrix(chain(masses));
+  const lapack_int n = static_cast<lapack_int>(d.rows());
+  Vec wr(n), wi(n);
+  Mat vr(n, n), a(n, n);
+  for (auto _ : state) {
+    a = d;
+    const lapack_int info =
+        LAPACKE_dgeev(LAPACK_COL_MAJOR, 'N', 'V', n, a.data(), n, wr.data(), wi.data(), nullptr, n, vr.data(), n);
+    if (info != 0) state.SkipWithError("dgeev failed");
+    benchmark::DoNotOptimize(vr.data());
+  }
+  set_size(state, masses);
+}
+
+void solve_real_whole(benchmark::State& state, solve::EigenBackend backend) {
+  const int masses = static_cast<int>(state.range(0));
+  const bench::Pencil p = bench::first_order(chain(masses));
+  solve::EigenOptions o;
+  o.backend = backend;
+  std::string ran;
+  for (auto _ : state) {
+    const solve::EigenResult r = solve::solve_real(p.e, p.f, "bench", o);
+    ran = r.backend;
+    benchmark::DoNotOptimize(r.modes.left.data());
+  }
+  state.SetLabel(ran);
+  set_size(state, masses);
+}
+
+void eigen_complex(benchmark::State& state) {
+  const int masses = static_cast<int>(state.range(0));
+  const CMat d = bench::complex_state_matrix(chain(masses));
+  for (auto _ : state) {
+    Eigen::ComplexEigenSolver<CMat> es(d, true);
+    if (es.info() != Eigen::Success) state.SkipWithError("ComplexEigenSolver did not converge");
+    benchmark::DoNotOptimize(es.eigenvectors().data());
+  }
+  set_size(state, masses);
+}
+
+void lapack_zgeev(benchmark::State& state) {
+  const int masses = static_cast<int>(state.range(0));
+  const CMat d = bench::complex_state_matrix(chain(masses));
+  const lapack_int n = static_cast<lapack_int>(d.rows());
+  CVec w(n);
+  CMat vr(n, n), a(n, n);
+  for (auto _ : state) {
+    a = d;
+    const lapack_int info = LAPACKE_zgeev(LAPACK_COL_MAJOR, 'N', 'V', n, a.data(), n, w.data(), nullptr, n, vr.data(), n);
+    if (info != 0) state.SkipWithError("zgeev failed");
+    benchmark::DoNotOptimize(vr.data());
+  }
+  set_size(state, masses);
+}
+
+void solve_complex_whole(benchmark::State& state, solve::EigenBackend backend) {
+  const int masses = static_cast<int>(state.range(0));
+  const bench::ComplexPencil p = bench::complex_first_order(chain(masses));
+  solve::EigenOptions o;
+  o.backend = backend;
+  std::string ran;
+  for (auto _ : state) {
+    const solve::EigenResult r = solve::solve_complex(p.e, p.f, "bench", o);
+    ran = r.backend;
+    benchmark::DoNotOptimize(r.modes.left.data());
+  }
+  state.SetLabel(ran);
+  set_size(state, masses);
+}
+
+void least_damped(benchmark::State& state) {
+  const int masses = static_cast<int>(state.range(0));
+  const bench::Chain& ch = chain(masses);
+  solve::LeastDampedOptions o;  // 10 modes, default shift spread
+  solve::LeastDampedModes r;
+  for (auto _ : state) {
+    r = solve::least_damped_modes(ch.m, ch.c, ch.k, o, "bench");
+    benchmark::DoNotOptimize(r.vectors.data());
+  }
+  state.counters["shifts"] = r.shifts;
+  state.counters["solves"] = r.operator_applications;
+  // Seconds per shift (one sparse LU and its Krylov-Schur iteration).
+  state.counters["per_shift"] = benchmark::Counter(r.shifts, benchmark::Counter::kIsIterationInvariantRate |
+                                                                 benchmark::Counter::kInvert);
+  state.counters["max_residual"] = r.residuals.size() ? r.residuals.maxCoeff() : 0.0;
+  state.counters["n"] = masses;
+}
+
+struct Register {
+  Register() {
+    const char* large_env = std::getenv("DYNALIST_BENCH_LARGE");
+    const bool large = large_env && std::string(large_env) == "1";
+    benchmark::AddCustomContext("openblas_core", openblas_get_corename());
+    benchmark::AddCustomContext("openblas_threads", std::to_string(openblas_get_num_threads()));
+    benchmark::AddCustomContext("dynalist_lapack_crossover_real", std::to_string(solve::kLapackCrossoverReal));
+    benchmark::AddCustomContext("dynalist_lapack_crossover_complex", std::to_string(solve::kLapackCrossoverComplex));
+    using B = solve::EigenBackend;
+    for (int masses : {16, 50, 100, 200, 400, 800, 1600}) {
+      const bool eigen_ok = large || masses < 800;
+      auto reg = [&](const std::string& name, auto fn) {
+        benchmark::RegisterBenchmark(name.c_str(), fn)->Arg(masses)->Unit(benchmark::kMillisecond)->UseRealTime();
+      };
+      if (eigen_ok) reg("eigen/EigenSolver", eigen_real);
+      reg("eigen/LAPACKE_dgeev", lapack_dgeev);
+      reg("eigen/solve_real", [](benchmark::State& s) { solve_real_whole(s, B::automatic); });
+      if (eigen_ok) reg("eigen/solve_real_eigen", [](benchmark::State& s) { solve_real_whole(s, B::eigen); });
+      reg("eigen/solve_real_lapack", [](benchmark::State& s) { solve_real_whole(s, B::lapack); });
+      if (eigen_ok) reg("eigen/ComplexEigenSolver", eigen_complex);
+      reg("eigen/LAPACKE_zgeev", lapack_zgeev);
+      reg("eigen/solve_complex", [](benchmark::State& s) { solve_complex_whole(s, B::automatic); });
+      if (eigen_ok) reg("eigen/solve_complex_eigen", [](benchmark::State& s) { solve_complex_whole(s, B::eigen); });
+      reg("eigen/solve_complex_lapack", [](benchmark::State& s) { solve_complex_whole(s, B::lapack); });
+    }
+    for (int masses : {1600, 5000})
+      benchmark::RegisterBenchmark("eigen/least_damped_modes", least_damped)
+          ->Arg(masses)
+          ->Unit(benchmark::kMillisecond)
+          ->UseRealTime()
+          ->Iterations(1);
+  }
+} register_eigen_benchmarks;
+
+}  // namespace

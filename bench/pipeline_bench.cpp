@@ -1,0 +1,265 @@
+// The pipeline stage by stage, in-process through the library (tapes in a temp folder, the
+// listing into a discarding stream): deck parsing, COMGEN, Segment 1, Segment 3 (synthesis +
+// system eigen), Segment 4 (response) and the whole deck, for Sample Problem 1 and generated
+// N-car trains (N = 1, 10, 50, 100; dynalist/deckgen/train_deck.hpp).
+//
+// The dense path for N = 50 and 100 takes minutes: it is registered only with
+// DYNALIST_BENCH_LARGE=1. The sparse path (`--system-method sparse`: no dense eigen solve,
+// the least-damped modes by shift-invert, Segment 4 by sparse direct solves) for every N.
+#include <benchmark/benchmark.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+#include <streambuf>
+#include <string>
+#include <vector>
+
+#include <unistd.h>
+
+#include <nlohmann/json.hpp>
+
+#include "dynalist/cli/driver.hpp"
+#include "dynalist/cli/options.hpp"
+#include "dynalist/datafile/file_system.hpp"
+#include "dynalist/datafile/tapes.hpp"
+#include "dynalist/deck/deck.hpp"
+#include "dynalist/deckgen/train_deck.hpp"
+#include "dynalist/model/builders.hpp"
+#include "dynalist/report/listing.hpp"
+
+// OpenBLAS's build configuration (bench/eigen_bench.cpp reports the kernel, "openblas_core").
+extern "C" char* openblas_get_config(void);
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace dynalist;
+
+bool large_runs_enabled() {
+  const char* v = std::getenv("DYNALIST_BENCH_LARGE");
+  return v && std::string(v) == "1";
+}
+
+class Discard : public std::streambuf {
+ protected:
+  int overflow(int c) override { return c; }
+  std::streamsize xsputn(const char*, std::streamsize n) override { return n; }
+};
+
+std::string read_text(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw std::runtime_error("cannot read " + path);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+struct DeckSource {
+  std::string name;  // "sample1", "train10"
+  std::string text;
+  int cars = 0;      // 0 for Sample Problem 1
+};
+
+DeckSource sample1() { return {"sample1", read_text(std::string(DYNALIST_SOURCE_DIR) + "/decks/sample1.dat"), 0}; }
+
+DeckSource train(int cars) {
+  deckgen::TrainDeckOptions o;
+  o.cars = cars;
+  return {"train" + std::to_string(cars), deckgen::train_deck(o), cars};
+}
+
+class TempFolder {
+ public:
+  TempFolder() {
+    std::string t = (fs::temp_directory_path() / "dynalist_bench_XXXXXX").string();
+    if (!mkdtemp(t.data())) throw std::runtime_error("mkdtemp failed");
+    path_ = t;
+  }
+  ~TempFolder() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  TempFolder(const TempFolder&) = delete;
+  TempFolder& operator=(const TempFolder&) = delete;
+  std::string str() const { return path_.string(); }
+
+ private:
+  fs::path path_;
+};
+
+// dense: Segment 3 eigen + modal response; direct: the same with --response-method direct;
+// sparse: --system-method sparse (no dense eigen solve).
+enum class Path { dense, direct, sparse };
+
+cli::Options bench_options(Path path) {
+  cli::Options o;
+  o.no_plots = true;
+  if (path == Path::direct) o.response_method = solve::ResponseMethod::direct;
+  if (path == Path::sparse) o.system_method = cli::SystemMethod::sparse;
+  return o;
+}
+
+// One in-process run of a deck: what `dynalist --no-plots` holds, with the listing discarded.
+class Pipeline {
+ public:
+  Pipeline(const DeckSource& src, Path path)
+      : options_(bench_options(path)),
+        deck_(deck::parse_deck(src.text, src.name + ".dat", diags_)),
+        fs_(datafile::real_file_system()),
+        tapes_(folder_.str(), *fs_),
+        ctx_{options_, deck_, listing_, diags_, tapes_, cases_, nullptr, 0} {
+    tapes_.lock();
+  }
+  // Runs the cases of the given NTYPE (in deck order); the JSON of earlier runs is dropped first.
+  void run(int ntype) {
+    cases_ = nlohmann::json::array();
+    for (const auto& c : deck_.cases)
+      if (c.ntype == ntype) run_case(c);
+  }
+  void run_all() {
+    cases_ = nlohmann::json::array();
+    for (const auto& c : deck_.cases) run_case(c);
+  }
+  const nlohmann::json& cases() const { return cases_; }
+
+ private:
+  void run_case(const deck::Case& c) {
+    ++ctx_.case_number;
+    switch (c.ntype) {
+      case 1: cli::run_segment1(ctx_, c); break;
+      case 2: cli::run_segment2(ctx_, c); break;
+      case 3: cli::run_segment3(ctx_, c); break;
+      case 4: cli::run_segment4(ctx_, c); break;
+      default: break;
+    }
+  }
+
+  TempFolder folder_;
+  cli::Options options_;
+  Diagnostics diags_;
+  deck::Deck deck_;
+  Discard discard_;
+  std::ostream null_{&discard_};
+  report::Listing listing_{null_};
+  std::unique_ptr<datafile::FileSystem> fs_;
+  datafile::Tapes tapes_;
+  nlohmann::json cases_ = nlohmann::json::array();
+  cli::RunContext ctx_;
+};
+
+void label_sizes(benchmark::State& state, const DeckSource& src) {
+  if (src.cars == 0) return;
+  deckgen::TrainDeckOptions o;
+  o.cars = src.cars;
+  const auto s = deckgen::train_sizes(o);
+  state.counters["cars"] = src.cars;
+  state.counters["dof"] = s.nindep;
+  state.counters["nuncot"] = s.nuncot;
+}
+
+void parse_deck(benchmark::State& state, const DeckSource& src) {
+  for (auto _ : state) {
+    Diagnostics diags;
+    deck::Deck d = deck::parse_deck(src.text, src.name + ".dat", diags);
+    benchmark::DoNotOptimize(d.cases.data());
+  }
+  state.SetBytesProcessed(static_cast<int64_t>(state.iterations()) * static_cast<int64_t>(src.text.size()));
+  label_sizes(state, src);
+}
+
+void generate_deck(benchmark::State& state, int cars) {
+  deckgen::TrainDeckOptions o;
+  o.cars = cars;
+  for (auto _ : state) {
+    std::string text = deckgen::train_deck(o);
+    benchmark::DoNotOptimize(text.data());
+  }
+}
+
+// COMGEN of one of Sample Problem 1's components (case 0 the car, case 1 the truck).
+void comgen(benchmark::State& state, std::size_t case_index) {
+  const DeckSource src = sample1();
+  Diagnostics parse_diags;
+  const deck::Deck d = deck::parse_deck(src.text, "sample1.dat", parse_diags);
+  const deck::Case& c = d.cases.at(case_index);
+  for (auto _ : state) {
+    Diagnostics diags;
+    model::ComgenResult r = model::build_comgen(*c.group, *c.comgen, c.update ? &*c.update : nullptr, diags);
+    benchmark::DoNotOptimize(r.model.stiffness.data());
+  }
+}
+
+void segment1(benchmark::State& state, const DeckSource& src) {
+  Pipeline p(src, Path::dense);
+  for (auto _ : state) p.run(1);
+  label_sizes(state, src);
+}
+
+void segment3(benchmark::State& state, const DeckSource& src, Path path) {
+  Pipeline p(src, path);
+  p.run(1);
+  for (auto _ : state) p.run(3);
+  label_sizes(state, src);
+}
+
+void segment4(benchmark::State& state, const DeckSource& src, Path path) {
+  Pipeline p(src, path);
+  p.run(1);
+  p.run(3);
+  for (auto _ : state) p.run(4);
+  label_sizes(state, src);
+}
+
+// Parse to listing and JSON text, no plots: what `dynalist --no-plots --json F DECK` does in-process.
+void whole_deck(benchmark::State& state, const DeckSource& src, Path path) {
+  for (auto _ : state) {
+    Pipeline p(src, path);
+    p.run_all();
+    std::string json = p.cases().dump(2);
+    benchmark::DoNotOptimize(json.data());
+  }
+  label_sizes(state, src);
+}
+
+const bool registered = [] {
+  const bool large = large_runs_enabled();
+  benchmark::AddCustomContext("openblas_config", openblas_get_config());
+  const char* coretype = std::getenv("OPENBLAS_CORETYPE");
+  benchmark::AddCustomContext("OPENBLAS_CORETYPE", coretype ? coretype : "unset");
+  std::vector<DeckSource> decks = {sample1()};
+  for (int cars : {1, 10, 50, 100}) decks.push_back(train(cars));
+
+  for (int cars : {1, 10, 50, 100})
+    benchmark::RegisterBenchmark(("deckgen/train" + std::to_string(cars)).c_str(), generate_deck, cars)
+        ->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("comgen/sample1_car", comgen, std::size_t{0})->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("comgen/sample1_truck", comgen, std::size_t{1})->Unit(benchmark::kMicrosecond);
+  for (const auto& d : decks) {
+    const bool dense_ok = d.cars < 50 || large;
+    benchmark::RegisterBenchmark(("parse/" + d.name).c_str(), parse_deck, d)->Unit(benchmark::kMicrosecond);
+    benchmark::RegisterBenchmark(("segment1/" + d.name).c_str(), segment1, d)->Unit(benchmark::kMillisecond);
+    if (dense_ok) {
+      benchmark::RegisterBenchmark(("segment3/dense/" + d.name).c_str(), segment3, d, Path::dense)
+          ->Unit(benchmark::kMillisecond)->UseRealTime();
+      benchmark::RegisterBenchmark(("segment4/modal/" + d.name).c_str(), segment4, d, Path::dense)
+          ->Unit(benchmark::kMillisecond)->UseRealTime();
+      benchmark::RegisterBenchmark(("segment4/direct/" + d.name).c_str(), segment4, d, Path::direct)
+          ->Unit(benchmark::kMillisecond)->UseRealTime();
+      benchmark::RegisterBenchmark(("whole_deck/dense/" + d.name).c_str(), whole_deck, d, Path::dense)
+          ->Unit(benchmark::kMillisecond)->UseRealTime();
+    }
+    benchmark::RegisterBenchmark(("segment3/sparse/" + d.name).c_str(), segment3, d, Path::sparse)
+        ->Unit(benchmark::kMillisecond)->UseRealTime();
+    benchmark::RegisterBenchmark(("segment4/sparse/" + d.name).c_str(), segment4, d, Path::sparse)
+        ->Unit(benchmark::kMillisecond)->UseRealTime();
+    benchmark::RegisterBenchmark(("whole_deck/sparse/" + d.name).c_str(), whole_deck, d, Path::sparse)
+        ->Unit(benchmark::kMillisecond)->UseRealTime();
+  }
+  return true;
+}();
+
+}  // namespace

@@ -1,0 +1,299 @@
+// Least-damped modes of (lambda^2 M + lambda C + K) q = 0 by shift-invert Krylov-Schur.
+//
+// Linearisation, used only implicitly: z = [q ; lambda q], A z = lambda B z with
+// A = [[0, I], [-K, -C]], B = blockdiag(I, M). The shift-invert operator S = (A - sigma B)^-1 B
+// applied to x = [x1 ; x2] needs one solve with P(sigma) = sigma^2 M + sigma C + K:
+//   y1 = -P(sigma)^-1 (M (x2 + sigma x1) + C x1),   y2 = x1 + sigma y1,
+// and its eigenvalues theta = 1 / (lambda - sigma): the largest |theta| are the lambda nearest
+// sigma. One sparse complex LU (KLU) per shift; nothing of size n x n is formed densely.
+//
+// Shifts. sigma = i omega on the imaginary axis. Each shift returns the `per_shift` eigenvalues
+// nearest it, so the disc |lambda - sigma| < r (r = distance of the farthest) holds no others.
+// Once the `count` least-damped modes found so far reach depth d (the count-th largest real part
+// is -d), every eigenvalue with real part above -d lies in the strip |Re| <= d; the discs are
+// checked to cover that strip from 0 to the highest shift frequency, and shifts are added in
+// the middle of every gap until they do (at most options.max_added_shifts). Modes above the highest
+// shift frequency are found only when a disc reaches them.
+#include "dynalist/solve/least_damped.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+#include "dynalist/core/error.hpp"
+#include "dynalist/solve/sparse_direct.hpp"
+#include "least_damped_krylov.hpp"
+
+namespace dynalist::solve {
+namespace {
+
+constexpr double kTwoPi = 6.283185307179586476925286766559;
+// Default spread (Hz): the rail-vehicle band (carbody modes near 1 Hz, hunting 1-10 Hz, bogie
+// and wheelset modes up to 20 Hz), denser at the low end where the least-damped modes live.
+const double kDefaultShiftsHz[] = {0.1, 0.3, 0.6, 1.0, 1.5, 2.0, 3.0, 4.5, 6.0, 8.0, 10.0, 13.0, 16.0, 20.0};
+constexpr double kRealTolerance = 1e-9;  // |Im lambda| below this relative size: a real eigenvalue
+constexpr double kSameValue = 1e-7;      // two finds of one eigenvalue agree to this relative size
+constexpr double kSameSpace = 1e-3;      // ... and their vectors are dependent to this size
+
+struct Pencil {
+  Eigen::Index n = 0;
+  CSpMat m, c, k;
+  double norm_m = 0, norm_c = 0, norm_k = 0;  // Frobenius norms
+
+  CSpMat at(cplx s) const {
+    CSpMat p = (s * s) * m + s * c + k;
+    p.makeCompressed();
+    return p;
+  }
+  double residual(cplx lambda, const CVec& q) const {
+    const CVec r = (lambda * lambda) * (m * q) + lambda * (c * q) + k * q;
+    const double a = std::abs(lambda);
+    const double scale = (a * a * norm_m + a * norm_c + norm_k) * q.norm();
+    return scale > 0 ? r.norm() / scale : r.norm();
+  }
+};
+
+struct Mode {
+  cplx value;  // Im >= 0 (the positive-imaginary member represents a pair)
+  CVec q;      // unit norm, largest entry real positive
+};
+
+// Unit norm, largest-magnitude entry real and positive (a deterministic phase).
+void normalise(CVec& q) {
+  Eigen::Index big = 0;
+  q.cwiseAbs().maxCoeff(&big);
+  const cplx top = q(big);
+  if (std::abs(top) > 0) q *= std::conj(top) / std::abs(top);
+  q /= q.norm();
+  q(big) = cplx(q(big).real(), 0);
+}
+
+CVec start_vector(Eigen::Index dim, std::uint64_t state) {
+  CVec v(dim);
+  for (Eigen::Index i = 0; i < dim; ++i) {
+    double part[2];
+    for (double& p : part) {
+      state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+      p = static_cast<double>(state >> 11) * 0x1.0p-53 - 0.5;
+    }
+    v(i) = cplx(part[0], part[1]);
+  }
+  return v;
+}
+
+struct ShiftResult {
+  int applications = 0;
+  std::vector<cplx> values;
+  std::vector<CVec> vectors;
+  double radius = 0;
+};
+
+ShiftResult solve_at_shift(const Pencil& p, ComplexSparseLu& lu, cplx sigma, int per_shift,
+                           const LeastDampedOptions& options, const std::string& subject) {
+  lu.factor(p.at(sigma));
+  const Eigen::Index n = p.n;
+  CMat rhs(n, 1);
+  auto op = [&](const CVec& x, CVec& y) {
+    rhs.col(0) = p.m * (x.tail(n) + sigma * x.head(n)) + p.c * x.head(n);
+    const CMat y1 = -lu.solve(rhs);
+    y.resize(2 * n);
+    y.head(n) = y1.col(0);
+    y.tail(n) = x.head(n) + sigma * y1.col(0);
+  };
+  // Start in the range of S (one application of S to a pseudo-random vector).
+  CVec start;
+  op(start_vector(2 * n, 0x2545F4914F6CDD1DULL), start);
+  detail::KrylovOptions ko;
+  ko.wanted = per_shift;
+  ko.basis = std::max(2 * per_shift + 1, per_shift + 20);
+  ko.tolerance = std::max(options.tolerance, 1e-15);
+  ko.max_restarts = options.max_iterations;
+  const detail::KrylovResult kr = detail::krylov_schur(op, start, ko, subject);
+
+  ShiftResult out;
+  out.applications = kr.operator_applications + 1;
+  for (Eigen::Index i = 0; i < kr.values.size(); ++i) {
+    const cplx lambda = sigma + cplx(1, 0) / kr.values(i);
+    // z = [q ; lambda q]: least-squares q from both halves.
+    const CVec z = kr.vectors.col(i);
+    CVec q = (z.head(n) + std::conj(lambda) * z.tail(n)) / (1 + std::norm(lambda));
+    out.values.push_back(lambda);
+    out.vectors.push_back(std::move(q));
+    out.radius = std::max(out.radius, std::abs(lambda - sigma));
+  }
+  return out;
+}
+
+// Adds a find unless the same mode is already known (same eigenvalue, vector in the span of the
+// vectors already kept for it: a multiple eigenvalue keeps one vector per dimension).
+void merge(std::vector<Mode>& modes, cplx lambda, CVec q) {
+  const double a = std::max(std::abs(lambda), std::numeric_limits<double>::min());
+  if (lambda.imag() < -kRealTolerance * a) return;  // its conjugate is nearer the shift: found too
+  if (std::abs(lambda.imag()) <= kRealTolerance * a) {
+    lambda = cplx(lambda.real(), 0);
+    normalise(q);
+    q = q.real().cast<cplx>();  // a real eigenvalue of a real pencil has a real vector
+  }
+  normalise(q);
+  std::vector<const CVec*> same;
+  for (const Mode& m : modes)
+    if (std::abs(m.value - lambda) <= kSameValue * a) same.push_back(&m.q);
+  if (!same.empty()) {
+    CMat basis(q.size(), static_cast<Eigen::Index>(same.size()));
+    for (std::size_t j = 0; j < same.size(); ++j) basis.col(static_cast<Eigen::Index>(j)) = *same[j];
+    Eigen::HouseholderQR<CMat> qr(basis);
+    const CMat Q = qr.householderQ() * CMat::Identity(q.size(), basis.cols());
+    if ((q - Q * (Q.adjoint() * q)).norm() <= kSameSpace) return;
+  }
+  modes.push_back({lambda, std::move(q)});
+}
+
+// Representatives ordered by decreasing real part, then increasing imaginary part.
+void order(std::vector<Mode>& modes) {
+  std::stable_sort(modes.begin(), modes.end(), [](const Mode& x, const Mode& y) {
+    if (x.value.real() != y.value.real()) return x.value.real() > y.value.real();
+    return x.value.imag() < y.value.imag();
+  });
+}
+
+// Depth d of the count least-damped modes (pairs count as two); infinity when fewer are known.
+double depth(const std::vector<Mode>& ordered, int count) {
+  int taken = 0;
+  for (const Mode& m : ordered) {
+    taken += m.value.imag() > 0 ? 2 : 1;
+    if (taken >= count) return -m.value.real();
+  }
+  return std::numeric_limits<double>::infinity();
+}
+
+struct Disc {
+  double omega, radius;
+};
+
+// Midpoints of the stretches of [0, top] that no disc covers at distance d from the axis.
+std::vector<double> gaps(std::vector<Disc> discs, double d, double top) {
+  std::vector<std::pair<double, double>> cover;
+  for (const Disc& c : discs)
+    if (c.radius > d) {
+      const double h = std::sqrt(c.radius * c.radius - d * d);
+      cover.emplace_back(c.omega - h, c.omega + h);
+    }
+  std::sort(cover.begin(), cover.end());
+  std::vector<double> mid;
+  const double slack = 1e-9 * std::max(top, 1.0);
+  double reached = 0;
+  for (const auto& [lo, hi] : cover) {
+    if (lo > reached + slack) mid.push_back(0.5 * (reached + std::min(lo, top)));
+    reached = std::max(reached, hi);
+    if (reached >= top) break;
+  }
+  if (reached + slack < top) mid.push_back(0.5 * (reached + top));
+  return mid;
+}
+
+}  // namespace
+
+LeastDampedModes least_damped_modes(const SpMat& mass, const SpMat& damping, const SpMat& stiffness,
+                                    const LeastDampedOptions& options, const std::string& subject) {
+  const Eigen::Index n = mass.rows();
+  if (n == 0 || mass.cols() != n || damping.rows() != n || damping.cols() != n || stiffness.rows() != n ||
+      stiffness.cols() != n)
+    throw NumericalError(subject, "the M, C and K matrices of the least-damped mode search are not square of one size");
+  if (options.count < 1 || !(options.tolerance > 0) || options.max_iterations < 1 || options.max_added_shifts < 0)
+    throw NumericalError(subject, "least-damped mode search: count, tolerance and max_iterations must be positive");
+  Pencil p;
+  p.n = n;
+  p.m = mass.cast<cplx>();
+  p.c = damping.cast<cplx>();
+  p.k = stiffness.cast<cplx>();
+  p.norm_m = mass.norm();
+  p.norm_c = damping.norm();
+  p.norm_k = stiffness.norm();
+  if (!std::isfinite(p.norm_m + p.norm_c + p.norm_k))
+    throw NumericalError(subject, "the M, C and K matrices contain a non-finite value");
+
+  std::vector<double> omegas;
+  if (options.shifts_hz.empty())
+    for (double f : kDefaultShiftsHz) omegas.push_back(kTwoPi * f);
+  else
+    for (double f : options.shifts_hz) omegas.push_back(kTwoPi * std::abs(f));
+  std::sort(omegas.begin(), omegas.end());
+  omegas.erase(std::unique(omegas.begin(), omegas.end()), omegas.end());
+  const double top = omegas.back();
+  // Enough per shift that one disc can hold all wanted modes, bounded by the dimension.
+  const int per_shift = static_cast<int>(std::min<Eigen::Index>(std::max(options.count, 12), 2 * n));
+
+  LeastDampedModes out;
+  ComplexSparseLu lu(subject);
+  std::vector<Mode> modes;
+  std::vector<Disc> discs;
+  auto run = [&](double omega) {
+    ShiftResult r;
+    try {
+      r = solve_at_shift(p, lu, cplx(0, omega), per_shift, options, subject);
+    } catch (const NumericalError&) {  // the shift hit an eigenvalue: move it slightly, once
+      omega = omega * (1 + 1e-6) + 1e-9;
+      r = solve_at_shift(p, lu, cplx(0, omega), per_shift, options, subject);
+    }
+    for (std::size_t i = 0; i < r.values.size(); ++i) merge(modes, r.values[i], std::move(r.vectors[i]));
+    discs.push_back({omega, r.radius});
+    ++out.shifts;
+    out.operator_applications += r.applications;
+  };
+  for (double omega : omegas) run(omega);
+
+  int added = 0;
+  bool covered = per_shift >= 2 * n;  // every eigenvalue was found at each shift
+  while (!covered) {
+    order(modes);
+    double d = depth(modes, options.count);
+    if (!std::isfinite(d)) break;
+    double right = 0;  // unstable modes reach into Re > 0: cover them as deep
+    for (const Mode& m : modes) right = std::max(right, m.value.real());
+    const std::vector<double> todo = gaps(discs, std::max(std::abs(d), right), top);
+    if (todo.empty()) {
+      covered = true;
+      break;
+    }
+    if (added + static_cast<int>(todo.size()) > options.max_added_shifts) break;
+    for (double omega : todo) run(omega);
+    added += static_cast<int>(todo.size());
+  }
+  if (!covered)
+    out.warnings.push_back("the shifts do not cover the least-damped strip after " + std::to_string(added) +
+                           " added shifts: a least-damped mode may be missing");
+
+  order(modes);
+  std::vector<cplx> values;
+  std::vector<CVec> vectors;
+  for (const Mode& m : modes) {
+    if (static_cast<int>(values.size()) >= options.count) break;
+    if (m.value.imag() > 0) {  // a pair: negative-imaginary member first, kept whole
+      values.push_back(std::conj(m.value));
+      vectors.push_back(m.q.conjugate());
+    }
+    values.push_back(m.value);
+    vectors.push_back(m.q);
+  }
+  const Eigen::Index k = static_cast<Eigen::Index>(values.size());
+  out.eigenvalues.resize(k);
+  out.vectors.resize(n, k);
+  out.residuals.resize(k);
+  int loose = 0;
+  for (Eigen::Index j = 0; j < k; ++j) {
+    out.eigenvalues(j) = values[static_cast<std::size_t>(j)];
+    out.vectors.col(j) = vectors[static_cast<std::size_t>(j)];
+    out.residuals(j) = p.residual(out.eigenvalues(j), out.vectors.col(j));
+    if (!(out.residuals(j) <= options.tolerance)) ++loose;
+  }
+  if (loose > 0)
+    out.warnings.push_back(std::to_string(loose) + " least-damped mode(s) have a relative residual above " +
+                           std::to_string(options.tolerance));
+  if (k < options.count)
+    out.warnings.push_back("only " + std::to_string(k) + " of the " + std::to_string(options.count) +
+                           " requested least-damped modes were found");
+  return out;
+}
+
+}  // namespace dynalist::solve

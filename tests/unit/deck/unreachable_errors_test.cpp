@@ -1,0 +1,64 @@
+// Deck-reader errors no bad deck can show (docs/errors.md says why for each): shown here
+// through the library, each with its message and location.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "dynalist/deck/deck.hpp"
+#include "dynalist/deck/namelist.hpp"
+
+namespace dynalist::deck {
+namespace {
+
+std::string read_error(const std::string& path) {
+  Diagnostics diags;
+  try {
+    read_deck(path, diags);
+  } catch (const InputError& e) {
+    return e.formatted();
+  }
+  return "no error";
+}
+
+// read_namelists (namelist-only text, used by tools and tests) has no case driver to say which
+// group was expected.
+TEST(UnreachableDeck, StrayCardInNamelistOnlyText) {
+  Diagnostics diags;
+  try {
+    read_namelists(" $START NTYPE=1,$END\n   1 2\n", "t.dat", diags);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.formatted(), "t.dat:2:4: error: card 2 is not the start of a namelist group");
+  }
+}
+
+// A deck reaches this only with more than 4,000,000 values (half a gigabyte of elements): the
+// same rule with a lowered limit.
+TEST(UnreachableDeck, TooManyElementsWithALoweredLimit) {
+  Diagnostics diags;
+  NamelistOptions opt;
+  opt.limits.max_array_elements = 5;
+  try {
+    read_namelists(" $COMPO NU=2,NFREE=3,PHI=3*1.,3*2.,$END\n", "t.dat", diags, opt);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.formatted(), "t.dat:1:31: error: too many elements for PHI (size limit 5)");
+  }
+  opt.limits.max_array_elements = 6;
+  EXPECT_EQ(read_namelists(" $COMPO NU=2,NFREE=3,PHI=3*1.,3*2.,$END\n", "t.dat", diags, opt).at(0).arrays().at("PHI").elements.size(),
+            6U);
+}
+
+TEST(UnreachableDeck, MissingDeckFile) {
+  EXPECT_EQ(read_error("/nonexistent/deck.dat"), "/nonexistent/deck.dat: error: cannot read the deck file");
+}
+
+// A folder opens as a file but cannot be read: the read error, not "deck is empty".
+TEST(UnreachableDeck, UnreadableDeckFile) {
+  const std::string folder = std::filesystem::temp_directory_path().string();
+  EXPECT_EQ(read_error(folder), folder + ": error: error while reading the deck file");
+}
+
+}  // namespace
+}  // namespace dynalist::deck

@@ -1,0 +1,209 @@
+// The two dense eigen backends (Eigen below the crossover, LAPACK dgeev/zgeev above) give the
+// same modes: eigenvalues, biorthogonality, trace, ordering, exact pairs; dispatch and failures.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "dynalist/core/error.hpp"
+#include "dynalist/solve/eigen.hpp"
+
+using namespace dynalist;
+using solve::EigenBackend;
+using solve::EigenOptions;
+using solve::EigenResult;
+
+namespace {
+
+Mat random_real(Eigen::Index n, unsigned seed) {
+  std::mt19937 gen(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Mat a(n, n);
+  for (Eigen::Index j = 0; j < n; ++j)
+    for (Eigen::Index i = 0; i < n; ++i) a(i, j) = u(gen);
+  return a;
+}
+
+CMat random_complex(Eigen::Index n, unsigned seed) {
+  CMat a(n, n);
+  a.real() = random_real(n, seed);
+  a.imag() = random_real(n, seed + 1000);
+  return a;
+}
+
+// A well-conditioned E (diagonally dominant) so E^-1 F is an ordinary random matrix.
+template <class M>
+M regular_e(const M& noise) {
+  const Eigen::Index n = noise.rows();
+  return M::Identity(n, n) * static_cast<double>(n) + noise;
+}
+
+EigenOptions with(EigenBackend b) {
+  EigenOptions o;
+  o.backend = b;
+  return o;
+}
+
+// Invariants every result must show, whichever backend ran.
+void expect_invariants(const EigenResult& r, const CMat& E, const CMat& F) {
+  const Eigen::Index m = r.modes.eigenvalues.size();
+  ASSERT_EQ(m, E.rows());
+  EXPECT_NEAR(std::abs(r.trace - r.modes.eigenvalues.sum()), 0.0, 1e-10 * (1 + r.modes.eigenvalues.cwiseAbs().sum()));
+  const CMat bi = r.modes.left.transpose() * E * r.modes.right;
+  EXPECT_LT((bi - CMat::Identity(m, m)).cwiseAbs().maxCoeff(), 1e-9);
+  const CMat lam = r.modes.eigenvalues.asDiagonal();
+  EXPECT_LT((F * r.modes.right - E * r.modes.right * lam).norm(), 1e-10 * F.norm() * std::sqrt(double(m)));
+  for (Eigen::Index k = 0; k < m; ++k) EXPECT_NEAR(r.modes.right.col(k).norm(), 1.0, 1e-12);
+  for (Eigen::Index k = 1; k < m; ++k)
+    EXPECT_LE(std::abs(r.modes.eigenvalues(k - 1)), std::abs(r.modes.eigenvalues(k)) * (1 + 1e-10));
+  EXPECT_TRUE(r.diagonalizes) << "off-diagonal " << r.off_diagonal;
+  // The printed check matrix is chi^T F psi (diagonal Lambda), however it was computed.
+  const CMat check = r.modes.left.transpose() * F * r.modes.right;
+  EXPECT_LT((r.diagonalized - check).norm(), 1e-9 * (1 + check.norm()));
+  EXPECT_LT((r.diagonalized.diagonal() - r.modes.eigenvalues).norm(), 1e-9 * (1 + r.modes.eigenvalues.norm()));
+}
+
+void expect_same_values(const EigenResult& a, const EigenResult& b) {
+  ASSERT_EQ(a.modes.eigenvalues.size(), b.modes.eigenvalues.size());
+  for (Eigen::Index k = 0; k < a.modes.eigenvalues.size(); ++k) {
+    const cplx x = a.modes.eigenvalues(k), y = b.modes.eigenvalues(k);
+    EXPECT_LE(std::abs(x - y), 1e-9 * std::abs(x)) << "mode " << k << ": " << x << " vs " << y;
+  }
+}
+
+class RealBackends : public ::testing::TestWithParam<int> {};
+class ComplexBackends : public ::testing::TestWithParam<int> {};
+
+}  // namespace
+
+TEST_P(RealBackends, LapackAndEigenAgreeOnRandomPencils) {
+  const int n = GetParam();
+  const Mat E = regular_e(random_real(n, 11u + unsigned(n)));
+  const Mat F = random_real(n, 23u + unsigned(n)) * 5.0;
+  const EigenResult e = solve::solve_real(E, F, "test", with(EigenBackend::eigen));
+  const EigenResult l = solve::solve_real(E, F, "test", with(EigenBackend::lapack));
+  EXPECT_EQ(e.backend, "eigen");
+  EXPECT_EQ(l.backend, "lapack");
+  expect_invariants(e, E.cast<cplx>(), F.cast<cplx>());
+  expect_invariants(l, E.cast<cplx>(), F.cast<cplx>());
+  expect_same_values(e, l);
+  // A real D: real trace, and every complex eigenvalue an exact conjugate pair, negative first.
+  EXPECT_EQ(l.trace.imag(), 0.0);
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const cplx v = l.modes.eigenvalues(k);
+    if (v.imag() == 0) continue;
+    ASSERT_LT(v.imag(), 0) << "mode " << k;
+    ASSERT_LT(k + 1, n);
+    EXPECT_EQ(l.modes.eigenvalues(k + 1), std::conj(v));
+    EXPECT_EQ(l.modes.right.col(k + 1), l.modes.right.col(k).conjugate());
+    EXPECT_EQ(l.modes.left.col(k + 1), l.modes.left.col(k).conjugate());
+    ++k;
+  }
+  // The two condition estimates measure the same 1-norm quantity of psi (phases differ, and
+  // they are estimates): within a factor 10.
+  EXPECT_GT(l.condition, e.condition / 10);
+  EXPECT_LT(l.condition, e.condition * 10);
+}
+
+TEST_P(ComplexBackends, LapackAndEigenAgreeOnRandomPencils) {
+  const int n = GetParam();
+  const CMat E = regular_e(random_complex(n, 31u + unsigned(n)));
+  const CMat F = random_complex(n, 47u + unsigned(n)) * 5.0;
+  const EigenResult e = solve::solve_complex(E, F, "test", with(EigenBackend::eigen));
+  const EigenResult l = solve::solve_complex(E, F, "test", with(EigenBackend::lapack));
+  EXPECT_EQ(e.backend, "eigen");
+  EXPECT_EQ(l.backend, "lapack");
+  expect_invariants(e, E, F);
+  expect_invariants(l, E, F);
+  expect_same_values(e, l);
+  EXPECT_GT(l.condition, e.condition / 10);
+  EXPECT_LT(l.condition, e.condition * 10);
+}
+
+INSTANTIATE_TEST_SUITE_P(Sizes, RealBackends, ::testing::Values(1, 2, 7, 40, 121, 260));
+INSTANTIATE_TEST_SUITE_P(Sizes, ComplexBackends, ::testing::Values(1, 3, 8, 40, 130));
+
+TEST(EigenDispatch, AutomaticSwitchesToLapackAtTheCrossover) {
+  const EigenOptions automatic;
+  for (int n : {automatic.lapack_crossover_real - 1, automatic.lapack_crossover_real}) {
+    const Mat E = regular_e(random_real(n, 5));
+    const Mat F = random_real(n, 6);
+    const EigenResult r = solve::solve_real(E, F, "test", automatic);
+    EXPECT_EQ(r.backend, n >= solve::kLapackCrossoverReal ? "lapack" : "eigen") << n;
+  }
+  for (int n : {automatic.lapack_crossover_complex - 1, automatic.lapack_crossover_complex}) {
+    const CMat E = regular_e(random_complex(n, 7));
+    const CMat F = random_complex(n, 8);
+    const EigenResult r = solve::solve_complex(E, F, "test", automatic);
+    EXPECT_EQ(r.backend, n >= solve::kLapackCrossoverComplex ? "lapack" : "eigen") << n;
+  }
+  EXPECT_EQ(solve::choose_backend(10, true, with(EigenBackend::lapack)), EigenBackend::lapack);
+  EXPECT_EQ(solve::choose_backend(100000, false, with(EigenBackend::eigen)), EigenBackend::eigen);
+}
+
+TEST(EigenDispatch, ForcedNonConvergenceThrowsNamingTheSubject) {
+  EigenOptions o = with(EigenBackend::eigen);
+  o.max_iterations = 1;  // one QR sweep in all cannot deflate a 30 x 30 random matrix
+  const Mat F = random_real(30, 3);
+  const Mat E = Mat::Identity(30, 30);
+  try {
+    solve::solve_real(E, F, "component 4.00", o);
+    FAIL() << "no NumericalError";
+  } catch (const NumericalError& e) {
+    EXPECT_EQ(e.subject(), "component 4.00");
+    EXPECT_NE(std::string(e.what()).find("did not converge"), std::string::npos) << e.what();
+  }
+  try {
+    solve::solve_complex(E.cast<cplx>(), random_complex(30, 4), "system", o);
+    FAIL() << "no NumericalError";
+  } catch (const NumericalError& e) {
+    EXPECT_EQ(e.subject(), "system");
+    EXPECT_NE(std::string(e.what()).find("did not converge"), std::string::npos) << e.what();
+  }
+  // The same matrices converge with the default iteration limit.
+  o.max_iterations = 0;
+  EXPECT_NO_THROW(solve::solve_real(E, F, "component 4.00", o));
+}
+
+TEST(EigenLapack, SingularEIsReported) {
+  Mat E = Mat::Identity(6, 6);
+  E(3, 3) = 0;
+  const Mat F = random_real(6, 9);
+  EXPECT_THROW(solve::solve_real(E, F, "x", with(EigenBackend::lapack)), NumericalError);
+  EXPECT_THROW(solve::solve_complex(E.cast<cplx>(), F.cast<cplx>(), "x", with(EigenBackend::lapack)),
+               NumericalError);
+  Mat rank_deficient = random_real(6, 10);
+  rank_deficient.col(5) = rank_deficient.col(0) + rank_deficient.col(1);  // singular up to rounding
+  try {
+    solve::solve_real(rank_deficient, F, "component 2.00", with(EigenBackend::lapack));
+    FAIL() << "no NumericalError";
+  } catch (const NumericalError& e) {
+    EXPECT_EQ(e.subject(), "component 2.00");
+    EXPECT_NE(std::string(e.what()).find("singular"), std::string::npos);
+  }
+}
+
+TEST(EigenLapack, DefectiveMatrixDoesNotDiagonalizeOnEitherPath) {
+  // Free-free rigid body: p'' = 0 twice (a Jordan block at 0) beside an oscillator.
+  Mat E = Mat::Identity(4, 4), F = Mat::Zero(4, 4);
+  F(0, 2) = 1;               // p1' = v1
+  F(1, 3) = 1;               // p2' = v2
+  F(3, 1) = -4;              // v2' = -4 p2
+  for (EigenBackend b : {EigenBackend::eigen, EigenBackend::lapack}) {
+    const EigenResult r = solve::solve_real(E, F, "t", with(b));
+    EXPECT_FALSE(r.diagonalizes) << r.backend;
+    EXPECT_FALSE(r.warnings.empty()) << r.backend;  // ill-conditioned eigenvector matrix
+  }
+}
+
+TEST(EigenLapack, DampedOscillatorMatchesClosedForm) {
+  // m p'' + c p' + k p = 0: lambda = -c/2m -+ i sqrt(k/m - (c/2m)^2), negative-imaginary first.
+  Mat E(2, 2), F(2, 2);
+  E << 1, 0, 0, 2.0;
+  F << 0, 1, -8.0, -0.4;
+  const EigenResult r = solve::solve_real(E, F, "t", with(EigenBackend::lapack));
+  const double sigma = -0.1, omega = std::sqrt(4.0 - 0.01);
+  EXPECT_NEAR(r.modes.eigenvalues(0).real(), sigma, 1e-14);
+  EXPECT_NEAR(r.modes.eigenvalues(0).imag(), -omega, 1e-14);
+  EXPECT_EQ(r.modes.eigenvalues(1), std::conj(r.modes.eigenvalues(0)));
+}
