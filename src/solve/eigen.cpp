@@ -111,7 +111,8 @@ double off_diagonal_measure(const CMat& X, const CVec& eigenvalues, double toler
 void add_condition_warning(EigenResult& r, const EigenOptions& options) {
   if (r.condition > options.condition_warning)
     r.warnings.push_back("the eigenvector matrix is ill-conditioned (condition estimate " + format_double("%.3e", r.condition) +
-                         "): the modes are nearly dependent");
+                         "): the modes are nearly dependent, and modal superposition may lose digits; "
+                         "--response-method direct or --system-method sparse solve without them");
 }
 
 }  // namespace detail

@@ -146,11 +146,12 @@ TEST(SparsePath, FiveCarTrainAgreesWithTheDenseModalPath) {
   expect_same_curves(run_train(5, "", work), 1e-6, deckgen::TrainDeckOptions{}.nfreq);
 }
 
-// Ten cars: the 40 wheelsets' mode (-144.1 -+ 285.9i) repeats 40 times to 1e-15 and other modes
-// pair up across cars to 1e-8..1e-5; the dense eigenvector basis is then ill-conditioned (condition
-// estimate 2e12, Segment 3 warns) and modal superposition loses the curves at the first cars
-// (up to 100% of the peak). The sparse path equals the dense M.D.F.'s direct solve (next test).
-// Enable when the dense path builds a well-conditioned basis for repeated eigenvalues (issue 9 note).
+// Ten cars: near-coalescing pairs at -5.80 -+ 22.64i (3.6 Hz) have eigenvalue condition numbers of
+// 1e11 (numpy's dgeev on the same M, C, K: cond(V) = 9.9e11), so the modal sum of terms of size
+// 1e11 cancels to O(1) and the curves at the first cars are lost (up to 100% of the peak); Segment 3
+// warns (condition estimate 2e12). Intrinsic to the model, not the solver: couplers of 1e4-1e7 give
+// 1e8-1e11. The sparse path equals the dense M.D.F.'s direct solve (next test). Kept as a marker:
+// enable it if the modal path gains a block (non-diagonal) treatment of such clusters.
 TEST(SparsePath, DISABLED_TenCarTrainAgreesWithTheDenseModalPath) {
   TempFolder work("sparse_train10m");
   expect_same_curves(run_train(10, "", work), 1e-6, deckgen::TrainDeckOptions{}.nfreq);
