@@ -29,8 +29,6 @@ find_path(KLU_INCLUDE_DIR klu.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(LAPACKE_LIBRARY lapacke REQUIRED)
 find_library(OPENBLAS_LIBRARY openblas REQUIRED)
 find_path(LAPACKE_INCLUDE_DIR lapacke.h PATH_SUFFIXES openblas REQUIRED)
-# Spectra (header-only): Krylov shift-invert eigen solver for the least-damped modes.
-find_path(SPECTRA_INCLUDE_DIR Spectra/GenEigsComplexShiftSolver.h REQUIRED)
 
 # Common compile settings for every target of the project.
 add_library(dynalist_options INTERFACE)
@@ -64,7 +62,7 @@ dynalist_stage(core DEPS Eigen3::Eigen)
 dynalist_stage(deck DEPS dynalist_core)
 dynalist_stage(model DEPS dynalist_core dynalist_deck)
 dynalist_stage(solve DEPS dynalist_core dynalist_model)
-target_include_directories(dynalist_solve PRIVATE ${KLU_INCLUDE_DIR} ${LAPACKE_INCLUDE_DIR} ${SPECTRA_INCLUDE_DIR})
+target_include_directories(dynalist_solve PRIVATE ${KLU_INCLUDE_DIR} ${LAPACKE_INCLUDE_DIR})
 target_link_libraries(dynalist_solve PRIVATE ${KLU_LIBRARY} ${BTF_LIBRARY} ${AMD_LIBRARY} ${COLAMD_LIBRARY} ${SSCONFIG_LIBRARY}
   ${LAPACKE_LIBRARY} ${OPENBLAS_LIBRARY})
 dynalist_stage(datafile DEPS dynalist_core dynalist_model dynalist_solve)

@@ -4,7 +4,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-packages=(build-essential cmake pkg-config libeigen3-dev libspectra-dev libsuitesparse-dev libcairo2-dev
+packages=(build-essential cmake pkg-config libeigen3-dev libsuitesparse-dev libcairo2-dev
           nlohmann-json3-dev libgtest-dev libbenchmark-dev libopenblas-dev liblapacke-dev)
 missing=()
 for p in "${packages[@]}"; do
