@@ -30,6 +30,7 @@
 #include "dynalist/deckgen/train_deck.hpp"
 #include "dynalist/model/builders.hpp"
 #include "dynalist/report/listing.hpp"
+#include "support/temp_folder.hpp"
 
 // OpenBLAS's build configuration (bench/eigen_bench.cpp reports the kernel, "openblas_core").
 extern "C" char* openblas_get_config(void);
@@ -72,24 +73,7 @@ DeckSource train(int cars) {
   return {"train" + std::to_string(cars), deckgen::train_deck(o), cars};
 }
 
-class TempFolder {
- public:
-  TempFolder() {
-    std::string t = (fs::temp_directory_path() / "dynalist_bench_XXXXXX").string();
-    if (!mkdtemp(t.data())) throw std::runtime_error("mkdtemp failed");
-    path_ = t;
-  }
-  ~TempFolder() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  TempFolder(const TempFolder&) = delete;
-  TempFolder& operator=(const TempFolder&) = delete;
-  std::string str() const { return path_.string(); }
-
- private:
-  fs::path path_;
-};
+using dynalist::testing::TempFolder;
 
 // dense: Segment 3 eigen + modal response; direct: the same with --response-method direct;
 // sparse: --system-method sparse (no dense eigen solve).

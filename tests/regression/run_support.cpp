@@ -1,21 +1,8 @@
 #include "run_support.hpp"
 
 #include <fstream>
-#include <random>
 
 namespace dynalist::testing {
-
-TempFolder::TempFolder(const std::string& name) {
-  std::random_device rd;
-  path_ = std::filesystem::temp_directory_path() / ("dynalist_" + name + "_" + std::to_string(rd()));
-  std::filesystem::remove_all(path_);
-  std::filesystem::create_directories(path_);
-}
-
-TempFolder::~TempFolder() {
-  std::error_code ec;
-  std::filesystem::remove_all(path_, ec);
-}
 
 DeckRun run_deck(const std::string& deck, const std::filesystem::path& tapes, const std::filesystem::path& out,
                  const std::string& extra) {

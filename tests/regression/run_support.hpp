@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "support/golden.hpp"
+#include "support/temp_folder.hpp"
 
 namespace dynalist::testing {
 
@@ -14,19 +15,6 @@ struct DeckRun {
   std::string listing;  // the -o file
   std::string output;   // stdout + stderr
   nlohmann::json json;  // the --json file (null when not written)
-};
-
-// A fresh folder under the system temp folder, removed by the destructor.
-class TempFolder {
- public:
-  explicit TempFolder(const std::string& name);
-  ~TempFolder();
-  TempFolder(const TempFolder&) = delete;
-  TempFolder& operator=(const TempFolder&) = delete;
-  const std::filesystem::path& path() const { return path_; }
-
- private:
-  std::filesystem::path path_;
 };
 
 // Runs `dynalist [extra] --tapes TAPES -o OUT/<stem>.lst --json OUT/<stem>.json DECK` from the

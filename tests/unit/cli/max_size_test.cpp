@@ -7,21 +7,21 @@
 #include <string>
 
 #include "support/golden.hpp"
+#include "support/temp_folder.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
 int run(const std::string& deck, const std::string& options, std::string& output) {
-  const fs::path dir = fs::temp_directory_path() / "dynalist_max_size_test";
-  fs::remove_all(dir);
+  const dynalist::testing::TempFolder folder("dynalist_max_size");
+  const fs::path dir = folder.path();
   fs::create_directories(dir / "tapes");
   std::ofstream(dir / "deck.dat") << deck;
   const int status = dynalist::testing::run_command(std::string(DYNALIST_BINARY) + " " + options + " --tapes " +
                                                         (dir / "tapes").string() + " -o /dev/null --no-plots " +
                                                         (dir / "deck.dat").string(),
                                                     output);
-  fs::remove_all(dir);
   return status;
 }
 

@@ -15,6 +15,7 @@
 
 #include "dynalist/cli/train_deck_command.hpp"
 #include "support/golden.hpp"
+#include "support/temp_folder.hpp"
 
 namespace dynalist::cli {
 namespace {
@@ -22,24 +23,7 @@ namespace {
 namespace fs = std::filesystem;
 using cplx = std::complex<double>;
 
-class Folder {
- public:
-  Folder() {
-    std::string t = (fs::temp_directory_path() / "train_deck_XXXXXX").string();
-    if (!mkdtemp(t.data())) throw std::runtime_error("mkdtemp failed");
-    path_ = t;
-  }
-  ~Folder() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  Folder(const Folder&) = delete;
-  Folder& operator=(const Folder&) = delete;
-  fs::path operator/(const std::string& name) const { return path_ / name; }
-
- private:
-  fs::path path_;
-};
+using testing::TempFolder;
 
 std::string quote(const fs::path& p) { return "'" + p.string() + "'"; }
 
@@ -50,7 +34,7 @@ struct DeckRun {
 };
 
 // Runs the deck in a fresh tapes folder with listing and JSON (no plots).
-DeckRun run_deck(const fs::path& deck, const Folder& dir, const std::string& stem) {
+DeckRun run_deck(const fs::path& deck, const TempFolder& dir, const std::string& stem) {
   fs::create_directories(dir / (stem + "_tapes"));
   DeckRun r;
   r.status = testing::run_command(std::string(DYNALIST_BINARY) + " --no-plots --tapes " + quote(dir / (stem + "_tapes")) +
@@ -62,7 +46,7 @@ DeckRun run_deck(const fs::path& deck, const Folder& dir, const std::string& ste
   return r;
 }
 
-fs::path generate(const Folder& dir, const std::string& stem, const std::string& options) {
+fs::path generate(const TempFolder& dir, const std::string& stem, const std::string& options) {
   const fs::path deck = dir / (stem + ".dat");
   std::string out;
   const int status = testing::run_command(std::string(DYNALIST_BINARY) + " train-deck " + options + " -o " + quote(deck), out);
@@ -127,7 +111,7 @@ TEST(TrainDeckCommand, WritesTheDeckToStdoutOrAFileWhole) {
   std::ostringstream out, err;
   ASSERT_EQ(run_train_deck_command({"--cars", "4", "--nfreq", "20"}, out, err), 0) << err.str();
   EXPECT_EQ(out.str(), deckgen::train_deck(o));
-  Folder dir;
+  TempFolder dir;
   const fs::path file = dir / "t.dat";
   std::ostringstream out2, err2;
   ASSERT_EQ(run_train_deck_command({"--cars", "4", "--nfreq", "20", "-o", file.string()}, out2, err2), 0);
@@ -140,7 +124,7 @@ TEST(TrainDeckCommand, WritesTheDeckToStdoutOrAFileWhole) {
 }
 
 TEST(TrainDeckRun, OneCarHasSampleProblem1sEigenvalues) {
-  Folder dir;
+  TempFolder dir;
   const DeckRun sp1 = run_deck(fs::path(DYNALIST_SOURCE_DIR) / "decks/sample1.dat", dir, "sp1");
   ASSERT_EQ(sp1.status, 0) << sp1.output;
   const DeckRun one = run_deck(generate(dir, "one", "--cars 1"), dir, "one");
@@ -153,7 +137,7 @@ TEST(TrainDeckRun, OneCarHasSampleProblem1sEigenvalues) {
 }
 
 TEST(TrainDeckRun, ThreeCarsRunCleanWithTheStatedSizes) {
-  Folder dir;
+  TempFolder dir;
   const fs::path deck = generate(dir, "three", "--cars 3");
   std::string check;
   EXPECT_EQ(testing::run_command(std::string(DYNALIST_BINARY) + " --check " + quote(deck), check), 0) << check;
@@ -178,7 +162,7 @@ TEST(TrainDeckRun, ThreeCarsRunCleanWithTheStatedSizes) {
 }
 
 TEST(TrainDeckRun, ZeroCouplerDecouplesIntoCopiesOfSampleProblem1) {
-  Folder dir;
+  TempFolder dir;
   const DeckRun sp1 = run_deck(fs::path(DYNALIST_SOURCE_DIR) / "decks/sample1.dat", dir, "sp1");
   ASSERT_EQ(sp1.status, 0) << sp1.output;
   constexpr int kCars = 3;

@@ -17,6 +17,7 @@
 #include "dynalist/solve/component_modes.hpp"
 #include "dynalist/solve/response.hpp"
 #include "dynalist/solve/synthesis.hpp"
+#include "support/temp_folder.hpp"
 
 namespace dynalist::cli {
 namespace {
@@ -48,8 +49,8 @@ const std::string kOneDof =
 std::string segment1_error(deck::Case c) {
   const deck::Deck d = parse(kOneDof + " $START NTYPE=5,$END\n");
   Options o;
-  o.tapes = (std::filesystem::temp_directory_path() / "dynalist_unreachable_tapes").string();
-  std::filesystem::create_directories(o.tapes);
+  const dynalist::testing::TempFolder folder("dynalist_unreachable_tapes");
+  o.tapes = folder.str();
   std::ostringstream text;
   report::Listing listing(text);
   Diagnostics diags;
@@ -57,9 +58,7 @@ std::string segment1_error(deck::Case c) {
   datafile::Tapes tapes(o.tapes, *fs);
   nlohmann::json cases = nlohmann::json::array();
   RunContext ctx{o, d, listing, diags, tapes, cases, nullptr, 0};
-  const std::string e = error_of([&] { run_segment1(ctx, c); });
-  std::filesystem::remove_all(o.tapes);
-  return e;
+  return error_of([&] { run_segment1(ctx, c); });
 }
 
 TEST(UnreachableCli, Segment1WithoutTheGeneratorCards) {
@@ -93,13 +92,13 @@ TEST(UnreachableCli, SweepOfADuplicateComponent) {
 }
 
 std::string sweep_output(const std::string& deck_text, const std::vector<std::string>& extra) {
-  const auto path = std::filesystem::temp_directory_path() / "dynalist_unreachable_sweep.dat";
+  const dynalist::testing::TempFolder folder("dynalist_unreachable_sweep");
+  const std::string path = folder / "deck.dat";
   std::ofstream(path) << deck_text;
-  std::vector<std::string> args{path.string()};
+  std::vector<std::string> args{path};
   args.insert(args.end(), extra.begin(), extra.end());
   std::ostringstream out, err;
   const int status = run_sweep_command(args, out, err);
-  std::filesystem::remove(path);
   return std::to_string(status) + " " + err.str();
 }
 

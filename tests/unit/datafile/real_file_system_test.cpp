@@ -40,14 +40,14 @@ TEST(RealFileSystem, ReadOfMissingFileNamesIt) {
     EXPECT_EQ(e.file(), dir / "TAPE12");
     EXPECT_STREQ(e.what(), "missing (no such file)");
   }
-  EXPECT_THROW((void)fs->read(dir.path()), DataFileError);  // a folder is not a tape
+  EXPECT_THROW((void)fs->read(dir.str()), DataFileError);  // a folder is not a tape
 }
 
 // Tests run as root, where permission bits do not stop a write, so use paths that no one can create.
 TEST(RealFileSystem, UnwritablePlacesThrowAndNameTheFile) {
   TempFolder dir;
   auto fs = real_file_system();
-  for (const std::string& p : {std::string("/dev/null/TAPE11"), dir / "no-such-folder/TAPE11"}) {
+  for (const std::string& p : {std::string("/dev/null/TAPE11"), (dir / "no-such-folder/TAPE11").string()}) {
     try {
       fs->write_atomic(p, Bytes{1});
       FAIL() << p;

@@ -178,25 +178,25 @@ TEST(Tapes, LockHeldByAnotherRunIsRefused) {
   ASSERT_GE(other, 0);
   ASSERT_EQ(::flock(other, LOCK_EX | LOCK_NB), 0);
   {
-    Tapes tapes(dir.path(), *fs);
+    Tapes tapes(dir.str(), *fs);
     try {
       tapes.lock();
       FAIL() << "took a lock another run holds";
     } catch (const DataFileError& e) {
-      EXPECT_EQ(e.file(), dir.path());
+      EXPECT_EQ(e.file(), dir.str());
       EXPECT_EQ(std::string(e.what()),
                 "tapes folder is in use by another dynalist run (lock held on " + lock_path + ")");
     }
   }
   ::close(other);  // the other run ends
   {
-    Tapes first(dir.path(), *fs);
+    Tapes first(dir.str(), *fs);
     first.lock();
     first.lock();  // a second call by the holder is harmless
-    Tapes second(dir.path(), *fs);
+    Tapes second(dir.str(), *fs);
     EXPECT_THROW(second.lock(), DataFileError);
   }
-  Tapes after(dir.path(), *fs);  // the destructor released it
+  Tapes after(dir.str(), *fs);  // the destructor released it
   EXPECT_NO_THROW(after.lock());
 }
 
