@@ -77,7 +77,7 @@ PayloadView open_sealed(const std::vector<unsigned char>& bytes, FileKind expect
 
   const std::size_t body = header_size + static_cast<std::size_t>(length);
   if (crc32c(bytes.data(), body) != le32(bytes.data() + body)) fail("checksum mismatch (file corrupt)");
-  return {bytes.data() + header_size, static_cast<std::size_t>(length)};
+  return {bytes.data() + header_size, static_cast<std::size_t>(length), version};
 }
 
 }  // namespace dynalist::datafile::detail

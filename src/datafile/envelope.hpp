@@ -1,6 +1,7 @@
 // The header + payload + checksum wrapping shared by the C.D.F. and the M.D.F.
 #pragma once
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,7 @@ std::vector<unsigned char> seal(FileKind kind, const std::vector<unsigned char>&
 struct PayloadView {
   const unsigned char* data;
   std::size_t size;
+  std::uint32_t version;  // 1 .. format_version: the layout the payload follows
 };
 
 // Checks, in order: magic, kind, version, length (truncated / trailing bytes), checksum.

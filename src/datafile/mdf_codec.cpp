@@ -1,4 +1,5 @@
-// M.D.F. payload (docs/file-formats.md): what Segment 4 needs, for one component or a system.
+// M.D.F. payload (docs/file-formats.md): what Segment 4 needs, for one
+// component or a system.
 #include <cstdint>
 
 #include "byte_io.hpp"
@@ -14,14 +15,59 @@ using detail::dims;
 
 namespace {
 
-void expect_dims(ByteReader& r, const char* what, long rows, long cols, long want_rows, long want_cols) {
+void expect_dims(ByteReader &r, const std::string &what, long rows, long cols, long want_rows, long want_cols) {
   if (rows != want_rows || cols != want_cols)
-    r.fail(std::string(what) + " is " + dims(rows, cols) + ", expected " + dims(want_rows, want_cols));
+    r.fail(what + " is " + dims(rows, cols) + ", expected " + dims(want_rows, want_cols));
+}
+
+// Version 2: the near-defective blocks. Each is checked against NCOLT and
+// NUNCOT, and no mode may belong to two blocks (Segment 4 replaces each mode's
+// term exactly once).
+void write_blocks(ByteWriter &w, const std::vector<solve::ModalBlock> &blocks) {
+  w.size(blocks.size());
+  for (const solve::ModalBlock &b : blocks) {
+    w.size(b.modes.size());
+    for (int k : b.modes) w.i32(k);
+    w.cmatrix(b.matrix);
+    w.cmatrix(b.u_basis);
+    w.cmatrix(b.projection);
+    w.f64(b.condition);
+  }
+}
+
+std::vector<solve::ModalBlock> read_blocks(ByteReader &r, long ncolt, long nu) {
+  const int count = r.count("block count");
+  std::vector<char> taken(static_cast<std::size_t>(ncolt), 0);
+  std::vector<solve::ModalBlock> blocks;
+  for (int b = 0; b < count; ++b) {
+    const std::string name = "block " + std::to_string(b + 1);
+    solve::ModalBlock block;
+    const int m = r.count("block size");
+    if (m == 0 || m > ncolt)
+      r.fail(name + " has " + std::to_string(m) + " modes, expected 1 to NCOLT = " + std::to_string(ncolt));
+    for (int j = 0; j < m; ++j) {
+      const int k = r.i32("block mode");
+      if (k < 0 || k >= ncolt || (j > 0 && k <= block.modes.back()) || taken[static_cast<std::size_t>(k)])
+        r.fail(name + " names mode " + std::to_string(k + 1) + " out of order, twice or outside 1.." +
+               std::to_string(ncolt));
+      taken[static_cast<std::size_t>(k)] = 1;
+      block.modes.push_back(k);
+    }
+    block.matrix = r.cmatrix(name + " matrix");
+    expect_dims(r, name + " matrix", block.matrix.rows(), block.matrix.cols(), m, m);
+    block.u_basis = r.cmatrix(name + " u-basis");
+    expect_dims(r, name + " u-basis", block.u_basis.rows(), block.u_basis.cols(), nu, m);
+    block.projection = r.cmatrix(name + " projection");
+    expect_dims(r, name + " projection", block.projection.rows(), block.projection.cols(), m, nu);
+    block.condition = r.f64("block condition");
+    blocks.push_back(std::move(block));
+  }
+  return blocks;
 }
 
 }  // namespace
 
-std::vector<unsigned char> encode(const solve::ModalData& mdf) {
+std::vector<unsigned char> encode(const solve::ModalData &mdf) {
   ByteWriter w;
   w.boolean(mdf.system);
   w.string(mdf.title);
@@ -36,16 +82,17 @@ std::vector<unsigned char> encode(const solve::ModalData& mdf) {
   w.sparse(mdf.mass);
   w.sparse(mdf.damping);
   w.sparse(mdf.stiffness);
+  write_blocks(w, mdf.blocks);
   std::vector<unsigned char> bytes = detail::seal(detail::FileKind::mdf, w.bytes());
   try {
     (void)decode_mdf(bytes, "M.D.F.");
-  } catch (const DataFileError& e) {
+  } catch (const DataFileError &e) {
     throw DataFileError("M.D.F.", std::string("cannot write: ") + e.what());
   }
   return bytes;
 }
 
-solve::ModalData decode_mdf(const std::vector<unsigned char>& bytes, const std::string& file_label) {
+solve::ModalData decode_mdf(const std::vector<unsigned char> &bytes, const std::string &file_label) {
   const detail::PayloadView payload = detail::open_sealed(bytes, detail::FileKind::mdf, file_label);
   ByteReader r(payload.data, payload.size, file_label);
   solve::ModalData d;
@@ -60,8 +107,8 @@ solve::ModalData decode_mdf(const std::vector<unsigned char>& bytes, const std::
   d.force_projection = r.cmatrix("force projection");
   expect_dims(r, "the force projection", d.force_projection.rows(), d.force_projection.cols(), ncolt, d.nu);
   d.truncated = r.boolean("truncation flag");
-  // The assembled-system block is either absent (all 0 x 0) or consistent throughout;
-  // each shape is checked before its entries are read.
+  // The assembled-system block is either absent (all 0 x 0) or consistent
+  // throughout; each shape is checked before its entries are read.
   const ByteReader::SparseShape phi = r.sparse_shape("PHI");
   const bool absent = phi.rows == 0 && phi.cols == 0;
   const long nctots = phi.cols;
@@ -70,14 +117,17 @@ solve::ModalData decode_mdf(const std::vector<unsigned char>& bytes, const std::
   const ByteReader::SparseShape beta = r.sparse_shape("beta");
   expect_dims(r, "beta", beta.rows, beta.cols, nctots, absent ? 0 : beta.cols);
   d.beta = r.sparse_entries(beta, "beta");
-  const char* names[3] = {"the mass matrix", "the damping matrix", "the stiffness matrix"};
-  SpMat* targets[3] = {&d.mass, &d.damping, &d.stiffness};
+  const char *names[3] = {"the mass matrix", "the damping matrix", "the stiffness matrix"};
+  SpMat *targets[3] = {&d.mass, &d.damping, &d.stiffness};
   for (int k = 0; k < 3; ++k) {
     const ByteReader::SparseShape s = r.sparse_shape(names[k]);
     expect_dims(r, names[k], s.rows, s.cols, nctots, nctots);
     *targets[k] = r.sparse_entries(s, names[k]);
   }
-  if (r.remaining() != 0) r.fail(std::to_string(r.remaining()) + " unexplained bytes after the stiffness matrix");
+  if (payload.version >= 2) d.blocks = read_blocks(r, ncolt, d.nu);
+  if (r.remaining() != 0)
+    r.fail(std::to_string(r.remaining()) + " unexplained bytes after the " +
+           (payload.version >= 2 ? "near-defective blocks" : "stiffness matrix"));
   return d;
 }
 

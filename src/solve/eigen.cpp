@@ -1,38 +1,38 @@
-// Complex modes of E x' = F x: D = E^-1 F, Hessenberg-QR (Eigen), biorthogonal left vectors.
-// From the crossover state dimension up, the LAPACK path of eigen_lapack.cpp runs instead.
-// Measured crossover (best of 2-5, seconds, damped chains of bench/bench_matrices.hpp, shared
-// 2-core machine, whole solve_* calls; Eigen path / LAPACK path):
-//   n      real, 1 thread   complex, 1 thread   real, default    complex, default
-//   16     0.0001/0.0001    0.0002/0.0002
-//   24     0.0003/0.0002    0.0005/0.0004
-//   48     0.0019/0.0009    0.0056/0.0019       0.0018/0.0009    0.0116/0.0280
-//   64     0.0042/0.0018    0.0123/0.0081       0.0142/0.0142    0.0241/0.0392
-//   96     0.0277/0.0101    0.0496/0.0253       0.0457/0.0357    0.0929/0.1027
-//   128    0.0740/0.0214    0.1168/0.0485       0.0717/0.0385    0.1163/0.0858
-//   200    0.2214/0.0622    0.4298/0.1179       0.2128/0.1398    0.4344/0.1629
+// Complex modes of E x' = F x: D = E^-1 F, Hessenberg-QR (Eigen), biorthogonal
+// left vectors. From the crossover state dimension up, the LAPACK path of
+// eigen_lapack.cpp runs instead. Measured crossover (best of 2-5, seconds,
+// damped chains of bench/bench_matrices.hpp, shared 2-core machine, whole
+// solve_* calls; Eigen path / LAPACK path):
+//   n      real, 1 thread   complex, 1 thread   real, default    complex,
+//   default 16     0.0001/0.0001    0.0002/0.0002 24     0.0003/0.0002
+//   0.0005/0.0004 48     0.0019/0.0009    0.0056/0.0019       0.0018/0.0009
+//   0.0116/0.0280 64     0.0042/0.0018    0.0123/0.0081       0.0142/0.0142
+//   0.0241/0.0392 96     0.0277/0.0101    0.0496/0.0253       0.0457/0.0357
+//   0.0929/0.1027 128    0.0740/0.0214    0.1168/0.0485       0.0717/0.0385
+//   0.1163/0.0858 200    0.2214/0.0622    0.4298/0.1179       0.2128/0.1398
+//   0.4344/0.1629
 //   400    1.6833/0.3294    3.5505/1.3753       1.5056/0.4810    3.7584/0.8659
-#include "dynalist/core/format.hpp"
 #include "dynalist/solve/eigen.hpp"
 
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+#include <Eigen/QR>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <numeric>
 
-#include <Eigen/Eigenvalues>
-#include <Eigen/LU>
-#include <Eigen/QR>
-
 #include "dynalist/core/error.hpp"
+#include "dynalist/core/format.hpp"
 #include "eigen_internal.hpp"
 
 namespace dynalist::solve {
 namespace detail {
 
-void order_real_modes(ModalBasis& modes) {
+void order_real_modes(ModalBasis &modes) {
   const Eigen::Index m = modes.eigenvalues.size();
-  const CVec& lam = modes.eigenvalues;
+  const CVec &lam = modes.eigenvalues;
   std::vector<Eigen::Index> first;  // first raw index of each unit (a real value or a pair)
   std::vector<char> is_pair;
   for (Eigen::Index k = 0; k < m; ++k) {
@@ -74,7 +74,7 @@ void order_real_modes(ModalBasis& modes) {
   if (with_left) modes.left = std::move(left);
 }
 
-std::vector<bool> make_exact_pairs(ModalBasis& modes) {
+std::vector<bool> make_exact_pairs(ModalBasis &modes) {
   const Eigen::Index m = modes.eigenvalues.size();
   const bool with_left = modes.left.cols() == m;
   std::vector<bool> pair_second(static_cast<std::size_t>(m), false);
@@ -91,7 +91,7 @@ std::vector<bool> make_exact_pairs(ModalBasis& modes) {
   return pair_second;
 }
 
-double off_diagonal_measure(const CMat& X, const CVec& eigenvalues, double tolerance) {
+double off_diagonal_measure(const CMat &X, const CVec &eigenvalues, double tolerance) {
   const Eigen::Index m = eigenvalues.size();
   double max_lambda = 0;
   for (Eigen::Index k = 0; k < m; ++k) max_lambda = std::max(max_lambda, std::abs(eigenvalues(k)));
@@ -108,11 +108,14 @@ double off_diagonal_measure(const CMat& X, const CVec& eigenvalues, double toler
   return worst;
 }
 
-void add_condition_warning(EigenResult& r, const EigenOptions& options) {
+void add_condition_warning(EigenResult &r, const EigenOptions &options) {
   if (r.condition > options.condition_warning)
-    r.warnings.push_back("the eigenvector matrix is ill-conditioned (condition estimate " + format_double("%.3e", r.condition) +
-                         "): the modes are nearly dependent, and modal superposition may lose digits; "
-                         "--response-method direct or --system-method sparse solve without them");
+    r.warnings.push_back("the eigenvector matrix is ill-conditioned (condition estimate " +
+                         format_double("%.3e", r.condition) +
+                         "): the modes are nearly dependent, and modal superposition may lose "
+                         "digits; "
+                         "--response-method direct or --system-method sparse solve without "
+                         "them");
 }
 
 }  // namespace detail
@@ -124,9 +127,10 @@ using detail::check_pencil;
 constexpr double kTieTolerance = 1e-10;  // |lambda| equal within this relative size: same magnitude
 constexpr double kPairTolerance = 1e-8;  // lambda_b = conj(lambda_a) within this: one conjugate pair
 
-// Shared tail of solve_real / solve_complex: scale, order, pair, left vectors, check.
-EigenResult finish(const CMat& E, const CMat& F, const CMat& D, CVec values, CMat vectors, bool real_system,
-                   const std::string& subject, const EigenOptions& options) {
+// Shared tail of solve_real / solve_complex: scale, order, pair, left vectors,
+// check.
+EigenResult finish(const CMat &E, const CMat &F, const CMat &D, CVec values, CMat vectors, bool real_system,
+                   const std::string &subject, const EigenOptions &options) {
   const Eigen::Index m = values.size();
   for (Eigen::Index k = 0; k < m; ++k) {
     double nrm = vectors.col(k).norm();
@@ -140,15 +144,16 @@ EigenResult finish(const CMat& E, const CMat& F, const CMat& D, CVec values, CMa
   else
     order_modes(r.modes);
 
-  // A real D has conjugate pairs; make the members exact conjugates so printed pairs agree digit
-  // for digit and the trace stays real.
+  // A real D has conjugate pairs; make the members exact conjugates so printed
+  // pairs agree digit for digit and the trace stays real.
   std::vector<bool> pair_second(static_cast<std::size_t>(m), false);
   if (real_system) pair_second = detail::make_exact_pairs(r.modes);
   r.trace = D.trace();
 
-  // chi^T E psi = I  <=>  chi = E^-T (psi^-1)^T. A defective D gives a (nearly) singular psi:
-  // then the pseudo-inverse still yields the partially diagonalized matrix the listing prints.
-  const CMat& psi = r.modes.right;
+  // chi^T E psi = I  <=>  chi = E^-T (psi^-1)^T. A defective D gives a (nearly)
+  // singular psi: then the pseudo-inverse still yields the partially
+  // diagonalized matrix the listing prints.
+  const CMat &psi = r.modes.right;
   Eigen::FullPivLU<CMat> psi_lu(psi);
   const bool invertible = psi_lu.isInvertible();
   const double rcond = invertible ? psi_lu.rcond() : 0.0;  // Eigen's estimate is meaningless when singular
@@ -166,9 +171,10 @@ EigenResult finish(const CMat& E, const CMat& F, const CMat& D, CVec values, CMa
   for (Eigen::Index k = 0; k < m; ++k)
     if (pair_second[static_cast<std::size_t>(k)]) r.modes.left.col(k) = r.modes.left.col(k - 1).conjugate();
 
-  // Orthogonality check on chi^T E D psi = chi^T F psi (E D = F). Each off-diagonal term is
-  // measured against the eigenvalues it couples, so a nearly defective block (a free-free pair
-  // split into +-1e-9 i by rounding) fails even when it is tiny beside the largest eigenvalue.
+  // Orthogonality check on chi^T E D psi = chi^T F psi (E D = F). Each
+  // off-diagonal term is measured against the eigenvalues it couples, so a
+  // nearly defective block (a free-free pair split into +-1e-9 i by rounding)
+  // fails even when it is tiny beside the largest eigenvalue.
   r.diagonalized = r.modes.left.transpose() * (F * psi);
   r.off_diagonal = detail::off_diagonal_measure(r.diagonalized, r.modes.eigenvalues, options.orthogonality_tolerance);
   r.diagonalizes = invertible && r.off_diagonal <= options.orthogonality_tolerance;
@@ -179,7 +185,7 @@ EigenResult finish(const CMat& E, const CMat& F, const CMat& D, CVec values, CMa
 
 }  // namespace
 
-std::vector<int> mode_order(const CVec& eigenvalues) {
+std::vector<int> mode_order(const CVec &eigenvalues) {
   const int m = static_cast<int>(eigenvalues.size());
   std::vector<int> idx(static_cast<std::size_t>(m));
   std::iota(idx.begin(), idx.end(), 0);
@@ -201,8 +207,9 @@ std::vector<int> mode_order(const CVec& eigenvalues) {
     });
     start = end;
   }
-  // A conjugate pair of a complex (synthesised) D may differ in |lambda| by more than the tie
-  // tolerance; keep its negative-imaginary member first all the same.
+  // A conjugate pair of a complex (synthesised) D may differ in |lambda| by
+  // more than the tie tolerance; keep its negative-imaginary member first all
+  // the same.
   for (std::size_t k = 0; k + 1 < idx.size(); ++k) {
     cplx a = eigenvalues(idx[k]), b = eigenvalues(idx[k + 1]);
     if (a.imag() > 0 && b.imag() < 0 && std::abs(a - std::conj(b)) <= kPairTolerance * std::abs(a)) {
@@ -213,7 +220,7 @@ std::vector<int> mode_order(const CVec& eigenvalues) {
   return idx;
 }
 
-void order_modes(ModalBasis& modes) {
+void order_modes(ModalBasis &modes) {
   std::vector<int> idx = mode_order(modes.eigenvalues);
   const Eigen::Index m = modes.eigenvalues.size();
   CVec values(m);
@@ -230,13 +237,23 @@ void order_modes(ModalBasis& modes) {
   if (left.cols() == m) modes.left = std::move(left);
 }
 
-EigenBackend choose_backend(Eigen::Index n, bool real_system, const EigenOptions& options) {
+EigenBackend choose_backend(Eigen::Index n, bool real_system, const EigenOptions &options) {
   if (options.backend != EigenBackend::automatic) return options.backend;
   const int crossover = real_system ? options.lapack_crossover_real : options.lapack_crossover_complex;
   return n >= crossover ? EigenBackend::lapack : EigenBackend::eigen;
 }
 
-EigenResult solve_real(const Mat& E, const Mat& F, const std::string& subject, const EigenOptions& options) {
+namespace {
+// The Eigen path's left vectors are the rows of psi^-1: with psi
+// ill-conditioned every mode's force projection carries cond(psi) * eps errors,
+// not only the nearly dependent modes'. LAPACK computes the left vectors on
+// their own, so an automatic solve redoes such a system there.
+bool wants_lapack_left_vectors(const EigenResult &r, const EigenOptions &options) {
+  return options.backend == EigenBackend::automatic && r.condition > options.lapack_above_condition;
+}
+}  // namespace
+
+EigenResult solve_real(const Mat &E, const Mat &F, const std::string &subject, const EigenOptions &options) {
   check_pencil(E, F, subject);
   if (choose_backend(E.rows(), true, options) == EigenBackend::lapack)
     return detail::solve_real_lapack(E, F, subject, options);
@@ -249,11 +266,12 @@ EigenResult solve_real(const Mat& E, const Mat& F, const std::string& subject, c
   es.compute(D, true);
   if (es.info() != Eigen::Success)
     throw NumericalError(subject, "the QR algorithm did not converge for the dynamic matrix");
-  return finish(E.cast<cplx>(), F.cast<cplx>(), D.cast<cplx>(), es.eigenvalues(), es.eigenvectors(), true, subject,
-                options);
+  EigenResult r = finish(E.cast<cplx>(), F.cast<cplx>(), D.cast<cplx>(), es.eigenvalues(), es.eigenvectors(), true,
+                         subject, options);
+  return wants_lapack_left_vectors(r, options) ? detail::solve_real_lapack(E, F, subject, options) : r;
 }
 
-EigenResult solve_complex(const CMat& E, const CMat& F, const std::string& subject, const EigenOptions& options) {
+EigenResult solve_complex(const CMat &E, const CMat &F, const std::string &subject, const EigenOptions &options) {
   check_pencil(E, F, subject);
   if (choose_backend(E.rows(), false, options) == EigenBackend::lapack)
     return detail::solve_complex_lapack(E, F, subject, options);
@@ -266,10 +284,11 @@ EigenResult solve_complex(const CMat& E, const CMat& F, const std::string& subje
   es.compute(D, true);
   if (es.info() != Eigen::Success)
     throw NumericalError(subject, "the QR algorithm did not converge for the dynamic matrix");
-  return finish(E, F, D, es.eigenvalues(), es.eigenvectors(), false, subject, options);
+  EigenResult r = finish(E, F, D, es.eigenvalues(), es.eigenvectors(), false, subject, options);
+  return wants_lapack_left_vectors(r, options) ? detail::solve_complex_lapack(E, F, subject, options) : r;
 }
 
-int largest_index(const CVec& v) {
+int largest_index(const CVec &v) {
   int best = -1;
   double best_mag = -1;
   for (Eigen::Index i = 0; i < v.size(); ++i) {
@@ -282,7 +301,7 @@ int largest_index(const CVec& v) {
   return best;
 }
 
-cplx scale_to_unit_max(CVec& v) {
+cplx scale_to_unit_max(CVec &v) {
   int k = largest_index(v);
   if (k < 0 || v(k) == cplx(0, 0)) return {1, 0};
   cplx factor = cplx(1, 0) / v(k);
@@ -291,9 +310,10 @@ cplx scale_to_unit_max(CVec& v) {
   return factor;
 }
 
-std::vector<int> principal_indices(const CVec& v, int count) {
-  // Picked one at a time like the 1976 scan: amplitudes equal within rounding (u14 = u16 tied by a
-  // constraint) go to the higher coordinate number first, as Appendix C lists "10, 16, 14".
+std::vector<int> principal_indices(const CVec &v, int count) {
+  // Picked one at a time like the 1976 scan: amplitudes equal within rounding
+  // (u14 = u16 tied by a constraint) go to the higher coordinate number first,
+  // as Appendix C lists "10, 16, 14".
   constexpr double kAmplitudeTie = 1e-9;
   std::vector<int> out;
   std::vector<bool> taken(static_cast<std::size_t>(v.size()), false);
@@ -304,7 +324,8 @@ std::vector<int> principal_indices(const CVec& v, int count) {
       if (!taken[static_cast<std::size_t>(i)]) top = std::max(top, std::abs(v(i)));
     int pick = -1;
     for (Eigen::Index i = 0; i < v.size(); ++i)
-      if (!taken[static_cast<std::size_t>(i)] && std::abs(v(i)) >= top * (1 - kAmplitudeTie)) pick = static_cast<int>(i);
+      if (!taken[static_cast<std::size_t>(i)] && std::abs(v(i)) >= top * (1 - kAmplitudeTie))
+        pick = static_cast<int>(i);
     taken[static_cast<std::size_t>(pick)] = true;
     out.push_back(pick);
   }

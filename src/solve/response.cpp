@@ -1,6 +1,7 @@
-// Segment 4: frequency, PSD, sine and periodic response at the LOOK coordinates, by modal
-// superposition (with the static correction for truncated mode sets) or by the direct sparse
-// solve of the assembled system (formulation.md, "M.D.F. contents and Segment 4").
+// Segment 4: frequency, PSD, sine and periodic response at the LOOK
+// coordinates, by modal superposition (with the static correction for truncated
+// mode sets) or by the direct sparse solve of the assembled system
+// (formulation.md, "M.D.F. contents and Segment 4").
 #include "dynalist/solve/response.hpp"
 
 #include <algorithm>
@@ -23,8 +24,9 @@ cplx kind_factor(double omega, int kind) {
   return f;
 }
 
-// The given rows of a sparse matrix, in that order, as a sparse matrix (O(nnz), no dense copy).
-SpMat rows_of(const SpMat& a, const std::vector<int>& rows) {
+// The given rows of a sparse matrix, in that order, as a sparse matrix (O(nnz),
+// no dense copy).
+SpMat rows_of(const SpMat &a, const std::vector<int> &rows) {
   const Eigen::SparseMatrix<double, Eigen::RowMajor> by_rows = a;
   std::vector<Eigen::Triplet<double>> t;
   for (std::size_t i = 0; i < rows.size(); ++i)
@@ -36,9 +38,10 @@ SpMat rows_of(const SpMat& a, const std::vector<int>& rows) {
   return out;
 }
 
-// Positions of s's entries in the value array of `pattern` (same size, s's pattern a subset of
-// it, both compressed): a column-by-column merge of sorted row indices.
-std::vector<Eigen::Index> scatter_map(const SpMat& s, const CSpMat& pattern) {
+// Positions of s's entries in the value array of `pattern` (same size, s's
+// pattern a subset of it, both compressed): a column-by-column merge of sorted
+// row indices.
+std::vector<Eigen::Index> scatter_map(const SpMat &s, const CSpMat &pattern) {
   std::vector<Eigen::Index> map;
   map.reserve(static_cast<std::size_t>(s.nonZeros()));
   for (Eigen::Index j = 0; j < s.outerSize(); ++j) {
@@ -54,14 +57,16 @@ std::vector<Eigen::Index> scatter_map(const SpMat& s, const CSpMat& pattern) {
   return map;
 }
 
-void check_request(const ModalData& mdf, const ResponseRequest& rq) {
-  auto bad = [](const std::string& m) { throw InputError(SourceLoc{}, m); };
+void check_request(const ModalData &mdf, const ResponseRequest &rq) {
+  auto bad = [](const std::string &m) { throw InputError(SourceLoc{}, m); };
   const auto nax = rq.forces.u.size();
   for (int u : rq.forces.u)
-    if (u < 0 || u >= mdf.nu) bad("force coordinate u" + std::to_string(u + 1) + " outside 1.." + std::to_string(mdf.nu));
+    if (u < 0 || u >= mdf.nu)
+      bad("force coordinate u" + std::to_string(u + 1) + " outside 1.." + std::to_string(mdf.nu));
   for (int u : rq.look)
-    if (u < 0 || u >= mdf.nu) bad("response coordinate u" + std::to_string(u + 1) + " outside 1.." + std::to_string(mdf.nu));
-  for (const Vec* v : {&rq.forces.forc0, &rq.forces.forc1, &rq.forces.forc2, &rq.forces.phas0, &rq.forces.phas1})
+    if (u < 0 || u >= mdf.nu)
+      bad("response coordinate u" + std::to_string(u + 1) + " outside 1.." + std::to_string(mdf.nu));
+  for (const Vec *v : {&rq.forces.forc0, &rq.forces.forc1, &rq.forces.forc2, &rq.forces.phas0, &rq.forces.phas1})
     if (v->size() != 0 && static_cast<std::size_t>(v->size()) != nax) bad("force coefficients do not match LAXLE");
   if (rq.kind < 0 || rq.kind > 2) bad("KIND must be 0, 1 or 2");
   if (rq.nfreq > 0 && (!(rq.omin > 0) || !(rq.omax > rq.omin))) bad("frequency range needs 0 < OMIN < OMAX");
@@ -69,10 +74,11 @@ void check_request(const ModalData& mdf, const ResponseRequest& rq) {
   if (rq.nfour > 0 && !(rq.period > 0)) bad("periodic response needs PERIOD > 0");
 }
 
-// Evaluates U(iW) at the LOOK rows for the request's force distribution, KIND included.
+// Evaluates U(iW) at the LOOK rows for the request's force distribution, KIND
+// included.
 class LookResponse {
  public:
-  LookResponse(const ModalData& mdf, const ResponseRequest& rq, ResponseResult& result)
+  LookResponse(const ModalData &mdf, const ResponseRequest &rq, ResponseResult &result)
       : mdf_(mdf), rq_(rq), direct_(effective_method(mdf, rq.method) == ResponseMethod::direct) {
     const auto nc = mdf.eigenvalues.size();
     if (mdf.u_vectors.rows() != mdf.nu || mdf.u_vectors.cols() != nc || mdf.force_projection.rows() != nc ||
@@ -88,6 +94,7 @@ class LookResponse {
     for (Eigen::Index i = 0; i < nl; ++i) psi_look_.row(i) = mdf.u_vectors.row(rq.look[i]);
     p_axle_.resize(nc, na);
     for (Eigen::Index j = 0; j < na; ++j) p_axle_.col(j) = mdf.force_projection.col(rq.forces.u[j]);
+    setup_blocks(nc);
     if (mdf.truncated && rq.static_correction) setup_static_correction(result);
   }
 
@@ -95,13 +102,14 @@ class LookResponse {
     const CVec f = force_vector(rq_.forces, omega);
     CVec u;
     if (direct_) {
-      fill_values(omega);  // same pattern at every frequency: symbolic analysis is re-used
+      fill_values(omega);  // same pattern at every frequency: symbolic analysis
+                           // is re-used
       lu_.factor(dynamic_);
       const CVec q = lu_.solve(rhs_c_ * f);
       u = out_c_ * q;
     } else {
       CVec r = p_axle_ * f;
-      for (Eigen::Index k = 0; k < r.size(); ++k) r(k) /= (cplx(0, omega) - mdf_.eigenvalues(k));
+      apply_modal_inverse(r, cplx(0, omega));
       u = psi_look_ * r;
       if (correction_.size() > 0) u += correction_ * f;
     }
@@ -119,14 +127,15 @@ class LookResponse {
   }
 
  private:
-  void require_assembled(const char* what) const {
-    if (mdf_.phi.rows() != mdf_.nu || mdf_.beta.rows() != mdf_.phi.cols() || mdf_.stiffness.rows() != mdf_.beta.rows() ||
-        mdf_.stiffness.cols() != mdf_.beta.rows() || mdf_.beta.rows() == 0)
+  void require_assembled(const char *what) const {
+    if (mdf_.phi.rows() != mdf_.nu || mdf_.beta.rows() != mdf_.phi.cols() ||
+        mdf_.stiffness.rows() != mdf_.beta.rows() || mdf_.stiffness.cols() != mdf_.beta.rows() || mdf_.beta.rows() == 0)
       throw NumericalError(kSubject, std::string(what) + " needs the assembled PHI, beta and K on the M.D.F.");
   }
 
-  // beta^T phi^T restricted to the LAXLE columns, and (phi beta) restricted to the LOOK rows:
-  // sparse, so a frequency costs O(nnz) beyond the factorisation.
+  // beta^T phi^T restricted to the LAXLE columns, and (phi beta) restricted to
+  // the LOOK rows: sparse, so a frequency costs O(nnz) beyond the
+  // factorisation.
   void setup_projections() {
     const SpMat phib = (mdf_.phi * mdf_.beta).pruned();
     out_ = rows_of(phib, rq_.look);
@@ -144,10 +153,10 @@ class LookResponse {
     k_red_ = r.stiffness;
     c_red_ = r.damping;
     m_red_ = r.mass;
-    // One pattern for every frequency: the union of K, C and M; each term's values are scattered
-    // into it through a precomputed map.
+    // One pattern for every frequency: the union of K, C and M; each term's
+    // values are scattered into it through a precomputed map.
     SpMat ones_k = k_red_, ones_c = c_red_, ones_m = m_red_;
-    for (SpMat* x : {&ones_k, &ones_c, &ones_m}) x->coeffs().setOnes();
+    for (SpMat *x : {&ones_k, &ones_c, &ones_m}) x->coeffs().setOnes();
     SpMat uni = (ones_k + ones_c + ones_m).eval();
     uni.makeCompressed();
     dynamic_ = uni.cast<cplx>();
@@ -159,10 +168,10 @@ class LookResponse {
   }
 
   void fill_values(double omega) {
-    cplx* v = dynamic_.valuePtr();
+    cplx *v = dynamic_.valuePtr();
     std::fill(v, v + dynamic_.nonZeros(), cplx(0, 0));
-    auto add = [v](const SpMat& x, const std::vector<Eigen::Index>& map, cplx w) {
-      const double* xv = x.valuePtr();
+    auto add = [v](const SpMat &x, const std::vector<Eigen::Index> &map, cplx w) {
+      const double *xv = x.valuePtr();
       for (std::size_t k = 0; k < map.size(); ++k) v[map[k]] += w * xv[k];
     };
     add(k_red_, k_map_, 1.0);
@@ -170,15 +179,17 @@ class LookResponse {
     add(m_red_, m_map_, -omega * omega);
   }
 
-  void setup_static_correction(ResponseResult& result) {
+  void setup_static_correction(ResponseResult &result) {
     try {
       require_assembled("the static correction");
-    } catch (const NumericalError& e) {
+    } catch (const NumericalError &e) {
       result.warnings.push_back(std::string(e.what()) + "; static correction not applied");
       return;
     }
     if (!static_defined()) {
-      result.warnings.push_back("a retained mode has eigenvalue 0 (rigid-body motion); static correction not applied");
+      result.warnings.push_back(
+          "a retained mode has eigenvalue 0 (rigid-body "
+          "motion); static correction not applied");
       return;
     }
     setup_projections();
@@ -188,19 +199,60 @@ class LookResponse {
     RealSparseLu lu("system static stiffness");
     try {
       lu.factor(kr);
-    } catch (const NumericalError& e) {
-      result.warnings.push_back(std::string("beta^T K beta is singular (") + e.what() + "); static correction not applied");
+    } catch (const NumericalError &e) {
+      result.warnings.push_back(std::string("beta^T K beta is singular (") + e.what() +
+                                "); static correction not applied");
       return;
     }
     const Mat g = out_ * lu.solve(Mat(rhs_));  // NLOOK x NAXLE
     CMat p0 = p_axle_;
-    for (Eigen::Index k = 0; k < p0.rows(); ++k) p0.row(k) /= -mdf_.eigenvalues(k);
+    for (Eigen::Index j = 0; j < p0.cols(); ++j) {
+      CVec col = p0.col(j);
+      apply_modal_inverse(col, cplx(0, 0));
+      p0.col(j) = col;
+    }
     correction_ = g.cast<cplx>() - psi_look_ * p0;
   }
 
-  const ModalData& mdf_;
-  const ResponseRequest& rq_;
+  // A near-defective block's modes take the block's basis columns and
+  // projection rows; the rest keep their own (docs/theory.md "Near-defective
+  // clusters").
+  void setup_blocks(Eigen::Index nc) {
+    in_block_.assign(static_cast<std::size_t>(nc), 0);
+    for (const ModalBlock &b : mdf_.blocks) {
+      for (std::size_t j = 0; j < b.modes.size(); ++j) {
+        const int k = b.modes[j];
+        if (k < 0 || k >= nc || in_block_[static_cast<std::size_t>(k)])
+          throw NumericalError(
+              kSubject, "a near-defective block names mode " + std::to_string(k + 1) + " twice or outside the modes");
+        in_block_[static_cast<std::size_t>(k)] = 1;
+        const auto jj = static_cast<Eigen::Index>(j);
+        for (std::size_t i = 0; i < rq_.look.size(); ++i)
+          psi_look_(static_cast<Eigen::Index>(i), k) = b.u_basis(rq_.look[i], jj);
+        for (std::size_t a = 0; a < rq_.forces.u.size(); ++a)
+          p_axle_(k, static_cast<Eigen::Index>(a)) = b.projection(jj, rq_.forces.u[a]);
+      }
+    }
+  }
+
+  // r <- (s I - Lambda)^-1 r, with (s I - B)^-1 on each block's modes.
+  void apply_modal_inverse(CVec &r, cplx s) const {
+    for (Eigen::Index k = 0; k < r.size(); ++k)
+      if (!in_block_[static_cast<std::size_t>(k)]) r(k) /= (s - mdf_.eigenvalues(k));
+    for (const ModalBlock &b : mdf_.blocks) {
+      const auto m = static_cast<Eigen::Index>(b.modes.size());
+      CVec x(m);
+      for (Eigen::Index j = 0; j < m; ++j) x(j) = r(b.modes[static_cast<std::size_t>(j)]);
+      const CMat a = s * CMat::Identity(m, m) - b.matrix;
+      x = a.partialPivLu().solve(x);
+      for (Eigen::Index j = 0; j < m; ++j) r(b.modes[static_cast<std::size_t>(j)]) = x(j);
+    }
+  }
+
+  const ModalData &mdf_;
+  const ResponseRequest &rq_;
   bool direct_ = false;
+  std::vector<char> in_block_;  // per mode: its term is part of a block
   CMat psi_look_, p_axle_, correction_;
   SpMat out_, rhs_;
   CSpMat out_c_, rhs_c_;
@@ -225,9 +277,9 @@ double wheelset_force(double gauge, double radius, double cone_angle, double cre
   return 2.0 * creep * cone_angle * (0.5 * gauge) / radius;
 }
 
-CVec force_vector(const ForceDistribution& fd, double omega) {
+CVec force_vector(const ForceDistribution &fd, double omega) {
   const auto n = static_cast<Eigen::Index>(fd.u.size());
-  auto at = [](const Vec& v, Eigen::Index j) { return v.size() > j ? v(j) : 0.0; };
+  auto at = [](const Vec &v, Eigen::Index j) { return v.size() > j ? v(j) : 0.0; };
   const cplx iw(0, omega);
   CVec f(n);
   for (Eigen::Index j = 0; j < n; ++j) {
@@ -244,15 +296,15 @@ double phase_lag_degrees(cplx value) {
   return lag;
 }
 
-bool holds_assembled_only(const ModalData& mdf) {
+bool holds_assembled_only(const ModalData &mdf) {
   return mdf.eigenvalues.size() == 0 && mdf.beta.rows() > 0 && mdf.phi.rows() == mdf.nu;
 }
 
-ResponseMethod effective_method(const ModalData& mdf, ResponseMethod requested) {
+ResponseMethod effective_method(const ModalData &mdf, ResponseMethod requested) {
   return holds_assembled_only(mdf) ? ResponseMethod::direct : requested;
 }
 
-ResponseResult compute_response(const ModalData& mdf, const ResponseRequest& rq) {
+ResponseResult compute_response(const ModalData &mdf, const ResponseRequest &rq) {
   check_request(mdf, rq);
   ResponseResult result;
   LookResponse look(mdf, rq, result);
@@ -304,20 +356,23 @@ ResponseResult compute_response(const ModalData& mdf, const ResponseRequest& rq)
     result.input_wave = sample_series(input, rq.period, -1);
     const double w0 = kTwoPi / rq.period;
     CMat h = CMat::Zero(static_cast<Eigen::Index>(nl), rq.nfour + 1);
-    // Static term H(0): zero for velocity and acceleration; undefined with a rigid-body mode.
+    // Static term H(0): zero for velocity and acceleration; undefined with a
+    // rigid-body mode.
     if (rq.kind == 0 && input.a0_over_2 != 0.0) {
       bool ok = look.static_defined();
       if (ok) {
         try {
           h.col(0) = look.at(0.0);
-        } catch (const NumericalError&) {
+        } catch (const NumericalError &) {
           ok = false;
         }
       }
       if (!ok)
         result.warnings.push_back(
-            "periodic input has a static term (A0/2) but the system has rigid-body motion (eigenvalue 0 or singular "
-            "stiffness): its static response is unbounded and is left out of the periodic response");
+            "periodic input has a static term (A0/2) but the system has "
+            "rigid-body motion (eigenvalue 0 or singular "
+            "stiffness): its static response is unbounded and is left out of "
+            "the periodic response");
     }
     for (int n = 1; n <= rq.nfour; ++n) h.col(n) = look.at(n * w0);
     for (std::size_t i = 0; i < nl; ++i)

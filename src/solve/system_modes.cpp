@@ -1,17 +1,20 @@
-// System modes of the synthesised model and the M.D.F. contents (formulation.md, Segment 3/4):
-// P row k = chi_k^T (force_to_state) / a_k with a_k = chi_k^T E psi_k.
+// System modes of the synthesised model and the M.D.F. contents
+// (formulation.md, Segment 3/4): P row k = chi_k^T (force_to_state) / a_k with
+// a_k = chi_k^T E psi_k.
 #include <cmath>
 #include <vector>
 
 #include "dynalist/core/error.hpp"
+#include "dynalist/solve/modal_blocks.hpp"
 #include "dynalist/solve/synthesis.hpp"
 
 namespace dynalist::solve {
 
 namespace {
 
-// Divides row k by chi_k^T E psi_k (1 when the basis is already normalised; guards rounding).
-CMat modal_projection(const ModalBasis& basis, const CMat& e, const CMat& force_to_state, const std::string& subject) {
+// Divides row k by chi_k^T E psi_k (1 when the basis is already normalised;
+// guards rounding).
+CMat modal_projection(const ModalBasis &basis, const CMat &e, const CMat &force_to_state, const std::string &subject) {
   CMat p = basis.left.transpose() * force_to_state;
   for (Eigen::Index k = 0; k < p.rows(); ++k) {
     const cplx a = basis.left.col(k).transpose() * e * basis.right.col(k);
@@ -22,11 +25,12 @@ CMat modal_projection(const ModalBasis& basis, const CMat& e, const CMat& force_
   return p;
 }
 
-// Two conjugate pairs of equal magnitude (identical trucks) can come out of the tie-break as
-// [a-, b-, b+, a+]; the table prints one row per pair, so each member's partner must follow it.
-// A no-op when the order already keeps pairs adjacent.
-void keep_pairs_adjacent(EigenResult& r) {
-  const CVec& lam = r.modes.eigenvalues;
+// Two conjugate pairs of equal magnitude (identical trucks) can come out of the
+// tie-break as [a-, b-, b+, a+]; the table prints one row per pair, so each
+// member's partner must follow it. A no-op when the order already keeps pairs
+// adjacent.
+void keep_pairs_adjacent(EigenResult &r) {
+  const CVec &lam = r.modes.eigenvalues;
   const Eigen::Index m = lam.size();
   std::vector<char> used(static_cast<std::size_t>(m), 0);
   std::vector<Eigen::Index> order;
@@ -54,19 +58,18 @@ void keep_pairs_adjacent(EigenResult& r) {
   r.modes.eigenvalues = perm * r.modes.eigenvalues;
   r.modes.right = r.modes.right * perm.inverse();
   r.modes.left = r.modes.left * perm.inverse();
-  if (r.diagonalized.rows() == m && r.diagonalized.cols() == m)
-    r.diagonalized = perm * r.diagonalized * perm.inverse();
+  if (r.diagonalized.rows() == m && r.diagonalized.cols() == m) r.diagonalized = perm * r.diagonalized * perm.inverse();
 }
 
 }  // namespace
 
-SystemModes solve_system(const SystemModel& system, const EigenOptions& options) {
+SystemModes solve_system(const SystemModel &system, const EigenOptions &options) {
   SystemModes out;
   if (system.ncolt == 0) throw NumericalError("system", "the synthesised system has no degrees of freedom (NCOLT = 0)");
   out.eigen = system.real ? solve_real(system.E.real(), system.F.real(), "system", options)
                           : solve_complex(system.E, system.F, "system", options);
   keep_pairs_adjacent(out.eigen);
-  const ModalBasis& basis = out.eigen.modes;
+  const ModalBasis &basis = out.eigen.modes;
   out.u_vectors = system.to_u * basis.right;
 
   out.modal = system.assembled;  // phi, beta, M, C, K, names, truncated
@@ -76,10 +79,12 @@ SystemModes solve_system(const SystemModel& system, const EigenOptions& options)
   out.modal.eigenvalues = basis.eigenvalues;
   out.modal.u_vectors = out.u_vectors;
   out.modal.force_projection = modal_projection(basis, system.E, system.force_to_state, "system");
+  out.modal.blocks =
+      near_defective_blocks(system.E, system.F, basis, system.to_u, system.force_to_state, out.eigen.warnings);
   return out;
 }
 
-ModalData component_modal_data(const model::ComponentModel& component, const ComponentModes& modes) {
+ModalData component_modal_data(const model::ComponentModel &component, const ComponentModes &modes) {
   const int nf = component.nfree, n = component.n();
   const std::string subject = "component " + model::component_name(component.name);
   if (nf == 0) throw NumericalError(subject, "a component without free coordinates has no modes for the M.D.F.");

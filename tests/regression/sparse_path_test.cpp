@@ -146,15 +146,21 @@ TEST(SparsePath, FiveCarTrainAgreesWithTheDenseModalPath) {
   expect_same_curves(run_train(5, "", work), 1e-6, deckgen::TrainDeckOptions{}.nfreq);
 }
 
-// Ten cars: near-coalescing pairs at -5.80 -+ 22.64i (3.6 Hz) have eigenvalue condition numbers of
-// 1e11 (numpy's dgeev on the same M, C, K: cond(V) = 9.9e11), so the modal sum of terms of size
-// 1e11 cancels to O(1) and the curves at the first cars are lost (up to 100% of the peak); Segment 3
-// warns (condition estimate 2e12). Intrinsic to the model, not the solver: couplers of 1e4-1e7 give
-// 1e8-1e11. The sparse path equals the dense M.D.F.'s direct solve (next test). Kept as a marker:
-// enable it if the modal path gains a block (non-diagonal) treatment of such clusters.
-TEST(SparsePath, DISABLED_TenCarTrainAgreesWithTheDenseModalPath) {
+
+// Ten cars: nine modes near -5.7 -+ 22.6i (3.6 Hz) are nearly defective (eigenvalue condition
+// 1.2e11; numpy's dgeev on the same M, C, K: cond(V) = 9.9e11). Their separate modal terms cancel
+// to O(1) (the curves were off by up to 100% of their peak); the M.D.F.'s near-defective blocks
+// (Schur form, docs/theory.md) bring the worst curve to 4e-10 of its peak. The JSON names them.
+TEST(SparsePath, TenCarTrainAgreesWithTheDenseModalPath) {
   TempFolder work("sparse_train10m");
-  expect_same_curves(run_train(10, "", work), 1e-6, deckgen::TrainDeckOptions{}.nfreq);
+  const TrainRuns r = run_train(10, "", work);
+  expect_same_curves(r, 1e-6, deckgen::TrainDeckOptions{}.nfreq);
+  ASSERT_TRUE(r.dense3);
+  const auto& blocks = (*r.dense3)["near_defective_blocks"];
+  ASSERT_GE(blocks.size(), 2u);
+  double worst = 0;
+  for (const auto& b : blocks) worst = std::max(worst, b["condition"].get<double>());
+  EXPECT_GT(worst, 1e10);
 }
 
 TEST(SparsePath, TenCarTrainEqualsTheDirectSolveOfTheDenseMdfAndFindsTheLeastDampedModes) {

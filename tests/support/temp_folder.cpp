@@ -7,7 +7,7 @@
 
 namespace dynalist::testing {
 
-TempFolder::TempFolder(const std::string& prefix) {
+TempFolder::TempFolder(const std::string &prefix) {
   std::string pattern = (std::filesystem::temp_directory_path() / (prefix + "_XXXXXX")).string();
   if (::mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("mkdtemp failed for " + pattern);
   path_ = pattern;

@@ -16,7 +16,9 @@ struct ComponentDataFile {
   std::vector<solve::ComponentData> components;  // C.D.F. order
 };
 
-inline constexpr std::uint32_t format_version = 1;  // the newest layout this program writes
+// The newest layout this program writes. 2 added the M.D.F.'s near-defective blocks; version 1
+// files (no blocks, C.D.F. identical) are still read.
+inline constexpr std::uint32_t format_version = 2;
 inline constexpr std::size_t header_size = 24;      // magic 8 + kind 4 + version 4 + length 8
 inline constexpr std::size_t trailer_size = 4;      // CRC-32C
 // Largest row/column count of a stored sparse matrix (bounds the column index array a

@@ -29,6 +29,10 @@ struct EigenOptions {
   EigenBackend backend = EigenBackend::automatic;
   int lapack_crossover_real = kLapackCrossoverReal;        // automatic: LAPACK when n >= this (real D)
   int lapack_crossover_complex = kLapackCrossoverComplex;  // the same for a complex D
+  // automatic: an Eigen-path result whose eigenvector matrix is worse conditioned than this is
+  // redone by LAPACK, whose left vectors do not come from inverting psi (their errors would be
+  // cond(psi) * eps in every mode; near-defective blocks need the other modes' to be accurate).
+  double lapack_above_condition = 1e6;
   // Eigen path only: total QR iterations allowed (EigenSolver/ComplexEigenSolver::setMaxIterations);
   // 0 = Eigen's default (40 per row for the real, 30 per row for the complex Schur form).
   int max_iterations = 0;
@@ -42,14 +46,14 @@ struct ModalBasis {
 
 struct EigenResult {
   ModalBasis modes;
-  cplx trace{0, 0};            // trace of D (must equal the sum of eigenvalues)
-  bool diagonalizes = false;   // chi^T E D psi is diagonal within tolerance
+  cplx trace{0, 0};           // trace of D (must equal the sum of eigenvalues)
+  bool diagonalizes = false;  // chi^T E D psi is diagonal within tolerance
   // max over i != j of |X_ij| / max(|lambda_i|, |lambda_j|, tolerance * max|lambda|), X = chi^T E D psi
   double off_diagonal = 0;
-  CMat diagonalized;           // chi^T E D psi (printed when it does not diagonalize)
-  double condition = 1;        // condition estimate of the right eigenvector matrix
+  CMat diagonalized;                  // chi^T E D psi (printed when it does not diagonalize)
+  double condition = 1;               // condition estimate of the right eigenvector matrix
   std::vector<std::string> warnings;  // e.g. an ill-conditioned eigenvector matrix (for Diagnostics)
-  std::string backend;         // which solver ran: "eigen" or "lapack"
+  std::string backend;                // which solver ran: "eigen" or "lapack"
 };
 
 // The backend `automatic` picks for a state dimension n (never returns automatic).
@@ -57,8 +61,7 @@ EigenBackend choose_backend(Eigen::Index n, bool real_system, const EigenOptions
 
 // Both throw NumericalError(subject, ...) on a singular E or a solver that does not converge.
 EigenResult solve_real(const Mat& E, const Mat& F, const std::string& subject, const EigenOptions& options = {});
-EigenResult solve_complex(const CMat& E, const CMat& F, const std::string& subject,
-                          const EigenOptions& options = {});
+EigenResult solve_complex(const CMat& E, const CMat& F, const std::string& subject, const EigenOptions& options = {});
 
 // Sort key used everywhere: |lambda| ascending (equal within 1e-10 relative), then imaginary part
 // ascending (the negative-imaginary member of a pair first), then real part ascending.

@@ -35,7 +35,7 @@ TEST(CdfEncoding, HeaderIsLittleEndianAsDocumented) {
   const auto bytes = encode(sample_cdf());
   EXPECT_EQ(std::string(bytes.begin(), bytes.begin() + 8), "DYNALIST");
   EXPECT_EQ(std::string(bytes.begin() + 8, bytes.begin() + 12), std::string("CDF\0", 4));
-  EXPECT_EQ(bytes[12], 1);  // version 1, least significant byte first
+  EXPECT_EQ(bytes[12], 2);  // version 2, least significant byte first
   EXPECT_EQ(bytes[13] | bytes[14] | bytes[15], 0);
   std::uint64_t length = 0;
   for (int i = 7; i >= 0; --i) length = length << 8 | bytes[16 + static_cast<std::size_t>(i)];

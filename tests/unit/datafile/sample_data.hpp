@@ -1,4 +1,5 @@
-// Small C.D.F./M.D.F. contents built by hand, and bit-exact comparisons, for the datafile tests.
+// Small C.D.F./M.D.F. contents built by hand, and bit-exact comparisons, for
+// the datafile tests.
 #pragma once
 #include <gtest/gtest.h>
 
@@ -20,7 +21,8 @@ inline std::uint64_t bits(double v) {
   return b;
 }
 
-// A constrained-only component (no modes) and one with 3 of its 4 complex modes kept.
+// A constrained-only component (no modes) and one with 3 of its 4 complex modes
+// kept.
 inline ComponentDataFile sample_cdf() {
   ComponentDataFile cdf;
   {
@@ -68,7 +70,7 @@ inline ComponentDataFile sample_cdf() {
   return cdf;
 }
 
-inline SpMat sparse_from(int rows, int cols, const std::vector<Eigen::Triplet<double>>& t) {
+inline SpMat sparse_from(int rows, int cols, const std::vector<Eigen::Triplet<double>> &t) {
   SpMat m(rows, cols);
   m.setFromTriplets(t.begin(), t.end());
   m.makeCompressed();
@@ -97,22 +99,31 @@ inline solve::ModalData sample_mdf() {
   d.mass = sparse_from(4, 4, {{0, 0, 1.5}, {1, 1, 200.0}, {2, 2, 2000.0}, {3, 3, 7.25}});
   d.damping = sparse_from(4, 4, {{1, 1, 1e3}, {1, 2, -1e3}, {2, 1, -1e3}, {2, 2, 1e3}});
   d.stiffness = sparse_from(4, 4, {{0, 0, 3e6}, {1, 1, 2.75e4}, {3, 3, -0.0}, {0, 3, 1e-310}});
+  solve::ModalBlock block;  // both modes as one near-defective block
+  block.modes = {0, 1};
+  block.matrix = CMat(2, 2);
+  block.matrix << cplx(-0.25, -6.5), cplx(1, 0), cplx(0, 0), cplx(-0.25, 6.5);
+  block.u_basis = d.u_vectors * cplx(0.5, 0.25);
+  block.projection = d.force_projection * cplx(-2, 1);
+  block.condition = 1.25e11;
+  d.blocks.push_back(block);
   return d;
 }
 
-inline void expect_bit_equal(const Mat& a, const Mat& b, const std::string& what) {
+inline void expect_bit_equal(const Mat &a, const Mat &b, const std::string &what) {
   ASSERT_EQ(a.rows(), b.rows()) << what;
   ASSERT_EQ(a.cols(), b.cols()) << what;
   for (Eigen::Index j = 0; j < a.cols(); ++j)
-    for (Eigen::Index i = 0; i < a.rows(); ++i) EXPECT_EQ(bits(a(i, j)), bits(b(i, j))) << what << "(" << i << "," << j << ")";
+    for (Eigen::Index i = 0; i < a.rows(); ++i)
+      EXPECT_EQ(bits(a(i, j)), bits(b(i, j))) << what << "(" << i << "," << j << ")";
 }
 
-inline void expect_bit_equal(const CMat& a, const CMat& b, const std::string& what) {
+inline void expect_bit_equal(const CMat &a, const CMat &b, const std::string &what) {
   expect_bit_equal(Mat(a.real()), Mat(b.real()), what + " real");
   expect_bit_equal(Mat(a.imag()), Mat(b.imag()), what + " imag");
 }
 
-inline void expect_bit_equal(const SpMat& a, const SpMat& b, const std::string& what) {
+inline void expect_bit_equal(const SpMat &a, const SpMat &b, const std::string &what) {
   ASSERT_EQ(a.rows(), b.rows()) << what;
   ASSERT_EQ(a.cols(), b.cols()) << what;
   ASSERT_EQ(a.nonZeros(), b.nonZeros()) << what;
@@ -126,7 +137,7 @@ inline void expect_bit_equal(const SpMat& a, const SpMat& b, const std::string& 
   }
 }
 
-inline void expect_bit_equal(const ComponentDataFile& a, const ComponentDataFile& b) {
+inline void expect_bit_equal(const ComponentDataFile &a, const ComponentDataFile &b) {
   ASSERT_EQ(a.components.size(), b.components.size());
   for (std::size_t k = 0; k < a.components.size(); ++k) {
     const auto &x = a.components[k], &y = b.components[k];
@@ -155,7 +166,7 @@ inline void expect_bit_equal(const ComponentDataFile& a, const ComponentDataFile
   }
 }
 
-inline void expect_bit_equal(const solve::ModalData& a, const solve::ModalData& b) {
+inline void expect_bit_equal(const solve::ModalData &a, const solve::ModalData &b) {
   EXPECT_EQ(a.system, b.system);
   EXPECT_EQ(a.title, b.title);
   ASSERT_EQ(a.component_names.size(), b.component_names.size());
@@ -171,26 +182,34 @@ inline void expect_bit_equal(const solve::ModalData& a, const solve::ModalData& 
   expect_bit_equal(a.mass, b.mass, "mass");
   expect_bit_equal(a.damping, b.damping, "damping");
   expect_bit_equal(a.stiffness, b.stiffness, "stiffness");
+  ASSERT_EQ(a.blocks.size(), b.blocks.size());
+  for (std::size_t k = 0; k < a.blocks.size(); ++k) {
+    EXPECT_EQ(a.blocks[k].modes, b.blocks[k].modes);
+    expect_bit_equal(a.blocks[k].matrix, b.blocks[k].matrix, "block matrix");
+    expect_bit_equal(a.blocks[k].u_basis, b.blocks[k].u_basis, "block u-basis");
+    expect_bit_equal(a.blocks[k].projection, b.blocks[k].projection, "block projection");
+    EXPECT_EQ(bits(a.blocks[k].condition), bits(b.blocks[k].condition));
+  }
 }
 
-// Recompute the trailing CRC-32C so a deliberate payload edit passes the checksum
-// and reaches the payload checks.
-inline void reseal(std::vector<unsigned char>& bytes) {
+// Recompute the trailing CRC-32C so a deliberate payload edit passes the
+// checksum and reaches the payload checks.
+inline void reseal(std::vector<unsigned char> &bytes) {
   const std::size_t body = bytes.size() - trailer_size;
   const std::uint32_t crc = crc32c(bytes.data(), body);
   for (int i = 0; i < 4; ++i) bytes[body + static_cast<std::size_t>(i)] = static_cast<unsigned char>(crc >> (8 * i));
 }
 
-inline void put_u32(std::vector<unsigned char>& bytes, std::size_t at, std::uint32_t v) {
+inline void put_u32(std::vector<unsigned char> &bytes, std::size_t at, std::uint32_t v) {
   for (int i = 0; i < 4; ++i) bytes[at + static_cast<std::size_t>(i)] = static_cast<unsigned char>(v >> (8 * i));
 }
 
 // The reason of the DataFileError thrown by f, or "" when nothing was thrown.
 template <class F>
-std::string refusal(F&& f) {
+std::string refusal(F &&f) {
   try {
     f();
-  } catch (const DataFileError& e) {
+  } catch (const DataFileError &e) {
     return e.what();
   }
   return "";

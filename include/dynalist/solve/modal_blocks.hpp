@@ -1,0 +1,39 @@
+// Near-defective clusters of system modes, kept as blocks for the modal
+// response (docs/theory.md "Near-defective clusters"). Two modes about to
+// coalesce have nearly parallel eigenvectors: each modal term is as large as
+// the eigenvalue condition number and the sum cancels, losing that many digits.
+// The cluster's invariant subspace is well conditioned when the cluster is
+// separated from the rest of the spectrum; its block U (iW I - B)^-1 Y is then
+// accurate to rounding.
+#pragma once
+#include <vector>
+
+#include "dynalist/solve/eigen.hpp"
+#include "dynalist/solve/modal_data.hpp"
+
+namespace dynalist::solve {
+
+struct ModalBlockOptions {
+  // Modes whose eigenvalue condition number exceeds this join a block: the
+  // modal sum then loses no more than about 1e-11 of the response to
+  // cancellation.
+  double condition_threshold = 1e5;
+  // Candidate modes closer than this (relative to the larger |lambda|) belong
+  // to one cluster.
+  double cluster_radius = 1e-2;
+};
+
+// Eigenvalue condition numbers ||E^T chi_k|| ||psi_k|| / |chi_k^T E psi_k| (1
+// for a normal D).
+Vec eigenvalue_conditions(const CMat &E, const ModalBasis &basis);
+
+// The blocks for E x' = F x with modes `basis`; to_u maps the state to u and
+// force_to_state maps F_u to the state forcing. A cluster whose refined
+// subspace fails its checks (trace of the block against the sum of its
+// eigenvalues, residual of F U = E U B) is left as separate modes and named in
+// `warnings`.
+std::vector<ModalBlock> near_defective_blocks(const CMat &E, const CMat &F, const ModalBasis &basis, const CMat &to_u,
+                                              const CMat &force_to_state, std::vector<std::string> &warnings,
+                                              const ModalBlockOptions &options = {});
+
+}  // namespace dynalist::solve

@@ -1,0 +1,204 @@
+// Near-defective clusters as blocks (docs/theory.md "Near-defective clusters").
+// The blocks come from one complex Schur form D = Q T Q^H of D = E^-1 F (LAPACK
+// zgees), not from the computed eigenvectors, whose span is itself lost: per
+// cluster, ztrsen moves its eigenvalues to the top left, ztrsyl solves T11 X -
+// X T22 = T12, and then
+//   (iW I - D)^-1 restricted to the cluster = Q1 (iW I - T11)^-1 [I  X] Q^H,
+// all backward stable, with no vector inverted.
+#include "dynalist/solve/modal_blocks.hpp"
+
+#define lapack_complex_float std::complex<float>
+#define lapack_complex_double std::complex<double>
+#include <lapacke.h>
+
+#include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <string>
+
+#include "dynalist/core/error.hpp"
+#include "dynalist/core/format.hpp"
+
+namespace dynalist::solve {
+namespace {
+
+// Single-link clusters of all modes (link: closer than radius relative to the
+// larger |lambda|) that hold an ill-conditioned seed, each ascending. A cluster
+// must be closed: a close neighbour left outside would share its
+// near-defectiveness and make the block itself ill-conditioned.
+std::vector<std::vector<int>> clusters_of(const CVec &lam, const std::vector<char> &seed, double radius) {
+  const auto n = static_cast<int>(lam.size());
+  std::vector<int> parent(static_cast<std::size_t>(n));
+  std::iota(parent.begin(), parent.end(), 0);
+  auto root = [&](int i) {
+    while (parent[static_cast<std::size_t>(i)] != i) i = parent[static_cast<std::size_t>(i)];
+    return i;
+  };
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j)
+      if (std::abs(lam(i) - lam(j)) <= radius * std::max(std::abs(lam(i)), std::abs(lam(j))))
+        parent[static_cast<std::size_t>(root(j))] = root(i);
+  std::vector<char> seeded(static_cast<std::size_t>(n), 0);
+  for (int i = 0; i < n; ++i)
+    if (seed[static_cast<std::size_t>(i)]) seeded[static_cast<std::size_t>(root(i))] = 1;
+  std::vector<std::vector<int>> out;
+  std::vector<int> slot(static_cast<std::size_t>(n), -1);
+  for (int i = 0; i < n; ++i) {
+    const auto r = static_cast<std::size_t>(root(i));
+    if (!seeded[r]) continue;
+    if (slot[r] < 0) {
+      slot[r] = static_cast<int>(out.size());
+      out.emplace_back();
+    }
+    out[static_cast<std::size_t>(slot[r])].push_back(i);
+  }
+  return out;
+}
+
+std::string mode_list(const std::vector<int> &modes) {
+  std::string s;
+  for (int k : modes) s += (s.empty() ? "" : ", ") + std::to_string(k + 1);
+  return s;
+}
+
+lapack_int to_int(Eigen::Index v) { return static_cast<lapack_int>(v); }
+
+// The complex Schur form of D, computed once for all clusters.
+struct Schur {
+  CMat t, q;
+  CVec w;  // diag(T)
+};
+
+Schur schur_of(const CMat &d) {
+  const lapack_int n = to_int(d.rows());
+  Schur s{d, CMat(d.rows(), d.rows()), CVec(d.rows())};
+  lapack_int sdim = 0;
+  const lapack_int info =
+      LAPACKE_zgees(LAPACK_COL_MAJOR, 'V', 'N', nullptr, n, s.t.data(), n, &sdim, s.w.data(), s.q.data(), n);
+  if (info != 0)
+    throw NumericalError(
+        "system", "the Schur form for the near-defective modes did not converge (zgees " + std::to_string(info) + ")");
+  return s;
+}
+
+// Schur eigenvalues that belong to the cluster: those whose nearest computed
+// eigenvalue is a member (the two solvers agree on a near-defective eigenvalue
+// only to eps times its condition number).
+std::vector<lapack_logical> select_cluster(const CVec &w, const CVec &lam, const std::vector<char> &member) {
+  std::vector<lapack_logical> select(static_cast<std::size_t>(w.size()), 0);
+  for (Eigen::Index i = 0; i < w.size(); ++i) {
+    Eigen::Index nearest = 0;
+    (lam.array() - w(i)).abs().minCoeff(&nearest);
+    select[static_cast<std::size_t>(i)] = member[static_cast<std::size_t>(nearest)] ? 1 : 0;
+  }
+  return select;
+}
+
+struct SchurBlock {
+  CMat b, q1, left;  // T11 (m x m), Q1 (n x m), [I X] Q^H (m x n)
+  bool ok = false;
+};
+
+SchurBlock schur_block(const Schur &schur, const std::vector<lapack_logical> &select, Eigen::Index m) {
+  const lapack_int n = to_int(schur.t.rows());
+  SchurBlock out;
+  CMat t = schur.t, q = schur.q;
+  CVec w(schur.w.size());
+  lapack_int selected = 0;
+  double s = 0, sep = 0;
+  if (LAPACKE_ztrsen(LAPACK_COL_MAJOR, 'N', 'V', select.data(), n, t.data(), n, q.data(), n, w.data(), &selected, &s,
+                     &sep) != 0 ||
+      selected != m)
+    return out;
+  const lapack_int k = to_int(m), rest = n - k;
+  CMat x = t.topRightCorner(m, rest);
+  double scale = 1;
+  if (rest > 0) {
+    const lapack_int info = LAPACKE_ztrsyl(LAPACK_COL_MAJOR, 'N', 'N', -1, k, rest, t.data(), n,
+                                           t.data() + k + static_cast<std::ptrdiff_t>(k) * n, n, x.data(), k, &scale);
+    if (info < 0 || !(scale > 0)) return out;
+    x /= scale;  // info = 1: T11 and T22 share an eigenvalue to rounding; the
+                 // checks below decide
+  }
+  out.b = t.topLeftCorner(m, m);
+  out.q1 = q.leftCols(m);
+  CMat ix(m, n);
+  ix.leftCols(m).setIdentity();
+  ix.rightCols(rest) = x;
+  out.left = ix * q.adjoint();
+  out.ok = out.b.allFinite() && out.left.allFinite();
+  return out;
+}
+
+}  // namespace
+
+Vec eigenvalue_conditions(const CMat &E, const ModalBasis &basis) {
+  const CMat w = E.transpose() * basis.left;  // left eigenvectors of D = E^-1 F
+  Vec kappa(basis.eigenvalues.size());
+  for (Eigen::Index k = 0; k < kappa.size(); ++k) {
+    const cplx a = basis.left.col(k).transpose() * E * basis.right.col(k);
+    kappa(k) = w.col(k).norm() * basis.right.col(k).norm() / std::abs(a);
+  }
+  return kappa;
+}
+
+std::vector<ModalBlock> near_defective_blocks(const CMat &E, const CMat &F, const ModalBasis &basis, const CMat &to_u,
+                                              const CMat &force_to_state, std::vector<std::string> &warnings,
+                                              const ModalBlockOptions &options) {
+  const CVec &lam = basis.eigenvalues;
+  const Vec kappa = eigenvalue_conditions(E, basis);
+  std::vector<char> seed(static_cast<std::size_t>(kappa.size()), 0);
+  for (Eigen::Index k = 0; k < kappa.size(); ++k)
+    seed[static_cast<std::size_t>(k)] = !(kappa(k) <= options.condition_threshold);
+  std::vector<ModalBlock> blocks;
+  std::vector<std::vector<int>> clusters;
+  for (std::vector<int> &c : clusters_of(lam, seed, options.cluster_radius))
+    if (c.size() >= 2) clusters.push_back(std::move(c));  // one mode: its own term is the block
+  if (clusters.empty()) return blocks;
+
+  const Eigen::PartialPivLU<CMat> e_lu(E);
+  const CMat d = e_lu.solve(F);
+  const CMat forcing = e_lu.solve(force_to_state);  // y' = D y + E^-1 g
+  const Schur schur = schur_of(d);
+  const double d_norm = d.norm();
+  for (const std::vector<int> &cluster : clusters) {
+    const auto m = static_cast<Eigen::Index>(cluster.size());
+    std::vector<char> member(static_cast<std::size_t>(lam.size()), 0);
+    cplx sum(0, 0);
+    double scale = 0, worst = 0;
+    for (int k : cluster) {
+      member[static_cast<std::size_t>(k)] = 1;
+      sum += lam(k);
+      scale = std::max(scale, std::abs(lam(k)));
+      worst = std::max(worst, kappa(k));
+    }
+    const SchurBlock sb = schur_block(schur, select_cluster(schur.w, lam, member), m);
+    // Checks: the block's trace is the (well-conditioned) sum of the cluster's
+    // eigenvalues, and the left and right bases are invariant: D Q1 = Q1 B and
+    // L D = B L.
+    double residual = INFINITY, trace_error = INFINITY;
+    if (sb.ok) {
+      residual = std::max((d * sb.q1 - sb.q1 * sb.b).norm(), (sb.left * d - sb.b * sb.left).norm() / sb.left.norm()) /
+                 std::max(d_norm, 1e-300);
+      trace_error = std::abs(sb.b.trace() - sum) / (static_cast<double>(m) * std::max(scale, 1e-300));
+    }
+    if (!(residual < 1e-10) || !(trace_error < 1e-8)) {
+      warnings.push_back("modes " + mode_list(cluster) + " are nearly defective (eigenvalue condition " +
+                         format_double("%.3e", worst) +
+                         ") but their invariant subspace could not be separated (residual " +
+                         format_double("%.1e", residual) + "); the modal response keeps their separate terms");
+      continue;
+    }
+    ModalBlock block;
+    block.modes = cluster;
+    block.matrix = sb.b;
+    block.u_basis = to_u * sb.q1;
+    block.projection = sb.left * forcing;
+    block.condition = worst;
+    blocks.push_back(std::move(block));
+  }
+  return blocks;
+}
+
+}  // namespace dynalist::solve

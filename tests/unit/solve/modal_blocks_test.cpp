@@ -1,0 +1,172 @@
+// Near-defective clusters kept as blocks: found where the eigenvalue condition
+// numbers say the modal sum cancels, and the blocked modal response equals the
+// exact resolvent where the plain modal sum of the same modes does not.
+#include "dynalist/solve/modal_blocks.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/LU>
+#include <numbers>
+#include <random>
+
+#include "dynalist/solve/eigen.hpp"
+#include "dynalist/solve/response.hpp"
+
+namespace dynalist::solve {
+namespace {
+
+constexpr double kTwoPi = 2 * std::numbers::pi;
+
+// D = S J S^-1 with J = diag(J1, J2, well-separated values), J1 = [l 1; d l]
+// (eigenvalues l -+ sqrt(d): nearly defective for small d), and J2 the same
+// around l2.
+struct NearDefective {
+  CMat e, f, s;
+  explicit NearDefective(double d) {
+    const int n = 8;
+    CMat j = CMat::Zero(n, n);
+    const cplx l1(-0.5, 20.0), l2(-1.0, -40.0);
+    j(0, 0) = j(1, 1) = l1;
+    j(0, 1) = 1.0;
+    j(1, 0) = d;
+    j(2, 2) = j(3, 3) = l2;
+    j(2, 3) = 2.0;
+    j(3, 2) = d;
+    const cplx others[4] = {{-2, 5}, {-3, -60}, {-0.1, 90}, {-8, 0}};
+    for (int k = 0; k < 4; ++k) j(4 + k, 4 + k) = others[k];
+    std::mt19937 gen(7);
+    std::uniform_real_distribution<double> u(-1, 1);
+    s = CMat::Identity(n, n);
+    for (int r = 0; r < n; ++r)
+      for (int c = 0; c < n; ++c) s(r, c) += 0.3 * cplx(u(gen), u(gen));
+    f = s * j * s.inverse();
+    e = CMat::Identity(n, n);
+    for (int k = 0; k < n; ++k) e(k, k) = 1.0 + 0.25 * k;  // E need not be I: D = E^-1 F
+    f = e * f;
+  }
+};
+
+ModalData modal_data(const NearDefective &sys, const EigenResult &r, bool with_blocks,
+                     std::vector<std::string> &warnings) {
+  const auto n = sys.e.rows();
+  ModalData md;
+  md.system = true;
+  md.nu = static_cast<int>(n);
+  md.eigenvalues = r.modes.eigenvalues;
+  md.u_vectors = r.modes.right;                    // to_u = I
+  md.force_projection = r.modes.left.transpose();  // chi^T E psi = I, force_to_state = I
+  if (with_blocks)
+    md.blocks = near_defective_blocks(sys.e, sys.f, r.modes, CMat::Identity(n, n), CMat::Identity(n, n), warnings);
+  return md;
+}
+
+// Largest error of the modal response against (iW E - F)^-1 g over 60
+// frequencies through both near-defective pairs, relative to the largest
+// response.
+double modal_error(const NearDefective &sys, const ModalData &md) {
+  const auto n = sys.e.rows();
+  ResponseRequest rq;
+  for (int k = 0; k < n; ++k) rq.look.push_back(k);
+  rq.forces.u = {0, 3, 5};
+  rq.forces.forc0 = Vec(3);
+  rq.forces.forc0 << 1.0, -0.5, 2.0;
+  rq.omin = 0.5;
+  rq.omax = 20.0;
+  rq.nfreq = 60;
+  const ResponseResult res = compute_response(md, rq);
+  double worst = 0, peak = 0;
+  for (Eigen::Index k = 0; k < res.frequency[0].freq_hz.size(); ++k) {
+    const double w = kTwoPi * res.frequency[0].freq_hz(k);
+    CVec g = CVec::Zero(n);
+    g(0) = 1.0, g(3) = -0.5, g(5) = 2.0;
+    const CVec exact = (cplx(0, w) * sys.e - sys.f).partialPivLu().solve(g);
+    for (int i = 0; i < n; ++i) {
+      peak = std::max(peak, std::abs(exact(i)));
+      worst = std::max(worst, std::abs(res.frequency[static_cast<std::size_t>(i)].response(k) - exact(i)));
+    }
+  }
+  return worst / peak;
+}
+
+TEST(ModalBlocks, ConditionNumbersAreOneForANormalMatrix) {
+  Mat a = Mat::Random(6, 6);
+  const Mat sym = a + a.transpose();
+  const EigenResult r = solve_real(Mat::Identity(6, 6), sym, "test");
+  const Vec kappa = eigenvalue_conditions(CMat::Identity(6, 6), r.modes);
+  for (Eigen::Index k = 0; k < kappa.size(); ++k) EXPECT_NEAR(kappa(k), 1.0, 1e-10);
+}
+
+TEST(ModalBlocks, NearDefectivePairsBecomeBlocksWithTheirEigenvalueSums) {
+  const NearDefective sys(1e-14);  // pairs 1e-7 apart: condition numbers ~1e7
+  const EigenResult r = solve_complex(sys.e, sys.f, "test");
+  const Vec kappa = eigenvalue_conditions(sys.e, r.modes);
+  EXPECT_GT(kappa.maxCoeff(), 1e6);
+  std::vector<std::string> warnings;
+  const auto blocks =
+      near_defective_blocks(sys.e, sys.f, r.modes, CMat::Identity(8, 8), CMat::Identity(8, 8), warnings);
+  EXPECT_TRUE(warnings.empty());
+  ASSERT_EQ(blocks.size(), 2u);
+  std::vector<char> seen(8, 0);
+  for (const ModalBlock &b : blocks) {
+    ASSERT_EQ(b.modes.size(), 2u);
+    cplx sum(0, 0);
+    for (int k : b.modes) {
+      sum += r.modes.eigenvalues(k);
+      EXPECT_FALSE(seen[static_cast<std::size_t>(k)]);
+      seen[static_cast<std::size_t>(k)] = 1;
+      EXPECT_GT(kappa(k), 1e5);
+    }
+    EXPECT_LT(std::abs(b.matrix.trace() - sum), 1e-10 * std::abs(sum));
+    EXPECT_GT(b.condition, 1e6);
+    // Basis and projection are biorthonormal: Y = L E^-1 with L U = I.
+    EXPECT_LT((b.projection * sys.e * b.u_basis - CMat::Identity(2, 2)).norm(), 1e-10);
+  }
+}
+
+TEST(ModalBlocks, WellSeparatedModesNeedNoBlock) {
+  const NearDefective sys(1.0);  // pairs 2 apart
+  const EigenResult r = solve_complex(sys.e, sys.f, "test");
+  std::vector<std::string> warnings;
+  EXPECT_TRUE(
+      near_defective_blocks(sys.e, sys.f, r.modes, CMat::Identity(8, 8), CMat::Identity(8, 8), warnings).empty());
+}
+
+TEST(ModalBlocks, BlockedModalResponseEqualsTheResolventWhereThePlainSumDoesNot) {
+  for (double d : {1e-14, 1e-18, 0.0}) {  // near-defective, closer, exactly defective (a Jordan block)
+    const NearDefective sys(d);
+    // automatic: n = 8 starts on the Eigen path, whose left vectors (rows of
+    // psi^-1) carry cond(psi) * eps into every mode, and is redone by LAPACK
+    // for that reason.
+    for (EigenBackend backend : {EigenBackend::automatic, EigenBackend::lapack}) {
+      EigenOptions o;
+      o.backend = backend;
+      const EigenResult r = solve_complex(sys.e, sys.f, "test", o);
+      EXPECT_EQ(r.backend, "lapack");
+      std::vector<std::string> warnings;
+      const double plain = modal_error(sys, modal_data(sys, r, false, warnings));
+      const double blocked = modal_error(sys, modal_data(sys, r, true, warnings));
+      EXPECT_TRUE(warnings.empty()) << d;
+      EXPECT_GT(plain, 1e-9) << d;  // the cancellation the blocks remove
+      EXPECT_LT(blocked, 1e-12) << d << " (plain sum: " << plain << ") " << r.backend;
+    }
+  }
+}
+
+// A block must reproduce its cluster: eigenvalues that do not belong to F (a basis from another
+// model) fail the trace check, and the cluster is reported and left as separate modes (W-024).
+TEST(ModalBlocks, UnseparableClusterIsReportedAndLeftAsModes) {
+  const NearDefective sys(1e-14);
+  EigenResult r = solve_complex(sys.e, sys.f, "test");
+  const Vec kappa = eigenvalue_conditions(sys.e, r.modes);
+  for (Eigen::Index k = 0; k < kappa.size(); ++k)
+    if (kappa(k) > 1e5) r.modes.eigenvalues(k) += cplx(1e-3, 0);
+  std::vector<std::string> warnings;
+  EXPECT_TRUE(near_defective_blocks(sys.e, sys.f, r.modes, CMat::Identity(8, 8), CMat::Identity(8, 8), warnings).empty());
+  ASSERT_EQ(warnings.size(), 2u);
+  EXPECT_EQ(warnings[0].rfind("modes ", 0), 0u) << warnings[0];
+  EXPECT_NE(warnings[0].find("are nearly defective (eigenvalue condition "), std::string::npos) << warnings[0];
+  EXPECT_NE(warnings[0].find("the modal response keeps their separate terms"), std::string::npos) << warnings[0];
+}
+
+}  // namespace
+}  // namespace dynalist::solve
