@@ -1,28 +1,11 @@
 #include "dynalist/cli/options.hpp"
 
-#include <charconv>
 #include <filesystem>
 
+#include "arg_values.hpp"
+
 namespace dynalist::cli {
-namespace {
-
-bool take_value(const std::vector<std::string>& args, std::size_t& i, const std::string& name, std::string& value,
-                std::string& error) {
-  const std::string& a = args[i];
-  auto eq = a.find('=');
-  if (eq != std::string::npos) {
-    value = a.substr(eq + 1);
-    return true;
-  }
-  if (i + 1 >= args.size()) {
-    error = "option " + name + " needs a value";
-    return false;
-  }
-  value = args[++i];
-  return true;
-}
-
-}  // namespace
+using detail::take_value;
 
 std::string version_text() { return "dynalist 0.1.0 (DYNALIST II, FRA 1976, reimplemented)\n"; }
 
@@ -106,19 +89,17 @@ ParsedOptions parse_options(const std::vector<std::string>& args) {
       }
     } else if (is("--least-damped")) {
       if (!take_value(args, i, "--least-damped", v, r.error)) return r;
-      int n = -1;
-      auto [p, ec] = std::from_chars(v.data(), v.data() + v.size(), n);
-      if (ec != std::errc() || p != v.data() + v.size() || n < 0) {
+      long n = -1;
+      if (!detail::parse_whole(v, 0, 1e9, n)) {
         r.error = "--least-damped needs a whole number >= 0, not '" + v + "'";
         return r;
       }
-      o.least_damped = n;
+      o.least_damped = static_cast<int>(n);
       least_damped_given = true;
     } else if (is("--max-size")) {
       if (!take_value(args, i, "--max-size", v, r.error)) return r;
       long n = 0;
-      auto [p, ec] = std::from_chars(v.data(), v.data() + v.size(), n);
-      if (ec != std::errc() || p != v.data() + v.size() || n < 1) {
+      if (!detail::parse_whole(v, 1, 1e15, n)) {
         r.error = "--max-size needs a positive whole number, not '" + v + "'";
         return r;
       }

@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "arg_values.hpp"
 #include "dynalist/core/format.hpp"
 #include "dynalist/cli/sweep.hpp"
 #include "dynalist/cli/text_file.hpp"
@@ -14,16 +15,6 @@
 
 namespace dynalist::cli {
 namespace {
-bool to_double(const std::string& s, double& out) {
-  try {
-    std::size_t used = 0;
-    out = std::stod(s, &used);
-    return used == s.size();
-  } catch (...) {
-    return false;
-  }
-}
-
 double first_velocity(const std::vector<deck::Case>& cases) {
   for (const auto& c : cases) {
     if (c.comgen && !c.comgen->wheelsets.empty()) return c.comgen->wheelsets.front().velocity;
@@ -46,44 +37,40 @@ ParsedSweep parse_sweep_options(const std::vector<std::string>& args) {
   ParsedSweep p;
   auto& o = p.options;
   for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&](std::string& out) {
-      if (i + 1 >= args.size()) {
-        p.error = a + " needs a value";
-        return false;
-      }
-      out = args[++i];
-      return true;
-    };
+    const std::string a = detail::option_name(args[i]);
+    auto value = [&](std::string& out) { return detail::take_value(args, i, a, out, p.error); };
     std::string v;
-    if (a == "-h" || a == "--help") {
+    if (args[i] == "-h" || args[i] == "--help") {
       p.help = true;
     } else if (a == "--from" || a == "--to" || a == "--tolerance") {
       if (!value(v)) return p;
       double d = 0;
-      if (!to_double(v, d)) {
+      if (!detail::parse_number(v, d)) {
         p.error = a + " needs a number, not '" + v + "'";
         return p;
       }
       (a == "--from" ? o.from : a == "--to" ? o.to : o.tolerance) = d;
     } else if (a == "--steps" || a == "--threads") {
       if (!value(v)) return p;
-      double d = 0;
-      if (!to_double(v, d) || d != static_cast<double>(static_cast<long>(d)) || d < (a == "--steps" ? 1 : 0) || d > 1e6) {
+      long n = 0;
+      if (!detail::parse_whole(v, a == "--steps" ? 1 : 0, 1e6, n)) {
         p.error = a + " needs a " + (a == "--steps" ? "positive" : "non-negative") + " whole number, not '" + v + "'";
         return p;
       }
-      if (a == "--steps") o.steps = static_cast<int>(d); else o.threads = static_cast<unsigned>(d);
+      if (a == "--steps")
+        o.steps = static_cast<int>(n);
+      else
+        o.threads = static_cast<unsigned>(n);
     } else if (a == "--json") {
       if (!value(o.json)) return p;
     } else if (a == "--csv") {
       if (!value(o.csv)) return p;
     } else if (a == "--plots") {
       if (!value(o.plots)) return p;
-    } else if (a == "--no-sensitivities") {
+    } else if (args[i] == "--no-sensitivities") {
       o.sensitivities = false;
     } else if (!a.empty() && a[0] == '-') {
-      p.error = "unknown sweep option " + a;
+      p.error = "unknown sweep option " + args[i];
       return p;
     } else if (o.deck.empty()) {
       o.deck = a;

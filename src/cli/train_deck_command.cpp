@@ -1,33 +1,13 @@
 // `dynalist train-deck`: options, the generated deck on stdout or in a file.
 #include "dynalist/cli/train_deck_command.hpp"
 
-#include <cmath>
 #include <stdexcept>
 
+#include "arg_values.hpp"
 #include "dynalist/cli/text_file.hpp"
 #include "dynalist/core/error.hpp"
 
 namespace dynalist::cli {
-namespace {
-
-bool to_double(const std::string& s, double& out) {
-  try {
-    std::size_t used = 0;
-    out = std::stod(s, &used);
-    return used == s.size() && std::isfinite(out);
-  } catch (...) {
-    return false;
-  }
-}
-
-bool to_count(const std::string& s, int& out) {
-  double d = 0;
-  if (!to_double(s, d) || d != std::trunc(d) || d < 1 || d > 1e6) return false;
-  out = static_cast<int>(d);
-  return true;
-}
-
-}  // namespace
 
 std::string train_deck_usage() {
   return "usage: dynalist train-deck --cars N [--coupler-stiffness K] [--coupler-damping C]\n"
@@ -44,41 +24,36 @@ ParsedTrainDeck parse_train_deck_options(const std::vector<std::string>& args) {
   auto& o = p.options;
   bool cars_given = false;
   for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&](std::string& v) {
-      if (i + 1 >= args.size()) {
-        p.error = a + " needs a value";
-        return false;
-      }
-      v = args[++i];
-      return true;
-    };
+    const std::string a = detail::option_name(args[i]);
+    auto value = [&](std::string& v) { return detail::take_value(args, i, a, v, p.error); };
     std::string v;
-    if (a == "-h" || a == "--help") {
+    if (args[i] == "-h" || args[i] == "--help") {
       p.help = true;
     } else if (a == "--cars" || a == "--nfreq") {
+      long n = 0;
       if (!value(v)) return p;
-      if (!to_count(v, a == "--cars" ? o.cars : o.nfreq)) {
+      if (!detail::parse_whole(v, 1, 1e6, n)) {
         p.error = a + " needs a positive whole number, not '" + v + "'";
         return p;
       }
+      (a == "--cars" ? o.cars : o.nfreq) = static_cast<int>(n);
       cars_given = cars_given || a == "--cars";
     } else if (a == "--coupler-stiffness" || a == "--coupler-damping" || a == "--car-length") {
       if (!value(v)) return p;
       double d = 0;
-      if (!to_double(v, d)) {
+      if (!detail::parse_number(v, d)) {
         p.error = a + " needs a number, not '" + v + "'";
         return p;
       }
       (a == "--coupler-stiffness" ? o.coupler_stiffness : a == "--coupler-damping" ? o.coupler_damping : o.car_length) = d;
-    } else if (a == "--no-periodic") {
+    } else if (args[i] == "--no-periodic") {
       o.periodic = false;
-    } else if (a == "--plots") {
+    } else if (args[i] == "--plots") {
       o.plots = true;
     } else if (a == "-o" || a == "--output") {
       if (!value(p.output)) return p;
     } else {
-      p.error = "unknown train-deck option or argument '" + a + "'";
+      p.error = "unknown train-deck option or argument '" + args[i] + "'";
       return p;
     }
   }

@@ -15,7 +15,7 @@ using detail::dims;
 
 namespace {
 
-void expect_dims(ByteReader &r, const std::string &what, long rows, long cols, long want_rows, long want_cols) {
+void expect_dims(ByteReader& r, const std::string& what, long rows, long cols, long want_rows, long want_cols) {
   if (rows != want_rows || cols != want_cols)
     r.fail(what + " is " + dims(rows, cols) + ", expected " + dims(want_rows, want_cols));
 }
@@ -23,9 +23,9 @@ void expect_dims(ByteReader &r, const std::string &what, long rows, long cols, l
 // Version 2: the near-defective blocks. Each is checked against NCOLT and
 // NUNCOT, and no mode may belong to two blocks (Segment 4 replaces each mode's
 // term exactly once).
-void write_blocks(ByteWriter &w, const std::vector<solve::ModalBlock> &blocks) {
+void write_blocks(ByteWriter& w, const std::vector<solve::ModalBlock>& blocks) {
   w.size(blocks.size());
-  for (const solve::ModalBlock &b : blocks) {
+  for (const solve::ModalBlock& b : blocks) {
     w.size(b.modes.size());
     for (int k : b.modes) w.i32(k);
     w.cmatrix(b.matrix);
@@ -35,7 +35,7 @@ void write_blocks(ByteWriter &w, const std::vector<solve::ModalBlock> &blocks) {
   }
 }
 
-std::vector<solve::ModalBlock> read_blocks(ByteReader &r, long ncolt, long nu) {
+std::vector<solve::ModalBlock> read_blocks(ByteReader& r, long ncolt, long nu) {
   const int count = r.count("block count");
   std::vector<char> taken(static_cast<std::size_t>(ncolt), 0);
   std::vector<solve::ModalBlock> blocks;
@@ -67,7 +67,7 @@ std::vector<solve::ModalBlock> read_blocks(ByteReader &r, long ncolt, long nu) {
 
 }  // namespace
 
-std::vector<unsigned char> encode(const solve::ModalData &mdf) {
+std::vector<unsigned char> encode(const solve::ModalData& mdf) {
   ByteWriter w;
   w.boolean(mdf.system);
   w.string(mdf.title);
@@ -86,13 +86,13 @@ std::vector<unsigned char> encode(const solve::ModalData &mdf) {
   std::vector<unsigned char> bytes = detail::seal(detail::FileKind::mdf, w.bytes());
   try {
     (void)decode_mdf(bytes, "M.D.F.");
-  } catch (const DataFileError &e) {
+  } catch (const DataFileError& e) {
     throw DataFileError("M.D.F.", std::string("cannot write: ") + e.what());
   }
   return bytes;
 }
 
-solve::ModalData decode_mdf(const std::vector<unsigned char> &bytes, const std::string &file_label) {
+solve::ModalData decode_mdf(const std::vector<unsigned char>& bytes, const std::string& file_label) {
   const detail::PayloadView payload = detail::open_sealed(bytes, detail::FileKind::mdf, file_label);
   ByteReader r(payload.data, payload.size, file_label);
   solve::ModalData d;
@@ -117,8 +117,8 @@ solve::ModalData decode_mdf(const std::vector<unsigned char> &bytes, const std::
   const ByteReader::SparseShape beta = r.sparse_shape("beta");
   expect_dims(r, "beta", beta.rows, beta.cols, nctots, absent ? 0 : beta.cols);
   d.beta = r.sparse_entries(beta, "beta");
-  const char *names[3] = {"the mass matrix", "the damping matrix", "the stiffness matrix"};
-  SpMat *targets[3] = {&d.mass, &d.damping, &d.stiffness};
+  const char* names[3] = {"the mass matrix", "the damping matrix", "the stiffness matrix"};
+  SpMat* targets[3] = {&d.mass, &d.damping, &d.stiffness};
   for (int k = 0; k < 3; ++k) {
     const ByteReader::SparseShape s = r.sparse_shape(names[k]);
     expect_dims(r, names[k], s.rows, s.cols, nctots, nctots);

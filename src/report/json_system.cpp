@@ -7,7 +7,7 @@
 
 namespace dynalist::report {
 
-nlohmann::json system_json(const SystemSummary &s, const solve::SystemModes &modes) {
+nlohmann::json system_json(const SystemSummary& s, const solve::SystemModes& modes) {
   nlohmann::json j = modes_json(modes.eigen, modes.u_vectors);
   j["segment"] = 3;
   nlohmann::json names = nlohmann::json::array();
@@ -20,12 +20,12 @@ nlohmann::json system_json(const SystemSummary &s, const solve::SystemModes &mod
   for (int p : s.kdep) dep.push_back(p + 1);
   j["dependent_p"] = dep;
   j["truncated"] = modes.modal.truncated;
-  const CVec &values = modes.eigen.modes.eigenvalues;
+  const CVec& values = modes.eigen.modes.eigenvalues;
   const auto summary = summarize_modes(values, modes.u_vectors);
   nlohmann::json rows = nlohmann::json::array();
   int row = 0;
-  for (const auto &group : table_groups(values, TableRows::per_pair)) {
-    const ModeSummary &m = summary[static_cast<std::size_t>(group.front())];
+  for (const auto& group : table_groups(values, TableRows::per_pair)) {
+    const ModeSummary& m = summary[static_cast<std::size_t>(group.front())];
     rows.push_back({{"number", ++row},
                     {"eigenvalue", {m.eigenvalue.real(), m.eigenvalue.imag()}},
                     {"magnitude", m.magnitude},
@@ -35,7 +35,7 @@ nlohmann::json system_json(const SystemSummary &s, const solve::SystemModes &mod
   }
   j["complex_modes"] = rows;
   nlohmann::json blocks = nlohmann::json::array();
-  for (const solve::ModalBlock &b : modes.modal.blocks) {
+  for (const solve::ModalBlock& b : modes.modal.blocks) {
     nlohmann::json members = nlohmann::json::array();
     for (int k : b.modes) members.push_back(k + 1);
     blocks.push_back({{"modes", members}, {"condition", b.condition}});
@@ -44,8 +44,8 @@ nlohmann::json system_json(const SystemSummary &s, const solve::SystemModes &mod
   return j;
 }
 
-nlohmann::json sparse_system_json(const SystemSummary &s, const SparseSystemSizes &sizes,
-                                  const LeastDampedTable &table) {
+nlohmann::json sparse_system_json(const SystemSummary& s, const SparseSystemSizes& sizes,
+                                  const LeastDampedTable& table) {
   nlohmann::json j;
   j["segment"] = 3;
   j["system_method"] = "sparse";
@@ -64,10 +64,10 @@ nlohmann::json sparse_system_json(const SystemSummary &s, const SparseSystemSize
   j["truncated"] = false;
   nlohmann::json rows = nlohmann::json::array();
   if (table.modes && table.u_vectors) {
-    const CVec &values = table.modes->eigenvalues;
+    const CVec& values = table.modes->eigenvalues;
     const auto summary = summarize_modes(values, *table.u_vectors);
     for (std::size_t k = 0; k < summary.size(); ++k) {
-      const ModeSummary &m = summary[k];
+      const ModeSummary& m = summary[k];
       const auto kk = static_cast<Eigen::Index>(k);
       rows.push_back({{"number", k + 1},
                       {"eigenvalue", {m.eigenvalue.real(), m.eigenvalue.imag()}},

@@ -30,9 +30,25 @@
 namespace dynalist::solve {
 namespace detail {
 
-void order_real_modes(ModalBasis &modes) {
+void apply_order(ModalBasis& modes, const std::vector<int>& order) {
   const Eigen::Index m = modes.eigenvalues.size();
-  const CVec &lam = modes.eigenvalues;
+  const bool with_right = modes.right.cols() == m, with_left = modes.left.cols() == m;
+  CVec values(m);
+  CMat right(modes.right.rows(), with_right ? m : 0), left(modes.left.rows(), with_left ? m : 0);
+  for (Eigen::Index k = 0; k < m; ++k) {
+    const Eigen::Index from = order[static_cast<std::size_t>(k)];
+    values(k) = modes.eigenvalues(from);
+    if (with_right) right.col(k) = modes.right.col(from);
+    if (with_left) left.col(k) = modes.left.col(from);
+  }
+  modes.eigenvalues = std::move(values);
+  if (with_right) modes.right = std::move(right);
+  if (with_left) modes.left = std::move(left);
+}
+
+void order_real_modes(ModalBasis& modes) {
+  const Eigen::Index m = modes.eigenvalues.size();
+  const CVec& lam = modes.eigenvalues;
   std::vector<Eigen::Index> first;  // first raw index of each unit (a real value or a pair)
   std::vector<char> is_pair;
   for (Eigen::Index k = 0; k < m; ++k) {
@@ -60,21 +76,10 @@ void order_real_modes(ModalBasis &modes) {
       raw.push_back(static_cast<int>(f));
     }
   }
-  const bool with_right = modes.right.cols() == m, with_left = modes.left.cols() == m;
-  CVec values(m);
-  CMat right(modes.right.rows(), with_right ? m : 0), left(modes.left.rows(), with_left ? m : 0);
-  for (Eigen::Index k = 0; k < m; ++k) {
-    const Eigen::Index from = raw[static_cast<std::size_t>(k)];
-    values(k) = lam(from);
-    if (with_right) right.col(k) = modes.right.col(from);
-    if (with_left) left.col(k) = modes.left.col(from);
-  }
-  modes.eigenvalues = std::move(values);
-  if (with_right) modes.right = std::move(right);
-  if (with_left) modes.left = std::move(left);
+  apply_order(modes, raw);
 }
 
-std::vector<bool> make_exact_pairs(ModalBasis &modes) {
+std::vector<bool> make_exact_pairs(ModalBasis& modes) {
   const Eigen::Index m = modes.eigenvalues.size();
   const bool with_left = modes.left.cols() == m;
   std::vector<bool> pair_second(static_cast<std::size_t>(m), false);
@@ -91,7 +96,7 @@ std::vector<bool> make_exact_pairs(ModalBasis &modes) {
   return pair_second;
 }
 
-double off_diagonal_measure(const CMat &X, const CVec &eigenvalues, double tolerance) {
+double off_diagonal_measure(const CMat& X, const CVec& eigenvalues, double tolerance) {
   const Eigen::Index m = eigenvalues.size();
   double max_lambda = 0;
   for (Eigen::Index k = 0; k < m; ++k) max_lambda = std::max(max_lambda, std::abs(eigenvalues(k)));
@@ -108,7 +113,7 @@ double off_diagonal_measure(const CMat &X, const CVec &eigenvalues, double toler
   return worst;
 }
 
-void add_condition_warning(EigenResult &r, const EigenOptions &options) {
+void add_condition_warning(EigenResult& r, const EigenOptions& options) {
   if (r.condition > options.condition_warning)
     r.warnings.push_back("the eigenvector matrix is ill-conditioned (condition estimate " +
                          format_double("%.3e", r.condition) +
@@ -129,8 +134,8 @@ constexpr double kPairTolerance = 1e-8;  // lambda_b = conj(lambda_a) within thi
 
 // Shared tail of solve_real / solve_complex: scale, order, pair, left vectors,
 // check.
-EigenResult finish(const CMat &E, const CMat &F, const CMat &D, CVec values, CMat vectors, bool real_system,
-                   const std::string &subject, const EigenOptions &options) {
+EigenResult finish(const CMat& E, const CMat& F, const CMat& D, CVec values, CMat vectors, bool real_system,
+                   const std::string& subject, const EigenOptions& options) {
   const Eigen::Index m = values.size();
   for (Eigen::Index k = 0; k < m; ++k) {
     double nrm = vectors.col(k).norm();
@@ -153,7 +158,7 @@ EigenResult finish(const CMat &E, const CMat &F, const CMat &D, CVec values, CMa
   // chi^T E psi = I  <=>  chi = E^-T (psi^-1)^T. A defective D gives a (nearly)
   // singular psi: then the pseudo-inverse still yields the partially
   // diagonalized matrix the listing prints.
-  const CMat &psi = r.modes.right;
+  const CMat& psi = r.modes.right;
   Eigen::FullPivLU<CMat> psi_lu(psi);
   const bool invertible = psi_lu.isInvertible();
   const double rcond = invertible ? psi_lu.rcond() : 0.0;  // Eigen's estimate is meaningless when singular
@@ -185,7 +190,7 @@ EigenResult finish(const CMat &E, const CMat &F, const CMat &D, CVec values, CMa
 
 }  // namespace
 
-std::vector<int> mode_order(const CVec &eigenvalues) {
+std::vector<int> mode_order(const CVec& eigenvalues) {
   const int m = static_cast<int>(eigenvalues.size());
   std::vector<int> idx(static_cast<std::size_t>(m));
   std::iota(idx.begin(), idx.end(), 0);
@@ -220,24 +225,9 @@ std::vector<int> mode_order(const CVec &eigenvalues) {
   return idx;
 }
 
-void order_modes(ModalBasis &modes) {
-  std::vector<int> idx = mode_order(modes.eigenvalues);
-  const Eigen::Index m = modes.eigenvalues.size();
-  CVec values(m);
-  CMat right(modes.right.rows(), modes.right.cols() == m ? m : 0);
-  CMat left(modes.left.rows(), modes.left.cols() == m ? m : 0);
-  for (Eigen::Index k = 0; k < m; ++k) {
-    Eigen::Index from = idx[static_cast<std::size_t>(k)];
-    values(k) = modes.eigenvalues(from);
-    if (right.cols() == m) right.col(k) = modes.right.col(from);
-    if (left.cols() == m) left.col(k) = modes.left.col(from);
-  }
-  modes.eigenvalues = std::move(values);
-  if (right.cols() == m) modes.right = std::move(right);
-  if (left.cols() == m) modes.left = std::move(left);
-}
+void order_modes(ModalBasis& modes) { detail::apply_order(modes, mode_order(modes.eigenvalues)); }
 
-EigenBackend choose_backend(Eigen::Index n, bool real_system, const EigenOptions &options) {
+EigenBackend choose_backend(Eigen::Index n, bool real_system, const EigenOptions& options) {
   if (options.backend != EigenBackend::automatic) return options.backend;
   const int crossover = real_system ? options.lapack_crossover_real : options.lapack_crossover_complex;
   return n >= crossover ? EigenBackend::lapack : EigenBackend::eigen;
@@ -248,12 +238,12 @@ namespace {
 // ill-conditioned every mode's force projection carries cond(psi) * eps errors,
 // not only the nearly dependent modes'. LAPACK computes the left vectors on
 // their own, so an automatic solve redoes such a system there.
-bool wants_lapack_left_vectors(const EigenResult &r, const EigenOptions &options) {
+bool wants_lapack_left_vectors(const EigenResult& r, const EigenOptions& options) {
   return options.backend == EigenBackend::automatic && r.condition > options.lapack_above_condition;
 }
 }  // namespace
 
-EigenResult solve_real(const Mat &E, const Mat &F, const std::string &subject, const EigenOptions &options) {
+EigenResult solve_real(const Mat& E, const Mat& F, const std::string& subject, const EigenOptions& options) {
   check_pencil(E, F, subject);
   if (choose_backend(E.rows(), true, options) == EigenBackend::lapack)
     return detail::solve_real_lapack(E, F, subject, options);
@@ -271,7 +261,7 @@ EigenResult solve_real(const Mat &E, const Mat &F, const std::string &subject, c
   return wants_lapack_left_vectors(r, options) ? detail::solve_real_lapack(E, F, subject, options) : r;
 }
 
-EigenResult solve_complex(const CMat &E, const CMat &F, const std::string &subject, const EigenOptions &options) {
+EigenResult solve_complex(const CMat& E, const CMat& F, const std::string& subject, const EigenOptions& options) {
   check_pencil(E, F, subject);
   if (choose_backend(E.rows(), false, options) == EigenBackend::lapack)
     return detail::solve_complex_lapack(E, F, subject, options);
@@ -288,7 +278,7 @@ EigenResult solve_complex(const CMat &E, const CMat &F, const std::string &subje
   return wants_lapack_left_vectors(r, options) ? detail::solve_complex_lapack(E, F, subject, options) : r;
 }
 
-int largest_index(const CVec &v) {
+int largest_index(const CVec& v) {
   int best = -1;
   double best_mag = -1;
   for (Eigen::Index i = 0; i < v.size(); ++i) {
@@ -301,7 +291,7 @@ int largest_index(const CVec &v) {
   return best;
 }
 
-cplx scale_to_unit_max(CVec &v) {
+cplx scale_to_unit_max(CVec& v) {
   int k = largest_index(v);
   if (k < 0 || v(k) == cplx(0, 0)) return {1, 0};
   cplx factor = cplx(1, 0) / v(k);
@@ -310,7 +300,7 @@ cplx scale_to_unit_max(CVec &v) {
   return factor;
 }
 
-std::vector<int> principal_indices(const CVec &v, int count) {
+std::vector<int> principal_indices(const CVec& v, int count) {
   // Picked one at a time like the 1976 scan: amplitudes equal within rounding
   // (u14 = u16 tied by a constraint) go to the higher coordinate number first,
   // as Appendix C lists "10, 16, 14".

@@ -24,6 +24,10 @@ void check_pencil(const M& E, const M& F, const std::string& subject) {
 // repeated wheelset modes, equal to 1e-14), and pairing by value then joins the wrong members.
 void order_real_modes(ModalBasis& modes);
 
+// Reorders eigenvalues and the right and left columns (either may be empty): entry k of the
+// result is entry order[k] of the input.
+void apply_order(ModalBasis& modes, const std::vector<int>& order);
+
 // Makes the members of each conjugate pair of a real D exact conjugates (eigenvalue, right
 // vector and, when present, the left column), after order_modes. Returns, per position, whether
 // it is the second member of a pair (its left vector is then the conjugate of the first's).

@@ -10,14 +10,14 @@
 #include <complex>
 #define lapack_complex_float std::complex<float>
 #define lapack_complex_double std::complex<double>
-#include <Eigen/LU>
-#include <lapacke.h>
 #include <cblas.h>
+#include <lapacke.h>
 
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
-#include <utility>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include "dynalist/core/error.hpp"
@@ -90,14 +90,14 @@ void require_regular(const Lu<Scalar>& e, const std::string& subject) {
 // X <- op(A)^-1 X for a factored A; op = 'N' or 'T' (plain transpose).
 void lu_solve(const Lu<double>& f, char trans, Mat& x, const std::string& subject) {
   const lapack_int n = to_int(f.lu.rows());
-  lapack_int info = LAPACKE_dgetrs(LAPACK_COL_MAJOR, trans, n, to_int(x.cols()), f.lu.data(), n, f.pivots.data(),
-                                   x.data(), n);
+  lapack_int info =
+      LAPACKE_dgetrs(LAPACK_COL_MAJOR, trans, n, to_int(x.cols()), f.lu.data(), n, f.pivots.data(), x.data(), n);
   check_info(info, "dgetrs", subject);
 }
 void lu_solve(const Lu<cplx>& f, char trans, CMat& x, const std::string& subject) {
   const lapack_int n = to_int(f.lu.rows());
-  lapack_int info = LAPACKE_zgetrs(LAPACK_COL_MAJOR, trans, n, to_int(x.cols()), f.lu.data(), n, f.pivots.data(),
-                                   x.data(), n);
+  lapack_int info =
+      LAPACKE_zgetrs(LAPACK_COL_MAJOR, trans, n, to_int(x.cols()), f.lu.data(), n, f.pivots.data(), x.data(), n);
   check_info(info, "zgetrs", subject);
 }
 // A real LU applied to a complex right-hand side: real and imaginary parts as 2m real columns.
@@ -162,7 +162,8 @@ CMat check_matrix(const MatF& F, const CMat& chi, const CMat& psi, const std::ve
   std::vector<Eigen::Index> partner(static_cast<std::size_t>(m));
   for (Eigen::Index k = 0; k < m; ++k) partner[static_cast<std::size_t>(k)] = k;
   for (Eigen::Index k = 1; k < m; ++k)
-    if (pair_second[static_cast<std::size_t>(k)]) std::swap(partner[static_cast<std::size_t>(k)], partner[static_cast<std::size_t>(k - 1)]);
+    if (pair_second[static_cast<std::size_t>(k)])
+      std::swap(partner[static_cast<std::size_t>(k)], partner[static_cast<std::size_t>(k - 1)]);
   CMat x(m, m);
   for (Eigen::Index c = 0; c < x_first.cols(); ++c) {
     const Eigen::Index j = firsts[static_cast<std::size_t>(c)];
@@ -245,16 +246,23 @@ EigenResult finish_lapack(const MatE& F, const Lu<typename MatE::Scalar>& e_lu, 
   return r;
 }
 
+// D = E^-1 F, checked, with E's factorisation (the left vectors need it again).
+template <typename MatT>
+std::pair<Lu<typename MatT::Scalar>, MatT> dynamic_matrix(const MatT& E, const MatT& F, const std::string& subject) {
+  check_pencil(E, F, subject);
+  Lu<typename MatT::Scalar> e_lu = factor(E, subject);
+  require_regular(e_lu, subject);
+  MatT D = F;
+  lu_solve(e_lu, 'N', D, subject);
+  if (!D.allFinite()) throw NumericalError(subject, "the dynamic matrix E^-1 F is not finite");
+  return {std::move(e_lu), std::move(D)};
+}
+
 }  // namespace
 
 EigenResult solve_real_lapack(const Mat& E, const Mat& F, const std::string& subject, const EigenOptions& options) {
-  check_pencil(E, F, subject);
   const lapack_int n = to_int(E.rows());
-  const Lu<double> e_lu = factor(E, subject);
-  require_regular(e_lu, subject);
-  Mat D = F;
-  lu_solve(e_lu, 'N', D, subject);
-  if (!D.allFinite()) throw NumericalError(subject, "the dynamic matrix E^-1 F is not finite");
+  auto [e_lu, D] = dynamic_matrix(E, F, subject);
   const cplx trace(D.trace(), 0);
 
   Vec wr(n), wi(n);
@@ -285,19 +293,13 @@ EigenResult solve_real_lapack(const Mat& E, const Mat& F, const std::string& sub
       k += 1;
     }
   }
-  return finish_lapack(F, e_lu, std::move(values), std::move(right), std::move(left), trace, true, subject,
-                       options);
+  return finish_lapack(F, e_lu, std::move(values), std::move(right), std::move(left), trace, true, subject, options);
 }
 
 EigenResult solve_complex_lapack(const CMat& E, const CMat& F, const std::string& subject,
                                  const EigenOptions& options) {
-  check_pencil(E, F, subject);
   const lapack_int n = to_int(E.rows());
-  const Lu<cplx> e_lu = factor(E, subject);
-  require_regular(e_lu, subject);
-  CMat D = F;
-  lu_solve(e_lu, 'N', D, subject);
-  if (!D.allFinite()) throw NumericalError(subject, "the dynamic matrix E^-1 F is not finite");
+  auto [e_lu, D] = dynamic_matrix(E, F, subject);
   const cplx trace = D.trace();
 
   CVec values(n);
@@ -306,8 +308,7 @@ EigenResult solve_complex_lapack(const CMat& E, const CMat& F, const std::string
       LAPACKE_zgeev(LAPACK_COL_MAJOR, 'V', 'V', n, D.data(), n, values.data(), left.data(), n, right.data(), n);
   check_info(info, "zgeev", subject);
   if (info > 0) throw NumericalError(subject, "the QR algorithm did not converge for the dynamic matrix");
-  return finish_lapack(F, e_lu, std::move(values), std::move(right), std::move(left), trace, false, subject,
-                       options);
+  return finish_lapack(F, e_lu, std::move(values), std::move(right), std::move(left), trace, false, subject, options);
 }
 
 }  // namespace dynalist::solve::detail

@@ -27,7 +27,7 @@ namespace {
 // larger |lambda|) that hold an ill-conditioned seed, each ascending. A cluster
 // must be closed: a close neighbour left outside would share its
 // near-defectiveness and make the block itself ill-conditioned.
-std::vector<std::vector<int>> clusters_of(const CVec &lam, const std::vector<char> &seed, double radius) {
+std::vector<std::vector<int>> clusters_of(const CVec& lam, const std::vector<char>& seed, double radius) {
   const auto n = static_cast<int>(lam.size());
   std::vector<int> parent(static_cast<std::size_t>(n));
   std::iota(parent.begin(), parent.end(), 0);
@@ -56,7 +56,7 @@ std::vector<std::vector<int>> clusters_of(const CVec &lam, const std::vector<cha
   return out;
 }
 
-std::string mode_list(const std::vector<int> &modes) {
+std::string mode_list(const std::vector<int>& modes) {
   std::string s;
   for (int k : modes) s += (s.empty() ? "" : ", ") + std::to_string(k + 1);
   return s;
@@ -70,7 +70,7 @@ struct Schur {
   CVec w;  // diag(T)
 };
 
-Schur schur_of(const CMat &d) {
+Schur schur_of(const CMat& d) {
   const lapack_int n = to_int(d.rows());
   Schur s{d, CMat(d.rows(), d.rows()), CVec(d.rows())};
   lapack_int sdim = 0;
@@ -85,7 +85,7 @@ Schur schur_of(const CMat &d) {
 // Schur eigenvalues that belong to the cluster: those whose nearest computed
 // eigenvalue is a member (the two solvers agree on a near-defective eigenvalue
 // only to eps times its condition number).
-std::vector<lapack_logical> select_cluster(const CVec &w, const CVec &lam, const std::vector<char> &member) {
+std::vector<lapack_logical> select_cluster(const CVec& w, const CVec& lam, const std::vector<char>& member) {
   std::vector<lapack_logical> select(static_cast<std::size_t>(w.size()), 0);
   for (Eigen::Index i = 0; i < w.size(); ++i) {
     Eigen::Index nearest = 0;
@@ -100,7 +100,7 @@ struct SchurBlock {
   bool ok = false;
 };
 
-SchurBlock schur_block(const Schur &schur, const std::vector<lapack_logical> &select, Eigen::Index m) {
+SchurBlock schur_block(const Schur& schur, const std::vector<lapack_logical>& select, Eigen::Index m) {
   const lapack_int n = to_int(schur.t.rows());
   SchurBlock out;
   CMat t = schur.t, q = schur.q;
@@ -133,7 +133,7 @@ SchurBlock schur_block(const Schur &schur, const std::vector<lapack_logical> &se
 
 }  // namespace
 
-Vec eigenvalue_conditions(const CMat &E, const ModalBasis &basis) {
+Vec eigenvalue_conditions(const CMat& E, const ModalBasis& basis) {
   const CMat w = E.transpose() * basis.left;  // left eigenvectors of D = E^-1 F
   Vec kappa(basis.eigenvalues.size());
   for (Eigen::Index k = 0; k < kappa.size(); ++k) {
@@ -143,17 +143,17 @@ Vec eigenvalue_conditions(const CMat &E, const ModalBasis &basis) {
   return kappa;
 }
 
-std::vector<ModalBlock> near_defective_blocks(const CMat &E, const CMat &F, const ModalBasis &basis, const CMat &to_u,
-                                              const CMat &force_to_state, std::vector<std::string> &warnings,
-                                              const ModalBlockOptions &options) {
-  const CVec &lam = basis.eigenvalues;
+std::vector<ModalBlock> near_defective_blocks(const CMat& E, const CMat& F, const ModalBasis& basis, const CMat& to_u,
+                                              const CMat& force_to_state, std::vector<std::string>& warnings,
+                                              const ModalBlockOptions& options) {
+  const CVec& lam = basis.eigenvalues;
   const Vec kappa = eigenvalue_conditions(E, basis);
   std::vector<char> seed(static_cast<std::size_t>(kappa.size()), 0);
   for (Eigen::Index k = 0; k < kappa.size(); ++k)
     seed[static_cast<std::size_t>(k)] = !(kappa(k) <= options.condition_threshold);
   std::vector<ModalBlock> blocks;
   std::vector<std::vector<int>> clusters;
-  for (std::vector<int> &c : clusters_of(lam, seed, options.cluster_radius))
+  for (std::vector<int>& c : clusters_of(lam, seed, options.cluster_radius))
     if (c.size() >= 2) clusters.push_back(std::move(c));  // one mode: its own term is the block
   if (clusters.empty()) return blocks;
 
@@ -162,7 +162,7 @@ std::vector<ModalBlock> near_defective_blocks(const CMat &E, const CMat &F, cons
   const CMat forcing = e_lu.solve(force_to_state);  // y' = D y + E^-1 g
   const Schur schur = schur_of(d);
   const double d_norm = d.norm();
-  for (const std::vector<int> &cluster : clusters) {
+  for (const std::vector<int>& cluster : clusters) {
     const auto m = static_cast<Eigen::Index>(cluster.size());
     std::vector<char> member(static_cast<std::size_t>(lam.size()), 0);
     cplx sum(0, 0);

@@ -26,7 +26,7 @@ cplx kind_factor(double omega, int kind) {
 
 // The given rows of a sparse matrix, in that order, as a sparse matrix (O(nnz),
 // no dense copy).
-SpMat rows_of(const SpMat &a, const std::vector<int> &rows) {
+SpMat rows_of(const SpMat& a, const std::vector<int>& rows) {
   const Eigen::SparseMatrix<double, Eigen::RowMajor> by_rows = a;
   std::vector<Eigen::Triplet<double>> t;
   for (std::size_t i = 0; i < rows.size(); ++i)
@@ -41,7 +41,7 @@ SpMat rows_of(const SpMat &a, const std::vector<int> &rows) {
 // Positions of s's entries in the value array of `pattern` (same size, s's
 // pattern a subset of it, both compressed): a column-by-column merge of sorted
 // row indices.
-std::vector<Eigen::Index> scatter_map(const SpMat &s, const CSpMat &pattern) {
+std::vector<Eigen::Index> scatter_map(const SpMat& s, const CSpMat& pattern) {
   std::vector<Eigen::Index> map;
   map.reserve(static_cast<std::size_t>(s.nonZeros()));
   for (Eigen::Index j = 0; j < s.outerSize(); ++j) {
@@ -57,8 +57,8 @@ std::vector<Eigen::Index> scatter_map(const SpMat &s, const CSpMat &pattern) {
   return map;
 }
 
-void check_request(const ModalData &mdf, const ResponseRequest &rq) {
-  auto bad = [](const std::string &m) { throw InputError(SourceLoc{}, m); };
+void check_request(const ModalData& mdf, const ResponseRequest& rq) {
+  auto bad = [](const std::string& m) { throw InputError(SourceLoc{}, m); };
   const auto nax = rq.forces.u.size();
   for (int u : rq.forces.u)
     if (u < 0 || u >= mdf.nu)
@@ -66,7 +66,7 @@ void check_request(const ModalData &mdf, const ResponseRequest &rq) {
   for (int u : rq.look)
     if (u < 0 || u >= mdf.nu)
       bad("response coordinate u" + std::to_string(u + 1) + " outside 1.." + std::to_string(mdf.nu));
-  for (const Vec *v : {&rq.forces.forc0, &rq.forces.forc1, &rq.forces.forc2, &rq.forces.phas0, &rq.forces.phas1})
+  for (const Vec* v : {&rq.forces.forc0, &rq.forces.forc1, &rq.forces.forc2, &rq.forces.phas0, &rq.forces.phas1})
     if (v->size() != 0 && static_cast<std::size_t>(v->size()) != nax) bad("force coefficients do not match LAXLE");
   if (rq.kind < 0 || rq.kind > 2) bad("KIND must be 0, 1 or 2");
   if (rq.nfreq > 0 && (!(rq.omin > 0) || !(rq.omax > rq.omin))) bad("frequency range needs 0 < OMIN < OMAX");
@@ -78,7 +78,7 @@ void check_request(const ModalData &mdf, const ResponseRequest &rq) {
 // included.
 class LookResponse {
  public:
-  LookResponse(const ModalData &mdf, const ResponseRequest &rq, ResponseResult &result)
+  LookResponse(const ModalData& mdf, const ResponseRequest& rq, ResponseResult& result)
       : mdf_(mdf), rq_(rq), direct_(effective_method(mdf, rq.method) == ResponseMethod::direct) {
     const auto nc = mdf.eigenvalues.size();
     if (mdf.u_vectors.rows() != mdf.nu || mdf.u_vectors.cols() != nc || mdf.force_projection.rows() != nc ||
@@ -127,7 +127,7 @@ class LookResponse {
   }
 
  private:
-  void require_assembled(const char *what) const {
+  void require_assembled(const char* what) const {
     if (mdf_.phi.rows() != mdf_.nu || mdf_.beta.rows() != mdf_.phi.cols() ||
         mdf_.stiffness.rows() != mdf_.beta.rows() || mdf_.stiffness.cols() != mdf_.beta.rows() || mdf_.beta.rows() == 0)
       throw NumericalError(kSubject, std::string(what) + " needs the assembled PHI, beta and K on the M.D.F.");
@@ -156,7 +156,7 @@ class LookResponse {
     // One pattern for every frequency: the union of K, C and M; each term's
     // values are scattered into it through a precomputed map.
     SpMat ones_k = k_red_, ones_c = c_red_, ones_m = m_red_;
-    for (SpMat *x : {&ones_k, &ones_c, &ones_m}) x->coeffs().setOnes();
+    for (SpMat* x : {&ones_k, &ones_c, &ones_m}) x->coeffs().setOnes();
     SpMat uni = (ones_k + ones_c + ones_m).eval();
     uni.makeCompressed();
     dynamic_ = uni.cast<cplx>();
@@ -168,10 +168,10 @@ class LookResponse {
   }
 
   void fill_values(double omega) {
-    cplx *v = dynamic_.valuePtr();
+    cplx* v = dynamic_.valuePtr();
     std::fill(v, v + dynamic_.nonZeros(), cplx(0, 0));
-    auto add = [v](const SpMat &x, const std::vector<Eigen::Index> &map, cplx w) {
-      const double *xv = x.valuePtr();
+    auto add = [v](const SpMat& x, const std::vector<Eigen::Index>& map, cplx w) {
+      const double* xv = x.valuePtr();
       for (std::size_t k = 0; k < map.size(); ++k) v[map[k]] += w * xv[k];
     };
     add(k_red_, k_map_, 1.0);
@@ -179,10 +179,10 @@ class LookResponse {
     add(m_red_, m_map_, -omega * omega);
   }
 
-  void setup_static_correction(ResponseResult &result) {
+  void setup_static_correction(ResponseResult& result) {
     try {
       require_assembled("the static correction");
-    } catch (const NumericalError &e) {
+    } catch (const NumericalError& e) {
       result.warnings.push_back(std::string(e.what()) + "; static correction not applied");
       return;
     }
@@ -199,7 +199,7 @@ class LookResponse {
     RealSparseLu lu("system static stiffness");
     try {
       lu.factor(kr);
-    } catch (const NumericalError &e) {
+    } catch (const NumericalError& e) {
       result.warnings.push_back(std::string("beta^T K beta is singular (") + e.what() +
                                 "); static correction not applied");
       return;
@@ -219,7 +219,7 @@ class LookResponse {
   // clusters").
   void setup_blocks(Eigen::Index nc) {
     in_block_.assign(static_cast<std::size_t>(nc), 0);
-    for (const ModalBlock &b : mdf_.blocks) {
+    for (const ModalBlock& b : mdf_.blocks) {
       for (std::size_t j = 0; j < b.modes.size(); ++j) {
         const int k = b.modes[j];
         if (k < 0 || k >= nc || in_block_[static_cast<std::size_t>(k)])
@@ -236,10 +236,10 @@ class LookResponse {
   }
 
   // r <- (s I - Lambda)^-1 r, with (s I - B)^-1 on each block's modes.
-  void apply_modal_inverse(CVec &r, cplx s) const {
+  void apply_modal_inverse(CVec& r, cplx s) const {
     for (Eigen::Index k = 0; k < r.size(); ++k)
       if (!in_block_[static_cast<std::size_t>(k)]) r(k) /= (s - mdf_.eigenvalues(k));
-    for (const ModalBlock &b : mdf_.blocks) {
+    for (const ModalBlock& b : mdf_.blocks) {
       const auto m = static_cast<Eigen::Index>(b.modes.size());
       CVec x(m);
       for (Eigen::Index j = 0; j < m; ++j) x(j) = r(b.modes[static_cast<std::size_t>(j)]);
@@ -249,8 +249,8 @@ class LookResponse {
     }
   }
 
-  const ModalData &mdf_;
-  const ResponseRequest &rq_;
+  const ModalData& mdf_;
+  const ResponseRequest& rq_;
   bool direct_ = false;
   std::vector<char> in_block_;  // per mode: its term is part of a block
   CMat psi_look_, p_axle_, correction_;
@@ -277,9 +277,9 @@ double wheelset_force(double gauge, double radius, double cone_angle, double cre
   return 2.0 * creep * cone_angle * (0.5 * gauge) / radius;
 }
 
-CVec force_vector(const ForceDistribution &fd, double omega) {
+CVec force_vector(const ForceDistribution& fd, double omega) {
   const auto n = static_cast<Eigen::Index>(fd.u.size());
-  auto at = [](const Vec &v, Eigen::Index j) { return v.size() > j ? v(j) : 0.0; };
+  auto at = [](const Vec& v, Eigen::Index j) { return v.size() > j ? v(j) : 0.0; };
   const cplx iw(0, omega);
   CVec f(n);
   for (Eigen::Index j = 0; j < n; ++j) {
@@ -296,15 +296,15 @@ double phase_lag_degrees(cplx value) {
   return lag;
 }
 
-bool holds_assembled_only(const ModalData &mdf) {
+bool holds_assembled_only(const ModalData& mdf) {
   return mdf.eigenvalues.size() == 0 && mdf.beta.rows() > 0 && mdf.phi.rows() == mdf.nu;
 }
 
-ResponseMethod effective_method(const ModalData &mdf, ResponseMethod requested) {
+ResponseMethod effective_method(const ModalData& mdf, ResponseMethod requested) {
   return holds_assembled_only(mdf) ? ResponseMethod::direct : requested;
 }
 
-ResponseResult compute_response(const ModalData &mdf, const ResponseRequest &rq) {
+ResponseResult compute_response(const ModalData& mdf, const ResponseRequest& rq) {
   check_request(mdf, rq);
   ResponseResult result;
   LookResponse look(mdf, rq, result);
@@ -363,7 +363,7 @@ ResponseResult compute_response(const ModalData &mdf, const ResponseRequest &rq)
       if (ok) {
         try {
           h.col(0) = look.at(0.0);
-        } catch (const NumericalError &) {
+        } catch (const NumericalError&) {
           ok = false;
         }
       }

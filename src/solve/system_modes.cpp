@@ -14,7 +14,7 @@ namespace {
 
 // Divides row k by chi_k^T E psi_k (1 when the basis is already normalised;
 // guards rounding).
-CMat modal_projection(const ModalBasis &basis, const CMat &e, const CMat &force_to_state, const std::string &subject) {
+CMat modal_projection(const ModalBasis& basis, const CMat& e, const CMat& force_to_state, const std::string& subject) {
   CMat p = basis.left.transpose() * force_to_state;
   for (Eigen::Index k = 0; k < p.rows(); ++k) {
     const cplx a = basis.left.col(k).transpose() * e * basis.right.col(k);
@@ -29,8 +29,8 @@ CMat modal_projection(const ModalBasis &basis, const CMat &e, const CMat &force_
 // tie-break as [a-, b-, b+, a+]; the table prints one row per pair, so each
 // member's partner must follow it. A no-op when the order already keeps pairs
 // adjacent.
-void keep_pairs_adjacent(EigenResult &r) {
-  const CVec &lam = r.modes.eigenvalues;
+void keep_pairs_adjacent(EigenResult& r) {
+  const CVec& lam = r.modes.eigenvalues;
   const Eigen::Index m = lam.size();
   std::vector<char> used(static_cast<std::size_t>(m), 0);
   std::vector<Eigen::Index> order;
@@ -63,13 +63,13 @@ void keep_pairs_adjacent(EigenResult &r) {
 
 }  // namespace
 
-SystemModes solve_system(const SystemModel &system, const EigenOptions &options) {
+SystemModes solve_system(const SystemModel& system, const EigenOptions& options) {
   SystemModes out;
   if (system.ncolt == 0) throw NumericalError("system", "the synthesised system has no degrees of freedom (NCOLT = 0)");
   out.eigen = system.real ? solve_real(system.E.real(), system.F.real(), "system", options)
                           : solve_complex(system.E, system.F, "system", options);
   keep_pairs_adjacent(out.eigen);
-  const ModalBasis &basis = out.eigen.modes;
+  const ModalBasis& basis = out.eigen.modes;
   out.u_vectors = system.to_u * basis.right;
 
   out.modal = system.assembled;  // phi, beta, M, C, K, names, truncated
@@ -84,7 +84,7 @@ SystemModes solve_system(const SystemModel &system, const EigenOptions &options)
   return out;
 }
 
-ModalData component_modal_data(const model::ComponentModel &component, const ComponentModes &modes) {
+ModalData component_modal_data(const model::ComponentModel& component, const ComponentModes& modes) {
   const int nf = component.nfree, n = component.n();
   const std::string subject = "component " + model::component_name(component.name);
   if (nf == 0) throw NumericalError(subject, "a component without free coordinates has no modes for the M.D.F.");

@@ -25,15 +25,15 @@ struct ModalBlockOptions {
 
 // Eigenvalue condition numbers ||E^T chi_k|| ||psi_k|| / |chi_k^T E psi_k| (1
 // for a normal D).
-Vec eigenvalue_conditions(const CMat &E, const ModalBasis &basis);
+Vec eigenvalue_conditions(const CMat& E, const ModalBasis& basis);
 
 // The blocks for E x' = F x with modes `basis`; to_u maps the state to u and
 // force_to_state maps F_u to the state forcing. A cluster whose refined
 // subspace fails its checks (trace of the block against the sum of its
 // eigenvalues, residual of F U = E U B) is left as separate modes and named in
 // `warnings`.
-std::vector<ModalBlock> near_defective_blocks(const CMat &E, const CMat &F, const ModalBasis &basis, const CMat &to_u,
-                                              const CMat &force_to_state, std::vector<std::string> &warnings,
-                                              const ModalBlockOptions &options = {});
+std::vector<ModalBlock> near_defective_blocks(const CMat& E, const CMat& F, const ModalBasis& basis, const CMat& to_u,
+                                              const CMat& force_to_state, std::vector<std::string>& warnings,
+                                              const ModalBlockOptions& options = {});
 
 }  // namespace dynalist::solve

@@ -324,6 +324,15 @@ TEST(SweepOptions, ParsesAndRejects) {
   EXPECT_FALSE(parse_sweep_options({"--steps", "0", "d"}).error.empty());
   EXPECT_FALSE(parse_sweep_options({"--bogus", "d"}).error.empty());
   EXPECT_FALSE(parse_sweep_options({}).error.empty());
+  // The main program's forms: --opt=value, and the same message for a missing value.
+  p = parse_sweep_options({"--steps=7", "--tolerance=1e-8", "--json=s.json", "d"});
+  EXPECT_TRUE(p.error.empty()) << p.error;
+  EXPECT_EQ(p.options.steps, 7);
+  EXPECT_EQ(p.options.tolerance, 1e-8);
+  EXPECT_EQ(p.options.json, "s.json");
+  EXPECT_EQ(parse_sweep_options({"d", "--csv"}).error, "option --csv needs a value");
+  EXPECT_EQ(parse_sweep_options({"--from", "inf", "d"}).error, "--from needs a number, not 'inf'");
+  EXPECT_EQ(parse_sweep_options({"--no-sensitivities=1", "d"}).error, "unknown sweep option --no-sensitivities=1");
 }
 
 }  // namespace

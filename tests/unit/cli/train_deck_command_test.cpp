@@ -79,6 +79,12 @@ TEST(TrainDeckOptions, ParsesEveryOption) {
   EXPECT_TRUE(p.options.plots);
   EXPECT_EQ(p.output, "t.dat");
   EXPECT_TRUE(parse_train_deck_options({"--help"}).help);
+  const auto eq = parse_train_deck_options({"--cars=4", "--nfreq=1e2", "--output=t.dat"});
+  EXPECT_TRUE(eq.error.empty()) << eq.error;
+  EXPECT_EQ(eq.options.cars, 4);
+  EXPECT_EQ(eq.options.nfreq, 100);
+  EXPECT_EQ(eq.output, "t.dat");
+  EXPECT_EQ(parse_train_deck_options({"--cars"}).error, "option --cars needs a value");
 }
 
 TEST(TrainDeckOptions, RejectsBadValues) {

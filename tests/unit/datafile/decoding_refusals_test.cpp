@@ -15,10 +15,10 @@ using testing::sample_mdf;
 
 using Bytes = std::vector<unsigned char>;
 
-std::string cdf_refusal(const Bytes &b) {
+std::string cdf_refusal(const Bytes& b) {
   return refusal([&] { (void)decode_cdf(b, "TAPE10"); });
 }
-std::string mdf_refusal(const Bytes &b) {
+std::string mdf_refusal(const Bytes& b) {
   return refusal([&] { (void)decode_mdf(b, "TAPE12"); });
 }
 
@@ -26,7 +26,7 @@ TEST(DecodeRefusals, ErrorNamesTheFile) {
   try {
     (void)decode_cdf(Bytes{'x'}, "tapes/TAPE10");
     FAIL() << "accepted a foreign file";
-  } catch (const DataFileError &e) {
+  } catch (const DataFileError& e) {
     EXPECT_EQ(e.file(), "tapes/TAPE10");
     EXPECT_EQ(e.formatted(), "tapes/TAPE10: error: not a dynalist data file (bad magic)");
   }
@@ -75,7 +75,7 @@ TEST(DecodeRefusals, ChecksumMismatch) {
 }
 
 TEST(DecodeRefusals, EveryTruncationIsRefused) {
-  for (const Bytes &full : {encode(sample_cdf()), encode(sample_mdf())}) {
+  for (const Bytes& full : {encode(sample_cdf()), encode(sample_mdf())}) {
     const bool is_cdf = full[8] == 'C';
     for (std::size_t len = 0; len < full.size(); ++len) {
       const Bytes cut(full.begin(), full.begin() + static_cast<std::ptrdiff_t>(len));
@@ -92,7 +92,7 @@ TEST(DecodeRefusals, EveryTruncationIsRefused) {
 // that are checked before the checksum the reason differs, everywhere else it
 // is the checksum.
 TEST(DecodeRefusals, EveryFlippedByteIsRefused) {
-  for (const Bytes &full : {encode(sample_cdf()), encode(sample_mdf())}) {
+  for (const Bytes& full : {encode(sample_cdf()), encode(sample_mdf())}) {
     const bool is_cdf = full[8] == 'C';
     for (std::size_t i = 0; i < full.size(); ++i)
       for (int change = 0; change < 2; ++change) {
@@ -113,7 +113,7 @@ TEST(DecodeRefusals, EveryFlippedByteIsRefused) {
 // not a misreading).
 TEST(DecodeRefusals, ResealedMutationsAreRefusedOrCanonical) {
   int refused = 0, accepted = 0;
-  for (const Bytes &full : {encode(sample_cdf()), encode(sample_mdf())}) {
+  for (const Bytes& full : {encode(sample_cdf()), encode(sample_mdf())}) {
     const bool is_cdf = full[8] == 'C';
     for (std::size_t i = header_size; i + trailer_size < full.size(); ++i)
       for (unsigned char v : {static_cast<unsigned char>(full[i] ^ 0xFF), static_cast<unsigned char>(full[i] + 1),
@@ -125,7 +125,7 @@ TEST(DecodeRefusals, ResealedMutationsAreRefusedOrCanonical) {
           const Bytes again = is_cdf ? encode(decode_cdf(b, "TAPE10")) : encode(decode_mdf(b, "TAPE12"));
           ASSERT_EQ(again, b) << "byte " << i << " = " << int(v) << " decoded to something else";
           ++accepted;
-        } catch (const DataFileError &) {
+        } catch (const DataFileError&) {
           ++refused;
         }
       }

@@ -70,7 +70,7 @@ inline ComponentDataFile sample_cdf() {
   return cdf;
 }
 
-inline SpMat sparse_from(int rows, int cols, const std::vector<Eigen::Triplet<double>> &t) {
+inline SpMat sparse_from(int rows, int cols, const std::vector<Eigen::Triplet<double>>& t) {
   SpMat m(rows, cols);
   m.setFromTriplets(t.begin(), t.end());
   m.makeCompressed();
@@ -110,7 +110,7 @@ inline solve::ModalData sample_mdf() {
   return d;
 }
 
-inline void expect_bit_equal(const Mat &a, const Mat &b, const std::string &what) {
+inline void expect_bit_equal(const Mat& a, const Mat& b, const std::string& what) {
   ASSERT_EQ(a.rows(), b.rows()) << what;
   ASSERT_EQ(a.cols(), b.cols()) << what;
   for (Eigen::Index j = 0; j < a.cols(); ++j)
@@ -118,12 +118,12 @@ inline void expect_bit_equal(const Mat &a, const Mat &b, const std::string &what
       EXPECT_EQ(bits(a(i, j)), bits(b(i, j))) << what << "(" << i << "," << j << ")";
 }
 
-inline void expect_bit_equal(const CMat &a, const CMat &b, const std::string &what) {
+inline void expect_bit_equal(const CMat& a, const CMat& b, const std::string& what) {
   expect_bit_equal(Mat(a.real()), Mat(b.real()), what + " real");
   expect_bit_equal(Mat(a.imag()), Mat(b.imag()), what + " imag");
 }
 
-inline void expect_bit_equal(const SpMat &a, const SpMat &b, const std::string &what) {
+inline void expect_bit_equal(const SpMat& a, const SpMat& b, const std::string& what) {
   ASSERT_EQ(a.rows(), b.rows()) << what;
   ASSERT_EQ(a.cols(), b.cols()) << what;
   ASSERT_EQ(a.nonZeros(), b.nonZeros()) << what;
@@ -137,7 +137,7 @@ inline void expect_bit_equal(const SpMat &a, const SpMat &b, const std::string &
   }
 }
 
-inline void expect_bit_equal(const ComponentDataFile &a, const ComponentDataFile &b) {
+inline void expect_bit_equal(const ComponentDataFile& a, const ComponentDataFile& b) {
   ASSERT_EQ(a.components.size(), b.components.size());
   for (std::size_t k = 0; k < a.components.size(); ++k) {
     const auto &x = a.components[k], &y = b.components[k];
@@ -166,7 +166,7 @@ inline void expect_bit_equal(const ComponentDataFile &a, const ComponentDataFile
   }
 }
 
-inline void expect_bit_equal(const solve::ModalData &a, const solve::ModalData &b) {
+inline void expect_bit_equal(const solve::ModalData& a, const solve::ModalData& b) {
   EXPECT_EQ(a.system, b.system);
   EXPECT_EQ(a.title, b.title);
   ASSERT_EQ(a.component_names.size(), b.component_names.size());
@@ -194,22 +194,22 @@ inline void expect_bit_equal(const solve::ModalData &a, const solve::ModalData &
 
 // Recompute the trailing CRC-32C so a deliberate payload edit passes the
 // checksum and reaches the payload checks.
-inline void reseal(std::vector<unsigned char> &bytes) {
+inline void reseal(std::vector<unsigned char>& bytes) {
   const std::size_t body = bytes.size() - trailer_size;
   const std::uint32_t crc = crc32c(bytes.data(), body);
   for (int i = 0; i < 4; ++i) bytes[body + static_cast<std::size_t>(i)] = static_cast<unsigned char>(crc >> (8 * i));
 }
 
-inline void put_u32(std::vector<unsigned char> &bytes, std::size_t at, std::uint32_t v) {
+inline void put_u32(std::vector<unsigned char>& bytes, std::size_t at, std::uint32_t v) {
   for (int i = 0; i < 4; ++i) bytes[at + static_cast<std::size_t>(i)] = static_cast<unsigned char>(v >> (8 * i));
 }
 
 // The reason of the DataFileError thrown by f, or "" when nothing was thrown.
 template <class F>
-std::string refusal(F &&f) {
+std::string refusal(F&& f) {
   try {
     f();
-  } catch (const DataFileError &e) {
+  } catch (const DataFileError& e) {
     return e.what();
   }
   return "";

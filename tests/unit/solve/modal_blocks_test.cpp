@@ -46,8 +46,8 @@ struct NearDefective {
   }
 };
 
-ModalData modal_data(const NearDefective &sys, const EigenResult &r, bool with_blocks,
-                     std::vector<std::string> &warnings) {
+ModalData modal_data(const NearDefective& sys, const EigenResult& r, bool with_blocks,
+                     std::vector<std::string>& warnings) {
   const auto n = sys.e.rows();
   ModalData md;
   md.system = true;
@@ -63,7 +63,7 @@ ModalData modal_data(const NearDefective &sys, const EigenResult &r, bool with_b
 // Largest error of the modal response against (iW E - F)^-1 g over 60
 // frequencies through both near-defective pairs, relative to the largest
 // response.
-double modal_error(const NearDefective &sys, const ModalData &md) {
+double modal_error(const NearDefective& sys, const ModalData& md) {
   const auto n = sys.e.rows();
   ResponseRequest rq;
   for (int k = 0; k < n; ++k) rq.look.push_back(k);
@@ -107,7 +107,7 @@ TEST(ModalBlocks, NearDefectivePairsBecomeBlocksWithTheirEigenvalueSums) {
   EXPECT_TRUE(warnings.empty());
   ASSERT_EQ(blocks.size(), 2u);
   std::vector<char> seen(8, 0);
-  for (const ModalBlock &b : blocks) {
+  for (const ModalBlock& b : blocks) {
     ASSERT_EQ(b.modes.size(), 2u);
     cplx sum(0, 0);
     for (int k : b.modes) {
@@ -161,7 +161,8 @@ TEST(ModalBlocks, UnseparableClusterIsReportedAndLeftAsModes) {
   for (Eigen::Index k = 0; k < kappa.size(); ++k)
     if (kappa(k) > 1e5) r.modes.eigenvalues(k) += cplx(1e-3, 0);
   std::vector<std::string> warnings;
-  EXPECT_TRUE(near_defective_blocks(sys.e, sys.f, r.modes, CMat::Identity(8, 8), CMat::Identity(8, 8), warnings).empty());
+  EXPECT_TRUE(
+      near_defective_blocks(sys.e, sys.f, r.modes, CMat::Identity(8, 8), CMat::Identity(8, 8), warnings).empty());
   ASSERT_EQ(warnings.size(), 2u);
   EXPECT_EQ(warnings[0].rfind("modes ", 0), 0u) << warnings[0];
   EXPECT_NE(warnings[0].find("are nearly defective (eigenvalue condition "), std::string::npos) << warnings[0];
