@@ -11,12 +11,11 @@
 #define lapack_complex_double std::complex<double>
 #include <lapacke.h>
 
+#include <Eigen/Eigenvalues>
 #include <cstdlib>
 #include <map>
 #include <memory>
 #include <string>
-
-#include <Eigen/Eigenvalues>
 
 #include "bench_matrices.hpp"
 #include "dynalist/solve/eigen.hpp"
@@ -55,16 +54,18 @@ void eigen_real(benchmark::State& state) {
   set_size(state, masses);
 }
 
-void lapack_dgeev(benchmark::State& state) {
+// jobvl 'N': right vectors only (what numpy.linalg.eig asks for); 'V': both sets, which is what
+// solve_real delivers, so the fair baseline for its overhead.
+void lapack_dgeev(benchmark::State& state, char jobvl) {
   const int masses = static_cast<int>(state.range(0));
   const Mat d = bench::state_matrix(chain(masses));
   const lapack_int n = static_cast<lapack_int>(d.rows());
   Vec wr(n), wi(n);
-  Mat vr(n, n), a(n, n);
+  Mat vl(jobvl == 'V' ? n : 1, jobvl == 'V' ? n : 1), vr(n, n), a(n, n);
   for (auto _ : state) {
     a = d;
     const lapack_int info =
-        LAPACKE_dgeev(LAPACK_COL_MAJOR, 'N', 'V', n, a.data(), n, wr.data(), wi.data(), nullptr, n, vr.data(), n);
+        LAPACKE_dgeev(LAPACK_COL_MAJOR, jobvl, 'V', n, a.data(), n, wr.data(), wi.data(), vl.data(), n, vr.data(), n);
     if (info != 0) state.SkipWithError("dgeev failed");
     benchmark::DoNotOptimize(vr.data());
   }
@@ -97,15 +98,16 @@ void eigen_complex(benchmark::State& state) {
   set_size(state, masses);
 }
 
-void lapack_zgeev(benchmark::State& state) {
+void lapack_zgeev(benchmark::State& state, char jobvl) {
   const int masses = static_cast<int>(state.range(0));
   const CMat d = bench::complex_state_matrix(chain(masses));
   const lapack_int n = static_cast<lapack_int>(d.rows());
   CVec w(n);
-  CMat vr(n, n), a(n, n);
+  CMat vl(jobvl == 'V' ? n : 1, jobvl == 'V' ? n : 1), vr(n, n), a(n, n);
   for (auto _ : state) {
     a = d;
-    const lapack_int info = LAPACKE_zgeev(LAPACK_COL_MAJOR, 'N', 'V', n, a.data(), n, w.data(), nullptr, n, vr.data(), n);
+    const lapack_int info =
+        LAPACKE_zgeev(LAPACK_COL_MAJOR, jobvl, 'V', n, a.data(), n, w.data(), vl.data(), n, vr.data(), n);
     if (info != 0) state.SkipWithError("zgeev failed");
     benchmark::DoNotOptimize(vr.data());
   }
@@ -139,8 +141,8 @@ void least_damped(benchmark::State& state) {
   state.counters["shifts"] = r.shifts;
   state.counters["solves"] = r.operator_applications;
   // Seconds per shift (one sparse LU and its Krylov-Schur iteration).
-  state.counters["per_shift"] = benchmark::Counter(r.shifts, benchmark::Counter::kIsIterationInvariantRate |
-                                                                 benchmark::Counter::kInvert);
+  state.counters["per_shift"] =
+      benchmark::Counter(r.shifts, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
   state.counters["max_residual"] = r.residuals.size() ? r.residuals.maxCoeff() : 0.0;
   state.counters["n"] = masses;
 }
@@ -160,12 +162,14 @@ struct Register {
         benchmark::RegisterBenchmark(name.c_str(), fn)->Arg(masses)->Unit(benchmark::kMillisecond)->UseRealTime();
       };
       if (eigen_ok) reg("eigen/EigenSolver", eigen_real);
-      reg("eigen/LAPACKE_dgeev", lapack_dgeev);
+      reg("eigen/LAPACKE_dgeev", [](benchmark::State& s) { lapack_dgeev(s, 'N'); });
+      reg("eigen/LAPACKE_dgeev_both", [](benchmark::State& s) { lapack_dgeev(s, 'V'); });
       reg("eigen/solve_real", [](benchmark::State& s) { solve_real_whole(s, B::automatic); });
       if (eigen_ok) reg("eigen/solve_real_eigen", [](benchmark::State& s) { solve_real_whole(s, B::eigen); });
       reg("eigen/solve_real_lapack", [](benchmark::State& s) { solve_real_whole(s, B::lapack); });
       if (eigen_ok) reg("eigen/ComplexEigenSolver", eigen_complex);
-      reg("eigen/LAPACKE_zgeev", lapack_zgeev);
+      reg("eigen/LAPACKE_zgeev", [](benchmark::State& s) { lapack_zgeev(s, 'N'); });
+      reg("eigen/LAPACKE_zgeev_both", [](benchmark::State& s) { lapack_zgeev(s, 'V'); });
       reg("eigen/solve_complex", [](benchmark::State& s) { solve_complex_whole(s, B::automatic); });
       if (eigen_ok) reg("eigen/solve_complex_eigen", [](benchmark::State& s) { solve_complex_whole(s, B::eigen); });
       reg("eigen/solve_complex_lapack", [](benchmark::State& s) { solve_complex_whole(s, B::lapack); });

@@ -47,6 +47,9 @@ struct Lu {
   std::vector<lapack_int> pivots;
   bool exactly_singular = false;  // getrf found a zero pivot
   double rcond = 0;
+  // The factored matrix is blockdiag(I, B) with I of this size: only B is in lu, and solves act on
+  // the trailing rows.
+  Eigen::Index identity_rows = 0;
 };
 
 // The real and complex LAPACK routines behind one name, so factor() is written once.
@@ -80,6 +83,32 @@ Lu<Scalar> factor(const Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>& a
   return f;
 }
 
+// The size h of a leading identity block when a = blockdiag(I_h, B) exactly, h = n/2 (the
+// first-order form E = blockdiag(I, M) of x = [q ; q']); 0 otherwise.
+template <class Scalar>
+Eigen::Index leading_identity(const Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>& a) {
+  const Eigen::Index n = a.rows(), h = n / 2;
+  if (n < 2 || n % 2 != 0) return 0;
+  for (Eigen::Index j = 0; j < n; ++j)
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const bool in_identity = i < h && j < h, off_block = (i < h) != (j < h);
+      if ((in_identity && a(i, j) != Scalar(i == j ? 1.0 : 0.0)) || (off_block && a(i, j) != Scalar(0.0))) return 0;
+    }
+  return h;
+}
+
+// factor() of E, using its identity block: (n/2)^3 work instead of n^3. The condition estimate is
+// then that of M alone (E is regular exactly when M is).
+template <class Scalar>
+Lu<Scalar> factor_pencil_e(const Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>& e, const std::string& subject) {
+  const Eigen::Index h = leading_identity(e);
+  if (h == 0) return factor(e, subject);
+  const Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic> m = e.bottomRightCorner(e.rows() - h, e.cols() - h);
+  Lu<Scalar> f = factor(m, subject);
+  f.identity_rows = h;
+  return f;
+}
+
 // E is singular to working precision when getrf meets a zero pivot or rcond(E) < epsilon.
 template <class Scalar>
 void require_regular(const Lu<Scalar>& e, const std::string& subject) {
@@ -90,14 +119,14 @@ void require_regular(const Lu<Scalar>& e, const std::string& subject) {
 // X <- op(A)^-1 X for a factored A; op = 'N' or 'T' (plain transpose).
 void lu_solve(const Lu<double>& f, char trans, Mat& x, const std::string& subject) {
   const lapack_int n = to_int(f.lu.rows());
-  lapack_int info =
-      LAPACKE_dgetrs(LAPACK_COL_MAJOR, trans, n, to_int(x.cols()), f.lu.data(), n, f.pivots.data(), x.data(), n);
+  lapack_int info = LAPACKE_dgetrs(LAPACK_COL_MAJOR, trans, n, to_int(x.cols()), f.lu.data(), n, f.pivots.data(),
+                                   x.data() + f.identity_rows, to_int(x.rows()));
   check_info(info, "dgetrs", subject);
 }
 void lu_solve(const Lu<cplx>& f, char trans, CMat& x, const std::string& subject) {
   const lapack_int n = to_int(f.lu.rows());
-  lapack_int info =
-      LAPACKE_zgetrs(LAPACK_COL_MAJOR, trans, n, to_int(x.cols()), f.lu.data(), n, f.pivots.data(), x.data(), n);
+  lapack_int info = LAPACKE_zgetrs(LAPACK_COL_MAJOR, trans, n, to_int(x.cols()), f.lu.data(), n, f.pivots.data(),
+                                   x.data() + f.identity_rows, to_int(x.rows()));
   check_info(info, "zgetrs", subject);
 }
 // A real LU applied to a complex right-hand side: real and imaginary parts as 2m real columns.
@@ -226,18 +255,28 @@ EigenResult finish_lapack(const MatE& F, const Lu<typename MatE::Scalar>& e_lu, 
     }
     for (Eigen::Index c = 0; c < k; ++c) w.col(cluster[static_cast<std::size_t>(c)]) = wt.row(c).transpose();
   }
+  double inverse_norm = 0;  // ||psi^-1||_1: the largest sum over k of |w_k(j)|, counting pairs twice
+  {
+    Vec row_sums = Vec::Zero(w.rows());
+    for (Eigen::Index c = 0; c < w.cols(); ++c) {
+      const Eigen::Index k = firsts[static_cast<std::size_t>(c)];
+      const bool paired = k + 1 < m && pair_second[static_cast<std::size_t>(k + 1)];
+      row_sums += (paired ? 2.0 : 1.0) * w.col(c).cwiseAbs();
+    }
+    inverse_norm = w.rows() ? row_sums.maxCoeff() : 0.0;
+  }
   lu_solve(e_lu, 'T', w, subject);
   for (Eigen::Index c = 0; c < w.cols(); ++c) r.modes.left.col(firsts[static_cast<std::size_t>(c)]) = w.col(c);
   w.resize(0, 0);
   for (Eigen::Index k = 0; k < m; ++k)
     if (pair_second[static_cast<std::size_t>(k)]) r.modes.left.col(k) = r.modes.left.col(k - 1).conjugate();
 
-  // Condition of psi from zgetrf + zgecon (the Eigen path uses FullPivLU's estimate of the same
-  // 1-norm quantity). Numerically singular like FullPivLU: rcond below n * epsilon.
-  const Lu<cplx> psi_lu = factor(r.modes.right, subject);
-  const double rcond = psi_lu.exactly_singular ? 0.0 : psi_lu.rcond;
-  if (!(rcond > static_cast<double>(m) * kEpsilon)) invertible = false;
-  r.condition = rcond > 0 ? 1.0 / rcond : std::numeric_limits<double>::infinity();
+  // cond_1(psi) = ||psi||_1 ||psi^-1||_1 exactly, in O(n^2): with chi^T E psi = I, psi^-1 = chi^T E,
+  // whose rows are the (E^T chi_k)^T = w_k held before the E^-T solve, a pair's second member the
+  // conjugate of its first (equal magnitudes). No LU of psi (the Eigen path's FullPivLU estimate is
+  // of the same quantity). Numerically singular like FullPivLU: 1/cond below n * epsilon.
+  r.condition = invertible ? one_norm(r.modes.right) * inverse_norm : std::numeric_limits<double>::infinity();
+  if (!(r.condition < 1.0 / (static_cast<double>(m) * kEpsilon))) invertible = false;
 
   r.diagonalized = check_matrix(F, r.modes.left, r.modes.right, pair_second);
   r.off_diagonal = off_diagonal_measure(r.diagonalized, r.modes.eigenvalues, options.orthogonality_tolerance);
@@ -250,7 +289,7 @@ EigenResult finish_lapack(const MatE& F, const Lu<typename MatE::Scalar>& e_lu, 
 template <typename MatT>
 std::pair<Lu<typename MatT::Scalar>, MatT> dynamic_matrix(const MatT& E, const MatT& F, const std::string& subject) {
   check_pencil(E, F, subject);
-  Lu<typename MatT::Scalar> e_lu = factor(E, subject);
+  Lu<typename MatT::Scalar> e_lu = factor_pencil_e(E, subject);
   require_regular(e_lu, subject);
   MatT D = F;
   lu_solve(e_lu, 'N', D, subject);

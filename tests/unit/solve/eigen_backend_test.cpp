@@ -170,8 +170,7 @@ TEST(EigenLapack, SingularEIsReported) {
   E(3, 3) = 0;
   const Mat F = random_real(6, 9);
   EXPECT_THROW(solve::solve_real(E, F, "x", with(EigenBackend::lapack)), NumericalError);
-  EXPECT_THROW(solve::solve_complex(E.cast<cplx>(), F.cast<cplx>(), "x", with(EigenBackend::lapack)),
-               NumericalError);
+  EXPECT_THROW(solve::solve_complex(E.cast<cplx>(), F.cast<cplx>(), "x", with(EigenBackend::lapack)), NumericalError);
   Mat rank_deficient = random_real(6, 10);
   rank_deficient.col(5) = rank_deficient.col(0) + rank_deficient.col(1);  // singular up to rounding
   try {
@@ -186,9 +185,9 @@ TEST(EigenLapack, SingularEIsReported) {
 TEST(EigenLapack, DefectiveMatrixDoesNotDiagonalizeOnEitherPath) {
   // Free-free rigid body: p'' = 0 twice (a Jordan block at 0) beside an oscillator.
   Mat E = Mat::Identity(4, 4), F = Mat::Zero(4, 4);
-  F(0, 2) = 1;               // p1' = v1
-  F(1, 3) = 1;               // p2' = v2
-  F(3, 1) = -4;              // v2' = -4 p2
+  F(0, 2) = 1;   // p1' = v1
+  F(1, 3) = 1;   // p2' = v2
+  F(3, 1) = -4;  // v2' = -4 p2
   for (EigenBackend b : {EigenBackend::eigen, EigenBackend::lapack}) {
     const EigenResult r = solve::solve_real(E, F, "t", with(b));
     EXPECT_FALSE(r.diagonalizes) << r.backend;
@@ -206,4 +205,39 @@ TEST(EigenLapack, DampedOscillatorMatchesClosedForm) {
   EXPECT_NEAR(r.modes.eigenvalues(0).real(), sigma, 1e-14);
   EXPECT_NEAR(r.modes.eigenvalues(0).imag(), -omega, 1e-14);
   EXPECT_EQ(r.modes.eigenvalues(1), std::conj(r.modes.eigenvalues(0)));
+}
+
+namespace {
+
+// The first-order form E = blockdiag(I, M), F = [[0, I], [-K, -C]] of a random damped system.
+void first_order(Eigen::Index n, unsigned seed, Mat& e, Mat& f) {
+  const Mat m = regular_e(Mat(0.1 * random_real(n, seed))), k = random_real(n, seed + 1) * 10.0,
+            c = random_real(n, seed + 2);
+  e = Mat::Zero(2 * n, 2 * n);
+  f = Mat::Zero(2 * n, 2 * n);
+  e.topLeftCorner(n, n).setIdentity();
+  e.bottomRightCorner(n, n) = m;
+  f.topRightCorner(n, n).setIdentity();
+  f.bottomLeftCorner(n, n) = -k;
+  f.bottomRightCorner(n, n) = -c;
+}
+
+}  // namespace
+
+// The LAPACK path factors only M when E = blockdiag(I, M); perturbing E's identity block by one ulp
+// forces the full factorisation, and both give the same modes and a condition number that is
+// cond_1(psi) = ||psi||_1 ||psi^-1||_1 exactly (here checked against an explicit inverse).
+TEST(EigenLapack, BlockIdentityEAndExactConditionNumber) {
+  Mat e, f;
+  first_order(70, 11, e, f);
+  const EigenResult block = solve_real(e, f, "test", with(EigenBackend::lapack));
+  Mat e_full = e;
+  e_full(0, 0) = std::nextafter(1.0, 2.0);
+  const EigenResult full = solve_real(e_full, f, "test", with(EigenBackend::lapack));
+  expect_invariants(block, e.cast<cplx>(), f.cast<cplx>());
+  expect_same_values(block, full);
+  const CMat& psi = block.modes.right;
+  const double exact = psi.cwiseAbs().colwise().sum().maxCoeff() * psi.inverse().cwiseAbs().colwise().sum().maxCoeff();
+  EXPECT_NEAR(block.condition, exact, 1e-8 * exact);
+  EXPECT_GT(block.condition, 1.0);
 }
