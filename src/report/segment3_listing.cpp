@@ -1,6 +1,7 @@
 // Segment 3 printout in the Appendix C layout.
 #include "dynalist/report/segment3_listing.hpp"
 
+#include "dynalist/core/format.hpp"
 #include "dynalist/report/fortran_format.hpp"
 #include "dynalist/report/modes_listing.hpp"
 
@@ -15,7 +16,8 @@ void print_system_summary(Listing& out, const SystemSummary& s) {
   out.blank();
   out.line(" COMPONENT NUMBER    COMPONENT NAME");
   for (std::size_t i = 0; i < s.names.size(); ++i)
-    out.line(fmt_i(static_cast<long>(i + 1), 9) + std::string(15, ' ') + pad_left(model::component_name(s.names[i]), 6));
+    out.line(fmt_i(static_cast<long>(i + 1), 9) + std::string(15, ' ') +
+             pad_left(model::component_name(s.names[i]), 6));
   out.blank();
   out.line(" THE NUMBER OF ROWS OF G IS " + std::to_string(s.nrowg));
   out.blank();
@@ -60,7 +62,8 @@ void print_constraint_matrix(Listing& out, const SpMat& g, const PrintFlags& fla
   Vec dense_row(g.cols());
   for (Eigen::Index i = 0; i < rows.rows(); ++i) {
     dense_row.setZero();
-    for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(rows, i); it; ++it) dense_row(it.col()) = it.value();
+    for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(rows, i); it; ++it)
+      dense_row(it.col()) = it.value();
     std::string row = " ROW" + fmt_i(static_cast<long>(i + 1), 5);
     for (Eigen::Index j = 0; j < g.cols(); ++j) {
       if (j > 0 && j % per_line == 0) {
@@ -102,6 +105,23 @@ void print_segment3_sparse(Listing& out, const SystemSummary& s, const SpMat& g,
   print_eigenvalue_table(out, ml);
 }
 
+namespace {
+
+// Not in the 1976 printout: which modes the M.D.F. keeps as near-defective blocks (none for the
+// sample problems, so their listings are unchanged).
+void print_near_defective_blocks(Listing& out, const std::vector<solve::ModalBlock>& blocks) {
+  if (blocks.empty()) return;
+  out.blank();
+  out.line(" NEARLY DEFECTIVE MODES, KEPT AS ONE BLOCK EACH FOR THE MODAL RESPONSE (DOCS/THEORY.MD):");
+  for (const solve::ModalBlock& b : blocks) {
+    std::string modes;
+    for (int k : b.modes) modes += (modes.empty() ? "" : ", ") + std::to_string(k + 1);
+    out.line("   MODES " + modes + "  (LARGEST EIGENVALUE CONDITION " + format_double("%.3E", b.condition) + ")");
+  }
+}
+
+}  // namespace
+
 void print_segment3(Listing& out, const SystemSummary& s, const Mat& g, const solve::SystemModes& modes,
                     const PrintFlags& flags) {
   print_system_summary(out, s);
@@ -112,6 +132,7 @@ void print_segment3(Listing& out, const SystemSummary& s, const Mat& g, const so
   ml.u_vectors = &modes.u_vectors;
   ml.rows = TableRows::per_pair;
   print_modes(out, ml, flags);
+  print_near_defective_blocks(out, modes.modal.blocks);
 }
 
 }  // namespace dynalist::report

@@ -91,9 +91,7 @@ TrainRuns run_train(int cars, const std::string& dense_extra, TempFolder& work) 
   deckgen::TrainDeckOptions o;
   o.cars = cars;
   const auto deck = work.path() / "train.dat";
-  {
-    std::ofstream(deck) << deckgen::train_deck(o);
-  }
+  { std::ofstream(deck) << deckgen::train_deck(o); }
   const auto dense_tapes = work.path() / "dense", sparse_tapes = work.path() / "sparse";
   std::filesystem::create_directories(dense_tapes);
   std::filesystem::create_directories(sparse_tapes);
@@ -146,7 +144,6 @@ TEST(SparsePath, FiveCarTrainAgreesWithTheDenseModalPath) {
   expect_same_curves(run_train(5, "", work), 1e-6, deckgen::TrainDeckOptions{}.nfreq);
 }
 
-
 // Ten cars: nine modes near -5.7 -+ 22.6i (3.6 Hz) are nearly defective (eigenvalue condition
 // 1.2e11; numpy's dgeev on the same M, C, K: cond(V) = 9.9e11). Their separate modal terms cancel
 // to O(1) (the curves were off by up to 100% of their peak); the M.D.F.'s near-defective blocks
@@ -154,13 +151,18 @@ TEST(SparsePath, FiveCarTrainAgreesWithTheDenseModalPath) {
 TEST(SparsePath, TenCarTrainAgreesWithTheDenseModalPath) {
   TempFolder work("sparse_train10m");
   const TrainRuns r = run_train(10, "", work);
-  expect_same_curves(r, 1e-6, deckgen::TrainDeckOptions{}.nfreq);
+  // The issue asks 1e-6; 1e-8 also catches a cluster that leaves its neighbourhood out (4e-8).
+  expect_same_curves(r, 1e-8, deckgen::TrainDeckOptions{}.nfreq);
   ASSERT_TRUE(r.dense3);
   const auto& blocks = (*r.dense3)["near_defective_blocks"];
   ASSERT_GE(blocks.size(), 2u);
   double worst = 0;
   for (const auto& b : blocks) worst = std::max(worst, b["condition"].get<double>());
   EXPECT_GT(worst, 1e10);
+  // The listing says so after the system's eigenvalue table.
+  EXPECT_NE(r.dense.listing.find(" NEARLY DEFECTIVE MODES, KEPT AS ONE BLOCK EACH FOR THE MODAL RESPONSE"),
+            std::string::npos);
+  EXPECT_NE(r.dense.listing.find("(LARGEST EIGENVALUE CONDITION 1.1"), std::string::npos);
 }
 
 TEST(SparsePath, TenCarTrainEqualsTheDirectSolveOfTheDenseMdfAndFindsTheLeastDampedModes) {

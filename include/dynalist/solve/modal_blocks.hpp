@@ -14,13 +14,14 @@
 namespace dynalist::solve {
 
 struct ModalBlockOptions {
-  // Modes whose eigenvalue condition number exceeds this join a block: the
-  // modal sum then loses no more than about 1e-11 of the response to
-  // cancellation.
+  // A mode whose eigenvalue condition number exceeds this seeds a cluster: the modal sum of the
+  // other modes then loses no more than about 1e-11 of the response to cancellation.
   double condition_threshold = 1e5;
-  // Candidate modes closer than this (relative to the larger |lambda|) belong
-  // to one cluster.
-  double cluster_radius = 1e-2;
+  // Modes closer than this (relative to the larger |lambda|) are linked; a cluster is every mode
+  // linked, directly or in a chain, to a seed. It must take in the seeds' non-normal
+  // neighbourhood: on a 10-car train 1e-2 left modes of condition 1e3-1e4 outside and the modal
+  // response 4e-8 off the direct one; 3e-2 gives 4e-10 (the direct solves' own agreement).
+  double cluster_radius = 3e-2;
 };
 
 // Eigenvalue condition numbers ||E^T chi_k|| ||psi_k|| / |chi_k^T E psi_k| (1
