@@ -97,17 +97,20 @@ std::vector<bool> make_exact_pairs(ModalBasis& modes) {
 }
 
 double off_diagonal_measure(const CMat& X, const CVec& eigenvalues, double tolerance) {
+  // n^2 magnitudes: sqrt(re^2 + im^2) instead of std::abs (hypot, several times slower; it was 10 ms
+  // of the LAPACK path at n = 400). Entries beyond 1e154 would overflow to infinity, which only
+  // makes an absurd matrix fail the check.
   const Eigen::Index m = eigenvalues.size();
-  double max_lambda = 0;
-  for (Eigen::Index k = 0; k < m; ++k) max_lambda = std::max(max_lambda, std::abs(eigenvalues(k)));
+  const Vec magnitude = eigenvalues.cwiseAbs();
+  const double max_lambda = m > 0 ? magnitude.maxCoeff() : 0.0;
   const double floor = tolerance * max_lambda;
   double worst = 0;
   for (Eigen::Index j = 0; j < m; ++j)
     for (Eigen::Index i = 0; i < m; ++i) {
       if (i == j) continue;
-      double a = std::abs(X(i, j));
+      const double a = std::sqrt(std::norm(X(i, j)));
       if (a == 0) continue;
-      double scale = std::max({std::abs(eigenvalues(i)), std::abs(eigenvalues(j)), floor});
+      const double scale = std::max({magnitude(i), magnitude(j), floor});
       worst = std::max(worst, scale > 0 ? a / scale : std::numeric_limits<double>::infinity());
     }
   return worst;
