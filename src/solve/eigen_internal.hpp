@@ -28,6 +28,9 @@ void order_real_modes(ModalBasis& modes);
 // result is entry order[k] of the input.
 void apply_order(ModalBasis& modes, const std::vector<int>& order);
 
+// C = A^T B (plain transpose) through OpenBLAS zgemm (eigen_lapack.cpp).
+CMat transpose_times(const CMat& a, const CMat& b);
+
 // Makes the members of each conjugate pair of a real D exact conjugates (eigenvalue, right
 // vector and, when present, the left column), after order_modes. Returns, per position, whether
 // it is the second member of a pair (its left vector is then the conjugate of the first's).
@@ -45,7 +48,6 @@ void add_condition_warning(EigenResult& r, const EigenOptions& options);
 
 // The LAPACK path (eigen_lapack.cpp): dgeev/zgeev with left and right vectors.
 EigenResult solve_real_lapack(const Mat& E, const Mat& F, const std::string& subject, const EigenOptions& options);
-EigenResult solve_complex_lapack(const CMat& E, const CMat& F, const std::string& subject,
-                                 const EigenOptions& options);
+EigenResult solve_complex_lapack(const CMat& E, const CMat& F, const std::string& subject, const EigenOptions& options);
 
 }  // namespace dynalist::solve::detail

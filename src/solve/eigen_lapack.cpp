@@ -140,15 +140,6 @@ void lu_solve(const Lu<double>& f, char trans, CMat& x, const std::string& subje
   x.imag() = parts.rightCols(m);
 }
 
-// C = A^T B (complex, column-major) through zgemm.
-CMat transpose_times(const CMat& a, const CMat& b) {
-  CMat c(a.cols(), b.cols());
-  const cplx one(1, 0), zero(0, 0);
-  cblas_zgemm(CblasColMajor, CblasTrans, CblasNoTrans, to_int(a.cols()), to_int(b.cols()), to_int(a.rows()), &one,
-              a.data(), to_int(a.rows()), b.data(), to_int(b.rows()), &zero, c.data(), to_int(c.rows()));
-  return c;
-}
-
 // F psi: a real F multiplies the real and imaginary parts in one dgemm; a complex F by zgemm.
 CMat times(const Mat& f, const CMat& psi) {
   const Eigen::Index m = psi.cols();
@@ -298,6 +289,14 @@ std::pair<Lu<typename MatT::Scalar>, MatT> dynamic_matrix(const MatT& E, const M
 }
 
 }  // namespace
+
+CMat transpose_times(const CMat& a, const CMat& b) {
+  CMat c(a.cols(), b.cols());
+  const cplx one(1, 0), zero(0, 0);
+  cblas_zgemm(CblasColMajor, CblasTrans, CblasNoTrans, to_int(a.cols()), to_int(b.cols()), to_int(a.rows()), &one,
+              a.data(), to_int(a.rows()), b.data(), to_int(b.rows()), &zero, c.data(), to_int(c.rows()));
+  return c;
+}
 
 EigenResult solve_real_lapack(const Mat& E, const Mat& F, const std::string& subject, const EigenOptions& options) {
   const lapack_int n = to_int(E.rows());

@@ -19,6 +19,7 @@
 
 #include "dynalist/core/error.hpp"
 #include "dynalist/core/format.hpp"
+#include "eigen_internal.hpp"
 
 namespace dynalist::solve {
 namespace {
@@ -134,10 +135,11 @@ SchurBlock schur_block(const Schur& schur, const std::vector<lapack_logical>& se
 }  // namespace
 
 Vec eigenvalue_conditions(const CMat& E, const ModalBasis& basis) {
-  const CMat w = E.transpose() * basis.left;  // left eigenvectors of D = E^-1 F
+  // w = E^T chi: the left eigenvectors of D = E^-1 F (one BLAS gemm; a_k = w_k^T psi_k is then O(n)).
+  const CMat w = detail::transpose_times(E, basis.left);
   Vec kappa(basis.eigenvalues.size());
   for (Eigen::Index k = 0; k < kappa.size(); ++k) {
-    const cplx a = basis.left.col(k).transpose() * E * basis.right.col(k);
+    const cplx a = w.col(k).transpose() * basis.right.col(k);
     kappa(k) = w.col(k).norm() * basis.right.col(k).norm() / std::abs(a);
   }
   return kappa;
