@@ -65,27 +65,71 @@ std::string mode_list(const std::vector<int>& modes) {
 
 lapack_int to_int(Eigen::Index v) { return static_cast<lapack_int>(v); }
 
-// The complex Schur form of D, computed once for all clusters.
-struct Schur {
-  CMat t, q;
-  CVec w;  // diag(T)
-};
-
-Schur schur_of(const CMat& d) {
-  const lapack_int n = to_int(d.rows());
-  Schur s{d, CMat(d.rows(), d.rows()), CVec(d.rows())};
+// The real and complex LAPACK routines behind one name, so the Schur steps are written once. A
+// real D keeps its real Schur form (dgees: a quarter of zgees' work), where a conjugate pair sits in
+// one 2 x 2 block and dtrsen moves both members together.
+lapack_int gees(Mat& t, Mat& q, CVec& w) {
+  const lapack_int n = to_int(t.rows());
+  Vec wr(n), wi(n);
   lapack_int sdim = 0;
   const lapack_int info =
-      LAPACKE_zgees(LAPACK_COL_MAJOR, 'V', 'N', nullptr, n, s.t.data(), n, &sdim, s.w.data(), s.q.data(), n);
+      LAPACKE_dgees(LAPACK_COL_MAJOR, 'V', 'N', nullptr, n, t.data(), n, &sdim, wr.data(), wi.data(), q.data(), n);
+  w = CVec(n);
+  w.real() = wr;
+  w.imag() = wi;
+  return info;
+}
+lapack_int gees(CMat& t, CMat& q, CVec& w) {
+  const lapack_int n = to_int(t.rows());
+  lapack_int sdim = 0;
+  w = CVec(n);
+  return LAPACKE_zgees(LAPACK_COL_MAJOR, 'V', 'N', nullptr, n, t.data(), n, &sdim, w.data(), q.data(), n);
+}
+// Through LAPACKE_dtrsen_work with our own workspace: LAPACKE_dtrsen passes no IWORK for job 'N',
+// and LAPACK's dtrsen stores IWORK(1) regardless (a segmentation fault).
+lapack_int trsen(const std::vector<lapack_logical>& select, Mat& t, Mat& q, lapack_int& m) {
+  const lapack_int n = to_int(t.rows());
+  Vec wr(n), wi(n), work(std::max<lapack_int>(1, n));
+  std::vector<lapack_int> iwork(1);
+  double s = 0, sep = 0;
+  return LAPACKE_dtrsen_work(LAPACK_COL_MAJOR, 'N', 'V', select.data(), n, t.data(), n, q.data(), n, wr.data(),
+                             wi.data(), &m, &s, &sep, work.data(), to_int(work.size()), iwork.data(), 1);
+}
+lapack_int trsen(const std::vector<lapack_logical>& select, CMat& t, CMat& q, lapack_int& m) {
+  const lapack_int n = to_int(t.rows());
+  CVec w(n);
+  double s = 0, sep = 0;
+  return LAPACKE_ztrsen(LAPACK_COL_MAJOR, 'N', 'V', select.data(), n, t.data(), n, q.data(), n, w.data(), &m, &s, &sep);
+}
+// Solves T11 X - X T22 = scale * C in place of C (m x rest, leading dimension m).
+lapack_int trsyl(lapack_int m, lapack_int rest, const double* t11, const double* t22, lapack_int ldt, double* c,
+                 double* scale) {
+  return LAPACKE_dtrsyl(LAPACK_COL_MAJOR, 'N', 'N', -1, m, rest, t11, ldt, t22, ldt, c, m, scale);
+}
+lapack_int trsyl(lapack_int m, lapack_int rest, const cplx* t11, const cplx* t22, lapack_int ldt, cplx* c,
+                 double* scale) {
+  return LAPACKE_ztrsyl(LAPACK_COL_MAJOR, 'N', 'N', -1, m, rest, t11, ldt, t22, ldt, c, m, scale);
+}
+
+// The Schur form of D, computed once for all clusters.
+template <class MatT>
+struct Schur {
+  MatT t, q;
+  CVec w;  // its eigenvalues
+};
+
+template <class MatT>
+Schur<MatT> schur_of(const MatT& d) {
+  Schur<MatT> s{d, MatT(d.rows(), d.rows()), CVec()};
+  const lapack_int info = gees(s.t, s.q, s.w);
   if (info != 0)
     throw NumericalError(
-        "system", "the Schur form for the near-defective modes did not converge (zgees " + std::to_string(info) + ")");
+        "system", "the Schur form for the near-defective modes did not converge (gees " + std::to_string(info) + ")");
   return s;
 }
 
-// Schur eigenvalues that belong to the cluster: those whose nearest computed
-// eigenvalue is a member (the two solvers agree on a near-defective eigenvalue
-// only to eps times its condition number).
+// Schur eigenvalues that belong to the cluster: those whose nearest computed eigenvalue is a member
+// (the two solvers agree on a near-defective eigenvalue only to eps times its condition number).
 std::vector<lapack_logical> select_cluster(const CVec& w, const CVec& lam, const std::vector<char>& member) {
   std::vector<lapack_logical> select(static_cast<std::size_t>(w.size()), 0);
   for (Eigen::Index i = 0; i < w.size(); ++i) {
@@ -96,73 +140,80 @@ std::vector<lapack_logical> select_cluster(const CVec& w, const CVec& lam, const
   return select;
 }
 
+// A real D's cluster and its mirror image (the conjugates) are one block in the real Schur form.
+std::vector<std::vector<int>> with_conjugates(const CVec& lam, const std::vector<std::vector<int>>& clusters) {
+  std::vector<int> slot(static_cast<std::size_t>(lam.size()), -1);
+  for (std::size_t c = 0; c < clusters.size(); ++c)
+    for (int k : clusters[c]) slot[static_cast<std::size_t>(k)] = static_cast<int>(c);
+  std::vector<int> parent(clusters.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  auto root = [&](int i) {
+    while (parent[static_cast<std::size_t>(i)] != i) i = parent[static_cast<std::size_t>(i)];
+    return i;
+  };
+  std::vector<std::vector<int>> extra(clusters.size());
+  for (std::size_t c = 0; c < clusters.size(); ++c)
+    for (int k : clusters[c]) {
+      Eigen::Index mirror = 0;
+      (lam.array() - std::conj(lam(k))).abs().minCoeff(&mirror);
+      const int other = slot[static_cast<std::size_t>(mirror)];
+      if (other >= 0)
+        parent[static_cast<std::size_t>(root(other))] = root(static_cast<int>(c));
+      else
+        extra[c].push_back(static_cast<int>(mirror));  // a conjugate outside every cluster joins this one
+    }
+  std::vector<std::vector<int>> merged(clusters.size());
+  for (std::size_t c = 0; c < clusters.size(); ++c) {
+    auto& into = merged[static_cast<std::size_t>(root(static_cast<int>(c)))];
+    into.insert(into.end(), clusters[c].begin(), clusters[c].end());
+    into.insert(into.end(), extra[c].begin(), extra[c].end());
+  }
+  std::vector<std::vector<int>> out;
+  for (auto& g : merged) {
+    if (g.empty()) continue;
+    std::sort(g.begin(), g.end());
+    g.erase(std::unique(g.begin(), g.end()), g.end());
+    out.push_back(std::move(g));
+  }
+  return out;
+}
+
 struct SchurBlock {
   CMat b, q1, left;  // T11 (m x m), Q1 (n x m), [I X] Q^H (m x n)
   bool ok = false;
 };
 
-SchurBlock schur_block(const Schur& schur, const std::vector<lapack_logical>& select, Eigen::Index m) {
+template <class MatT>
+SchurBlock schur_block(const Schur<MatT>& schur, const std::vector<lapack_logical>& select, Eigen::Index m) {
   const lapack_int n = to_int(schur.t.rows());
   SchurBlock out;
-  CMat t = schur.t, q = schur.q;
-  CVec w(schur.w.size());
+  MatT t = schur.t, q = schur.q;
   lapack_int selected = 0;
-  double s = 0, sep = 0;
-  if (LAPACKE_ztrsen(LAPACK_COL_MAJOR, 'N', 'V', select.data(), n, t.data(), n, q.data(), n, w.data(), &selected, &s,
-                     &sep) != 0 ||
-      selected != m)
-    return out;
+  if (trsen(select, t, q, selected) != 0 || selected != m) return out;
   const lapack_int k = to_int(m), rest = n - k;
-  CMat x = t.topRightCorner(m, rest);
+  MatT x = t.topRightCorner(m, rest);
   double scale = 1;
   if (rest > 0) {
-    const lapack_int info = LAPACKE_ztrsyl(LAPACK_COL_MAJOR, 'N', 'N', -1, k, rest, t.data(), n,
-                                           t.data() + k + static_cast<std::ptrdiff_t>(k) * n, n, x.data(), k, &scale);
+    const lapack_int info =
+        trsyl(k, rest, t.data(), t.data() + k + static_cast<std::ptrdiff_t>(k) * n, n, x.data(), &scale);
     if (info < 0 || !(scale > 0)) return out;
-    x /= scale;  // info = 1: T11 and T22 share an eigenvalue to rounding; the
-                 // checks below decide
+    x /= scale;  // info = 1: T11 and T22 share an eigenvalue to rounding; the checks below decide
   }
-  out.b = t.topLeftCorner(m, m);
-  out.q1 = q.leftCols(m);
-  CMat ix(m, n);
+  out.b = t.topLeftCorner(m, m).template cast<cplx>();
+  out.q1 = q.leftCols(m).template cast<cplx>();
+  MatT ix(m, n);
   ix.leftCols(m).setIdentity();
   ix.rightCols(rest) = x;
-  out.left = ix * q.adjoint();
+  out.left = (ix * q.adjoint()).template cast<cplx>();
   out.ok = out.b.allFinite() && out.left.allFinite();
   return out;
 }
 
-}  // namespace
-
-Vec eigenvalue_conditions(const CMat& E, const ModalBasis& basis) {
-  // w = E^T chi: the left eigenvectors of D = E^-1 F (one BLAS gemm; a_k = w_k^T psi_k is then O(n)).
-  const CMat w = detail::transpose_times(E, basis.left);
-  Vec kappa(basis.eigenvalues.size());
-  for (Eigen::Index k = 0; k < kappa.size(); ++k) {
-    const cplx a = w.col(k).transpose() * basis.right.col(k);
-    kappa(k) = w.col(k).norm() * basis.right.col(k).norm() / std::abs(a);
-  }
-  return kappa;
-}
-
-std::vector<ModalBlock> near_defective_blocks(const CMat& E, const CMat& F, const ModalBasis& basis, const CMat& to_u,
-                                              const CMat& force_to_state, std::vector<std::string>& warnings,
-                                              const ModalBlockOptions& options) {
-  const CVec& lam = basis.eigenvalues;
-  const Vec kappa = eigenvalue_conditions(E, basis);
-  std::vector<char> seed(static_cast<std::size_t>(kappa.size()), 0);
-  for (Eigen::Index k = 0; k < kappa.size(); ++k)
-    seed[static_cast<std::size_t>(k)] = !(kappa(k) <= options.condition_threshold);
-  std::vector<ModalBlock> blocks;
-  std::vector<std::vector<int>> clusters;
-  for (std::vector<int>& c : clusters_of(lam, seed, options.cluster_radius))
-    if (c.size() >= 2) clusters.push_back(std::move(c));  // one mode: its own term is the block
-  if (clusters.empty()) return blocks;
-
-  const Eigen::PartialPivLU<CMat> e_lu(E);
-  const CMat d = e_lu.solve(F);
-  const CMat forcing = e_lu.solve(force_to_state);  // y' = D y + E^-1 g
-  const Schur schur = schur_of(d);
+// One block per cluster from the Schur form of D (real or complex); d is D as complex for the checks.
+template <class MatT>
+void blocks_from_schur(const Schur<MatT>& schur, const std::vector<std::vector<int>>& clusters, const CVec& lam,
+                       const Vec& kappa, const CMat& d, const CMat& forcing, const CMat& to_u,
+                       std::vector<std::string>& warnings, std::vector<ModalBlock>& blocks) {
   const double d_norm = d.norm();
   for (const std::vector<int>& cluster : clusters) {
     const auto m = static_cast<Eigen::Index>(cluster.size());
@@ -199,6 +250,49 @@ std::vector<ModalBlock> near_defective_blocks(const CMat& E, const CMat& F, cons
     block.projection = sb.left * forcing;
     block.condition = worst;
     blocks.push_back(std::move(block));
+  }
+}
+
+}  // namespace
+
+Vec eigenvalue_conditions(const CMat& E, const ModalBasis& basis) {
+  // w = E^T chi: the left eigenvectors of D = E^-1 F (one BLAS gemm; a_k = w_k^T psi_k is then O(n)).
+  const CMat w = detail::transpose_times(E, basis.left);
+  Vec kappa(basis.eigenvalues.size());
+  for (Eigen::Index k = 0; k < kappa.size(); ++k) {
+    const cplx a = w.col(k).transpose() * basis.right.col(k);
+    kappa(k) = w.col(k).norm() * basis.right.col(k).norm() / std::abs(a);
+  }
+  return kappa;
+}
+
+std::vector<ModalBlock> near_defective_blocks(const CMat& E, const CMat& F, const ModalBasis& basis, const CMat& to_u,
+                                              const CMat& force_to_state, std::vector<std::string>& warnings,
+                                              const ModalBlockOptions& options) {
+  const CVec& lam = basis.eigenvalues;
+  const Vec kappa = eigenvalue_conditions(E, basis);
+  std::vector<char> seed(static_cast<std::size_t>(kappa.size()), 0);
+  for (Eigen::Index k = 0; k < kappa.size(); ++k)
+    seed[static_cast<std::size_t>(k)] = !(kappa(k) <= options.condition_threshold);
+  std::vector<ModalBlock> blocks;
+  std::vector<std::vector<int>> clusters;
+  for (std::vector<int>& c : clusters_of(lam, seed, options.cluster_radius))
+    if (c.size() >= 2) clusters.push_back(std::move(c));  // one mode: its own term is the block
+  if (clusters.empty()) return blocks;
+
+  const bool real = E.imag().isZero(0.0) && F.imag().isZero(0.0);
+  if (real) {
+    clusters = with_conjugates(lam, clusters);
+    const Eigen::PartialPivLU<Mat> e_lu(E.real());
+    const Mat d = e_lu.solve(F.real());
+    CMat forcing(force_to_state.rows(), force_to_state.cols());  // y' = D y + E^-1 g
+    forcing.real() = e_lu.solve(Mat(force_to_state.real()));
+    forcing.imag() = e_lu.solve(Mat(force_to_state.imag()));
+    blocks_from_schur(schur_of(d), clusters, lam, kappa, CMat(d.cast<cplx>()), forcing, to_u, warnings, blocks);
+  } else {
+    const Eigen::PartialPivLU<CMat> e_lu(E);
+    const CMat d = e_lu.solve(F);
+    blocks_from_schur(schur_of(d), clusters, lam, kappa, d, e_lu.solve(force_to_state), to_u, warnings, blocks);
   }
   return blocks;
 }

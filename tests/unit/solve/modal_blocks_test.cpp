@@ -46,8 +46,25 @@ struct NearDefective {
   }
 };
 
-ModalData modal_data(const NearDefective& sys, const EigenResult& r, bool with_blocks,
-                     std::vector<std::string>& warnings) {
+// A real system with the same clusters and their mirror images: D = [[Re Dc, -Im Dc], [Im Dc, Re Dc]]
+// has the eigenvalues of Dc and of conj(Dc). Its real Schur form keeps each cluster with its mirror.
+struct RealNearDefective {
+  CMat e, f;
+  explicit RealNearDefective(double d) {
+    const NearDefective c(d);
+    const CMat dc = c.e.inverse() * c.f;
+    const Eigen::Index n = dc.rows();
+    Mat r(2 * n, 2 * n);
+    r << dc.real(), -dc.imag(), dc.imag(), dc.real();
+    Mat mass = Mat::Identity(2 * n, 2 * n);
+    for (Eigen::Index k = 0; k < 2 * n; ++k) mass(k, k) = 1.0 + 0.125 * static_cast<double>(k);
+    e = mass.cast<cplx>();
+    f = (mass * r).cast<cplx>();
+  }
+};
+
+template <class Sys>
+ModalData modal_data(const Sys& sys, const EigenResult& r, bool with_blocks, std::vector<std::string>& warnings) {
   const auto n = sys.e.rows();
   ModalData md;
   md.system = true;
@@ -63,10 +80,11 @@ ModalData modal_data(const NearDefective& sys, const EigenResult& r, bool with_b
 // Largest error of the modal response against (iW E - F)^-1 g over 60
 // frequencies through both near-defective pairs, relative to the largest
 // response.
-double modal_error(const NearDefective& sys, const ModalData& md) {
+template <class Sys>
+double modal_error(const Sys& sys, const ModalData& md) {
   const auto n = sys.e.rows();
   ResponseRequest rq;
-  for (int k = 0; k < n; ++k) rq.look.push_back(k);
+  for (int k = 0; k < static_cast<int>(n); ++k) rq.look.push_back(k);
   rq.forces.u = {0, 3, 5};
   rq.forces.forc0 = Vec(3);
   rq.forces.forc0 << 1.0, -0.5, 2.0;
@@ -150,6 +168,29 @@ TEST(ModalBlocks, BlockedModalResponseEqualsTheResolventWhereThePlainSumDoesNot)
       EXPECT_LT(blocked, 1e-12) << d << " (plain sum: " << plain << ") " << r.backend;
     }
   }
+}
+
+TEST(ModalBlocks, RealSystemKeepsEachClusterWithItsMirrorInOneRealBlock) {
+  const RealNearDefective sys(1e-14);
+  const EigenResult r = solve_real(sys.e.real(), sys.f.real(), "test");
+  EXPECT_EQ(r.backend, "lapack");  // cond(psi) above 1e6: the Eigen path's left vectors would not do
+  std::vector<std::string> warnings;
+  const ModalData md = modal_data(sys, r, true, warnings);
+  EXPECT_TRUE(warnings.empty()) << warnings.front();
+  ASSERT_EQ(md.blocks.size(), 2u);
+  for (const ModalBlock& b : md.blocks) {
+    ASSERT_EQ(b.modes.size(), 4u);  // a pair of near-defective values and their conjugates
+    cplx sum(0, 0);
+    for (int k : b.modes) sum += r.modes.eigenvalues(k);
+    EXPECT_LT(std::abs(sum.imag()), 1e-9 * std::abs(sum));
+    EXPECT_EQ(b.matrix.imag().norm(), 0.0);  // a block of the real Schur form
+    EXPECT_LT((b.projection * sys.e * b.u_basis - CMat::Identity(4, 4)).norm(), 1e-10);
+  }
+  std::vector<std::string> unused;
+  const double plain = modal_error(sys, modal_data(sys, r, false, unused));
+  const double blocked = modal_error(sys, md);
+  EXPECT_GT(plain, 1e-9);
+  EXPECT_LT(blocked, 1e-12) << "plain sum: " << plain;
 }
 
 // A block must reproduce its cluster: eigenvalues that do not belong to F (a basis from another
