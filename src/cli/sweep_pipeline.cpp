@@ -117,7 +117,7 @@ bool has_wheelsets(const std::vector<deck::Case>& cases) {
 
 DeckSystem evaluate_deck(const std::vector<deck::Case>& cases, Diagnostics& diags) {
   DeckSystem d = assemble(cases, diags);
-  d.modes = solve::solve_system(d.system);
+  d.modes = solve::system_modes(d.system);  // no M.D.F. content: a sweep writes no tapes
   for (const auto& w : d.modes.eigen.warnings) diags.warn("system", w);
   return d;
 }

@@ -114,9 +114,8 @@ void print_near_defective_blocks(Listing& out, const std::vector<solve::ModalBlo
   out.blank();
   out.line(" NEARLY DEFECTIVE MODES, KEPT AS ONE BLOCK EACH FOR THE MODAL RESPONSE (DOCS/THEORY.MD):");
   for (const solve::ModalBlock& b : blocks) {
-    std::string modes;
-    for (int k : b.modes) modes += (modes.empty() ? "" : ", ") + std::to_string(k + 1);
-    out.line("   MODES " + modes + "  (LARGEST EIGENVALUE CONDITION " + format_double("%.3E", b.condition) + ")");
+    out.line("   MODES " + one_based_list(b.modes) + "  (LARGEST EIGENVALUE CONDITION " +
+             format_double("%.3E", b.condition) + ")");
   }
 }
 

@@ -36,7 +36,8 @@ CMat transpose_times(const CMat& a, const CMat& b);
 // it is the second member of a pair (its left vector is then the conjugate of the first's).
 std::vector<bool> make_exact_pairs(ModalBasis& modes);
 
-// Groups of `positions` whose eigenvalues agree within `tolerance` relative (transitively).
+// Groups of `positions` whose eigenvalues agree within `tolerance` relative to the larger magnitude
+// (transitively). The positions must be in order of increasing |lambda| (modes as ordered).
 std::vector<std::vector<Eigen::Index>> equal_eigenvalue_clusters(const CVec& values,
                                                                  const std::vector<Eigen::Index>& positions,
                                                                  double tolerance);

@@ -1,8 +1,7 @@
-// Near-defective clusters as blocks (docs/theory.md "Near-defective clusters").
-// The blocks come from one complex Schur form D = Q T Q^H of D = E^-1 F (LAPACK
-// zgees), not from the computed eigenvectors, whose span is itself lost: per
-// cluster, ztrsen moves its eigenvalues to the top left, ztrsyl solves T11 X -
-// X T22 = T12, and then
+// Near-defective clusters as blocks (docs/theory.md "Near-defective clusters"). The blocks come
+// from one Schur form D = Q T Q^H of D = E^-1 F (dgees for a real D, zgees otherwise), not from the
+// computed eigenvectors, whose span is itself lost: per cluster, trsen moves its eigenvalues to the
+// top left, trsyl solves T11 X - X T22 = T12, and then
 //   (iW I - D)^-1 restricted to the cluster = Q1 (iW I - T11)^-1 [I  X] Q^H,
 // all backward stable, with no vector inverted.
 #include "dynalist/solve/modal_blocks.hpp"
@@ -24,43 +23,20 @@
 namespace dynalist::solve {
 namespace {
 
-// Single-link clusters of all modes (link: closer than radius relative to the
-// larger |lambda|) that hold an ill-conditioned seed, each ascending. A cluster
-// must be closed: a close neighbour left outside would share its
-// near-defectiveness and make the block itself ill-conditioned.
+// The clusters of two or more modes that hold an ill-conditioned seed: single-link over ALL modes
+// (equal_eigenvalue_clusters, modes ordered by |lambda|) closer than radius relative to the larger
+// |lambda|. A cluster must be closed: a close neighbour left outside would share its
+// near-defectiveness and make the block itself ill-conditioned. A lone mode's term is its block.
 std::vector<std::vector<int>> clusters_of(const CVec& lam, const std::vector<char>& seed, double radius) {
-  const auto n = static_cast<int>(lam.size());
-  std::vector<int> parent(static_cast<std::size_t>(n));
-  std::iota(parent.begin(), parent.end(), 0);
-  auto root = [&](int i) {
-    while (parent[static_cast<std::size_t>(i)] != i) i = parent[static_cast<std::size_t>(i)];
-    return i;
-  };
-  for (int i = 0; i < n; ++i)
-    for (int j = i + 1; j < n; ++j)
-      if (std::abs(lam(i) - lam(j)) <= radius * std::max(std::abs(lam(i)), std::abs(lam(j))))
-        parent[static_cast<std::size_t>(root(j))] = root(i);
-  std::vector<char> seeded(static_cast<std::size_t>(n), 0);
-  for (int i = 0; i < n; ++i)
-    if (seed[static_cast<std::size_t>(i)]) seeded[static_cast<std::size_t>(root(i))] = 1;
+  std::vector<Eigen::Index> all(static_cast<std::size_t>(lam.size()));
+  std::iota(all.begin(), all.end(), Eigen::Index{0});
   std::vector<std::vector<int>> out;
-  std::vector<int> slot(static_cast<std::size_t>(n), -1);
-  for (int i = 0; i < n; ++i) {
-    const auto r = static_cast<std::size_t>(root(i));
-    if (!seeded[r]) continue;
-    if (slot[r] < 0) {
-      slot[r] = static_cast<int>(out.size());
-      out.emplace_back();
-    }
-    out[static_cast<std::size_t>(slot[r])].push_back(i);
+  for (const std::vector<Eigen::Index>& group : detail::equal_eigenvalue_clusters(lam, all, radius)) {
+    const bool seeded =
+        std::any_of(group.begin(), group.end(), [&](Eigen::Index k) { return seed[static_cast<std::size_t>(k)]; });
+    if (group.size() >= 2 && seeded) out.emplace_back(group.begin(), group.end());
   }
   return out;
-}
-
-std::string mode_list(const std::vector<int>& modes) {
-  std::string s;
-  for (int k : modes) s += (s.empty() ? "" : ", ") + std::to_string(k + 1);
-  return s;
 }
 
 lapack_int to_int(Eigen::Index v) { return static_cast<lapack_int>(v); }
@@ -237,7 +213,7 @@ void blocks_from_schur(const Schur<MatT>& schur, const std::vector<std::vector<i
       trace_error = std::abs(sb.b.trace() - sum) / (static_cast<double>(m) * std::max(scale, 1e-300));
     }
     if (!(residual < 1e-10) || !(trace_error < 1e-8)) {
-      warnings.push_back("modes " + mode_list(cluster) + " are nearly defective (eigenvalue condition " +
+      warnings.push_back("modes " + one_based_list(cluster) + " are nearly defective (eigenvalue condition " +
                          format_double("%.3e", worst) +
                          ") but their invariant subspace could not be separated (residual " +
                          format_double("%.1e", residual) + "); the modal response keeps their separate terms");
@@ -275,9 +251,8 @@ std::vector<ModalBlock> near_defective_blocks(const CMat& E, const CMat& F, cons
   for (Eigen::Index k = 0; k < kappa.size(); ++k)
     seed[static_cast<std::size_t>(k)] = !(kappa(k) <= options.condition_threshold);
   std::vector<ModalBlock> blocks;
-  std::vector<std::vector<int>> clusters;
-  for (std::vector<int>& c : clusters_of(lam, seed, options.cluster_radius))
-    if (c.size() >= 2) clusters.push_back(std::move(c));  // one mode: its own term is the block
+  if (std::none_of(seed.begin(), seed.end(), [](char s) { return s != 0; })) return blocks;
+  std::vector<std::vector<int>> clusters = clusters_of(lam, seed, options.cluster_radius);
   if (clusters.empty()) return blocks;
 
   const bool real = E.imag().isZero(0.0) && F.imag().isZero(0.0);

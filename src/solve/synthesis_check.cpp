@@ -6,6 +6,7 @@
 #include <Eigen/QR>
 
 #include "dynalist/core/error.hpp"
+#include "dynalist/core/format.hpp"
 #include "dynalist/solve/sparse_direct.hpp"
 #include "dynalist/solve/synthesis.hpp"
 #include "synthesis_internal.hpp"
@@ -16,12 +17,6 @@ namespace {
 
 // Up to this NROWG the rank test is the dense QR (with its 1e-10 threshold) alone.
 constexpr int kDenseRankCheckRows = 400;
-
-std::string list_1based(const std::vector<int>& v) {
-  std::string s;
-  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? " " : "") + std::to_string(v[i] + 1);
-  return s;
-}
 
 }  // namespace
 
@@ -136,12 +131,12 @@ std::vector<SynthesisProblem> check_synthesis(const std::vector<ComponentData>& 
     for (int k = rank; k < nrowg; ++k) bad.push_back(qr.colsPermutation().indices()[k]);
     std::sort(bad.begin(), bad.end());
     problems.push_back({bad, in.kdep,
-                        "the dependent p-coordinates " + list_1based(in.kdep) +
-                            " cannot be solved from constraint rows " + list_1based(all_rows) +
+                        "the dependent p-coordinates " + one_based_list(in.kdep, " ") +
+                            " cannot be solved from constraint rows " + one_based_list(all_rows, " ") +
                             ": (G PHI)_d is singular (rank " + std::to_string(rank) + " of " +
                             std::to_string(nrowg) + ")" +
                             (rank == 0 ? std::string("; the constraint rows do not involve them")
-                                       : "; row" + std::string(bad.size() > 1 ? "s " : " ") + list_1based(bad) +
+                                       : "; row" + std::string(bad.size() > 1 ? "s " : " ") + one_based_list(bad, " ") +
                                              (bad.size() > 1 ? " depend" : " depends") + " on the others")});
   }
   return problems;

@@ -63,24 +63,32 @@ void keep_pairs_adjacent(EigenResult& r) {
 
 }  // namespace
 
-SystemModes solve_system(const SystemModel& system, const EigenOptions& options) {
+SystemModes system_modes(const SystemModel& system, const EigenOptions& options) {
   SystemModes out;
   if (system.ncolt == 0) throw NumericalError("system", "the synthesised system has no degrees of freedom (NCOLT = 0)");
   out.eigen = system.real ? solve_real(system.E.real(), system.F.real(), "system", options)
                           : solve_complex(system.E, system.F, "system", options);
   keep_pairs_adjacent(out.eigen);
-  const ModalBasis& basis = out.eigen.modes;
-  out.u_vectors = system.to_u * basis.right;
+  out.u_vectors = system.to_u * out.eigen.modes.right;
+  return out;
+}
 
-  out.modal = system.assembled;  // phi, beta, M, C, K, names, truncated
-  out.modal.system = true;
-  out.modal.nu = system.nu;
-  out.modal.truncated = system.truncated;
-  out.modal.eigenvalues = basis.eigenvalues;
-  out.modal.u_vectors = out.u_vectors;
-  out.modal.force_projection = modal_projection(basis, system.E, system.force_to_state, "system");
-  out.modal.blocks =
-      near_defective_blocks(system.E, system.F, basis, system.to_u, system.force_to_state, out.eigen.warnings);
+ModalData system_modal_data(const SystemModel& system, const SystemModes& modes, std::vector<std::string>& warnings) {
+  const ModalBasis& basis = modes.eigen.modes;
+  ModalData md = system.assembled;  // phi, beta, M, C, K, names, truncated
+  md.system = true;
+  md.nu = system.nu;
+  md.truncated = system.truncated;
+  md.eigenvalues = basis.eigenvalues;
+  md.u_vectors = modes.u_vectors;
+  md.force_projection = modal_projection(basis, system.E, system.force_to_state, "system");
+  md.blocks = near_defective_blocks(system.E, system.F, basis, system.to_u, system.force_to_state, warnings);
+  return md;
+}
+
+SystemModes solve_system(const SystemModel& system, const EigenOptions& options) {
+  SystemModes out = system_modes(system, options);
+  out.modal = system_modal_data(system, out, out.eigen.warnings);
   return out;
 }
 

@@ -86,6 +86,12 @@ struct SystemModes {
   CMat u_vectors;  // NUNCOT x NCOLT, unscaled
   ModalData modal; // complete M.D.F. content
 };
+// The eigen solution and u-vectors alone (what a velocity sweep tracks); `modal` stays empty.
+SystemModes system_modes(const SystemModel& system, const EigenOptions& options = {});
+// The M.D.F. content of solved modes: force projection and near-defective blocks (whose warnings
+// are appended to `warnings`).
+ModalData system_modal_data(const SystemModel& system, const SystemModes& modes, std::vector<std::string>& warnings);
+// Both: the modes with `modal` filled, its warnings among the eigen warnings (Segment 3).
 SystemModes solve_system(const SystemModel& system, const EigenOptions& options = {});
 
 // M.D.F. for a one-component "system" straight from Segment 1.
