@@ -147,7 +147,7 @@ TEST(SparsePath, FiveCarTrainAgreesWithTheDenseModalPath) {
 // Ten cars: nine modes near -5.7 -+ 22.6i (3.6 Hz) are nearly defective (eigenvalue condition
 // 1.2e11; numpy's dgeev on the same M, C, K: cond(V) = 9.9e11). Their separate modal terms cancel
 // to O(1) (the curves were off by up to 100% of their peak); the M.D.F.'s near-defective blocks
-// (Schur form, docs/theory.md) bring the worst curve to 4e-10 of its peak. The JSON names them.
+// (Schur form, docs/theory.md) bring the worst curve to 1e-9 of its peak. The JSON names them.
 TEST(SparsePath, TenCarTrainAgreesWithTheDenseModalPath) {
   TempFolder work("sparse_train10m");
   const TrainRuns r = run_train(10, "", work);

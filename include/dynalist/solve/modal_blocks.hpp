@@ -20,7 +20,7 @@ struct ModalBlockOptions {
   // Modes closer than this (relative to the larger |lambda|) are linked; a cluster is every mode
   // linked, directly or in a chain, to a seed. It must take in the seeds' non-normal
   // neighbourhood: on a 10-car train 1e-2 left modes of condition 1e3-1e4 outside and the modal
-  // response 4e-8 off the direct one; 3e-2 gives 4e-10 (the direct solves' own agreement).
+  // response 4e-8 off the direct one; 3e-2 gives 1e-9 (the direct solves' own agreement).
   double cluster_radius = 3e-2;
 };
 
