@@ -65,7 +65,8 @@ dynalist_stage(solve DEPS dynalist_core dynalist_model)
 target_include_directories(dynalist_solve PRIVATE ${KLU_INCLUDE_DIR} ${LAPACKE_INCLUDE_DIR})
 target_link_libraries(dynalist_solve PRIVATE ${KLU_LIBRARY} ${BTF_LIBRARY} ${AMD_LIBRARY} ${COLAMD_LIBRARY} ${SSCONFIG_LIBRARY}
   ${LAPACKE_LIBRARY} ${OPENBLAS_LIBRARY})
-dynalist_stage(datafile DEPS dynalist_core dynalist_model dynalist_solve)
+find_package(Threads REQUIRED)
+dynalist_stage(datafile DEPS dynalist_core dynalist_model dynalist_solve Threads::Threads)
 dynalist_stage(report DEPS dynalist_core dynalist_deck dynalist_model dynalist_solve nlohmann_json::nlohmann_json)
 dynalist_stage(plot DEPS dynalist_core dynalist_solve PkgConfig::CAIRO)
 # Deck generators (an N-car train built the way a user would): writes deck text only.

@@ -57,6 +57,9 @@ int run(int argc, char** argv, std::ostream& out, std::ostream& err) {
 
   std::ofstream listing_file;
   std::ostream* listing_stream = &out;
+  // Tapes are fsynced and renamed in the background while the run goes on; a failed write is
+  // reported (and stops the run) at the next tape call, or at the latest below.
+  const auto fs = datafile::write_behind(datafile::real_file_system());
   try {
     deck::ReadOptions read_options;
     read_options.limits = options.limits;
@@ -75,7 +78,6 @@ int run(int argc, char** argv, std::ostream& out, std::ostream& err) {
       listing_stream = &listing_file;
     }
     report::Listing listing(*listing_stream);
-    auto fs = datafile::real_file_system();
     datafile::Tapes tapes(options.tapes, *fs);
     tapes.lock();
 
@@ -100,6 +102,17 @@ int run(int argc, char** argv, std::ostream& out, std::ostream& err) {
   } catch (const std::bad_alloc&) {
     status = ExitStatus::numerical_failure;
     error_text = options.deck + ": error: out of memory (the model is too large for this machine)";
+  }
+  try {
+    fs->flush();
+  } catch (const DataFileError& e) {
+    // The same failure may already have stopped the run at a later tape call.
+    const std::string text = e.formatted();
+    if (status == ExitStatus::ok) status = ExitStatus::datafile_error;
+    if (error_text.find(text) == std::string::npos) error_text += (error_text.empty() ? "" : "\n") + text;
+  } catch (const std::bad_alloc&) {
+    if (status == ExitStatus::ok) status = ExitStatus::numerical_failure;
+    error_text += (error_text.empty() ? "" : "\n") + options.deck + ": error: out of memory while writing the tapes";
   }
   listing_stream->flush();
   print_diagnostics(diags, err, printed);

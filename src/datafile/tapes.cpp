@@ -23,6 +23,12 @@ std::string join(const std::string& folder, const std::string& name) {
 Tapes::Tapes(std::string folder, FileSystem& fs) : folder_(std::move(folder)), fs_(fs) {}
 
 Tapes::~Tapes() {
+  // Writes still in flight (write_behind) land before the folder is unlocked. A failure stays
+  // with the file system, whose owner reports it.
+  try {
+    fs_.flush();
+  } catch (...) {
+  }
   if (lock_fd_ >= 0) ::close(lock_fd_);  // closing releases the flock
 }
 

@@ -1,7 +1,7 @@
 #include "dynalist/report/fortran_format.hpp"
 
+#include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <string>
 
@@ -18,10 +18,13 @@ std::string fit(std::string s, int w) {
 // Decimal digits of |value| rounded to `digits` significant digits, half away from zero as the
 // CDC Fortran library did (printf rounds exact ties to even: 2.8125 -> 2.812, Fortran 2.813).
 // Returns the digit string and exp10 such that |value| = 0.DDDD x 10^exp10.
+// The exact expansions come from std::to_chars, which prints what printf's %.*e / %.*f print (both
+// are exact) several times faster: the listing's numbers were a tenth of Sample Problem 1's time.
 void decompose(double value, int digits, std::string& mant, int& exp10) {
   char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*e", digits + 20 > 40 ? 40 : digits + 20, std::fabs(value));
-  std::string s(buf);
+  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, std::fabs(value), std::chars_format::scientific,
+                                       digits + 20 > 40 ? 40 : digits + 20);
+  const std::string s = ec == std::errc() ? std::string(buf, end) : std::string("0e+00");
   auto epos = s.find('e');
   int e = std::atoi(s.c_str() + epos + 1);
   std::string all;
@@ -41,13 +44,16 @@ void decompose(double value, int digits, std::string& mant, int& exp10) {
   exp10 = e + 1;  // 0.ddd form
 }
 
+// E+dd, or +ddd from 100 on (Fortran drops the E).
 std::string exponent_text(int e) {
-  char buf[16];
-  if (std::abs(e) < 100)
-    std::snprintf(buf, sizeof buf, "E%c%02d", e < 0 ? '-' : '+', std::abs(e));
-  else
-    std::snprintf(buf, sizeof buf, "%c%03d", e < 0 ? '-' : '+', std::abs(e));  // Fortran drops the E
-  return buf;
+  const int a = std::abs(e);
+  std::string out = a < 100 ? "E" : "";
+  out += e < 0 ? '-' : '+';
+  if (a >= 1000) return out + std::to_string(a);  // beyond any double: not reached
+  if (a >= 100) out += static_cast<char>('0' + a / 100);
+  out += static_cast<char>('0' + a / 10 % 10);
+  out += static_cast<char>('0' + a % 10);
+  return out;
 }
 
 }  // namespace
@@ -89,10 +95,11 @@ std::string fmt_f(double value, int w, int d) {
   if (!std::isfinite(value)) return fit(std::isnan(value) ? "NaN" : (value > 0 ? "Inf" : "-Inf"), w);
   // Exact decimal expansion, then round half away from zero at d decimals (see decompose).
   double a = std::fabs(value);
-  int n = std::snprintf(nullptr, 0, "%.*f", d + 20, a);
-  std::string buf(static_cast<std::size_t>(n) + 1, '\0');
-  std::snprintf(buf.data(), buf.size(), "%.*f", d + 20, a);
-  buf.resize(static_cast<std::size_t>(n));
+  // 309 integer digits at most for a double, the point, d + 20 decimals.
+  std::string buf(static_cast<std::size_t>(d) + 340, '\0');
+  const auto [end, ec] = std::to_chars(buf.data(), buf.data() + buf.size(), a, std::chars_format::fixed, d + 20);
+  if (ec != std::errc()) return stars(w);
+  buf.resize(static_cast<std::size_t>(end - buf.data()));
   auto point = buf.find('.');
   std::string digits = buf.substr(0, point) + buf.substr(point + 1, static_cast<std::size_t>(d));
   if (buf[point + 1 + static_cast<std::size_t>(d)] >= '5') {

@@ -16,11 +16,22 @@ class FileSystem {
   // Make a folder (and its parents) if missing. Throws DataFileError(path, reason).
   // Not pure so existing test doubles keep compiling; the default uses the real file system.
   virtual void create_folder(const std::string& path);
+  // Returns once every write_atomic so far is durable. Throws the DataFileError of a write that
+  // failed (every later call throws it again). The default is for writers that finish before
+  // write_atomic returns.
+  virtual void flush() {}
 };
 
 // The operating system's files. write_atomic writes path + ".tmp" in the same folder,
 // fsyncs it, renames it over path and fsyncs the folder; on failure the temporary file
 // is removed and the previous file is untouched.
 std::unique_ptr<FileSystem> real_file_system();
+
+// `inner` with its write_atomic done by one background thread, in call order, so the run computes
+// while the fsyncs wait (write_behind.cpp). A path with a write still queued reads its new bytes
+// from memory. After a failed write the rest of the queue is dropped (the files on disk are what
+// the synchronous run would have left when it stopped there), and every later call throws that
+// failure. The destructor finishes the queue.
+std::unique_ptr<FileSystem> write_behind(std::unique_ptr<FileSystem> inner);
 
 }  // namespace dynalist::datafile

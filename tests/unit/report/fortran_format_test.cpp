@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <random>
 
 namespace dynalist::report {
 namespace {
@@ -69,6 +71,57 @@ TEST(FortranFormat, ComplexPairs) {
 TEST(FortranFormat, GwdSwitchesBetweenFAndE) {
   EXPECT_EQ(fmt_g(0.5, 12, 5), " 0.50000    ");
   EXPECT_EQ(fmt_g(1.0e-3, 12, 5), " 0.10000E-02");
+}
+
+// Whether the exact expansion `digits` (printf with 40 more digits than kept) ends in 5000...0
+// right after the `kept` digits: an exact tie, which Fortran rounds away from zero and printf to even.
+bool exact_tie(const std::string& digits, std::size_t kept) {
+  return digits.size() > kept && digits[kept] == '5' && digits.find_first_not_of('0', kept + 1) == std::string::npos;
+}
+
+std::string digits_only(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    if (c == 'E' || c == 'e') break;
+    if (c >= '0' && c <= '9') out += c;
+  }
+  return out;
+}
+
+// Away from exact ties, Fortran's half-away rounding and C's printf agree, so printf is an
+// independent reference for the digits over many magnitudes.
+TEST(FortranFormat, DigitsAgreeWithPrintfOverManyMagnitudes) {
+  std::mt19937_64 rng(20261212);
+  std::uniform_real_distribution<double> mantissa(-10.0, 10.0);
+  std::uniform_int_distribution<int> exponent(-95, 95), digits(1, 12);
+  char want[96];
+  int compared = 0;
+  for (int k = 0; k < 20000; ++k) {
+    const double v = mantissa(rng) * std::pow(10.0, exponent(rng));
+    const int d = digits(rng);
+    char exact[128];
+    std::snprintf(exact, sizeof exact, "%.*E", d + 40, v);
+    if (exact_tie(digits_only(exact), static_cast<std::size_t>(d) + 1)) continue;
+    ++compared;
+    std::snprintf(want, sizeof want, "%.*E", d, v);
+    const std::string expected = want;
+    if (expected.size() - expected.find('E') > 4) continue;  // 3-digit exponents: Fortran spells them +ddd
+    ASSERT_EQ(fmt_1pe(v, 40, d), pad_left(expected, 40)) << v << " d=" << d;
+  }
+  for (int k = 0; k < 20000; ++k) {
+    const double v = mantissa(rng) * std::pow(10.0, exponent(rng) / 8);
+    const int d = digits(rng);
+    char exact[160];
+    std::snprintf(exact, sizeof exact, "%.*f", d + 40, v);
+    const std::string all = digits_only(exact);
+    if (exact_tie(all, all.size() - 40)) continue;
+    ++compared;
+    std::snprintf(want, sizeof want, "%.*f", d, v);
+    std::string expected = want;
+    if (expected.find_first_of("123456789") == std::string::npos && expected[0] == '-') expected.erase(0, 1);
+    ASSERT_EQ(fmt_f(v, 60, d), pad_left(expected, 60)) << v << " d=" << d;
+  }
+  EXPECT_GT(compared, 39000);  // ties and 3-digit exponents are rare
 }
 
 }  // namespace
