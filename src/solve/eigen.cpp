@@ -1,22 +1,9 @@
-// Complex modes of E x' = F x: D = E^-1 F, Hessenberg-QR (Eigen), biorthogonal
-// left vectors. From the crossover state dimension up, the LAPACK path of
-// eigen_lapack.cpp runs instead. Measured crossover (best of 2-5, seconds,
-// damped chains of bench/bench_matrices.hpp, shared 2-core machine, whole
-// solve_* calls; Eigen path / LAPACK path):
-//   n      real, 1 thread   complex, 1 thread   real, default    complex,
-//   default 16     0.0001/0.0001    0.0002/0.0002 24     0.0003/0.0002
-//   0.0005/0.0004 48     0.0019/0.0009    0.0056/0.0019       0.0018/0.0009
-//   0.0116/0.0280 64     0.0042/0.0018    0.0123/0.0081       0.0142/0.0142
-//   0.0241/0.0392 96     0.0277/0.0101    0.0496/0.0253       0.0457/0.0357
-//   0.0929/0.1027 128    0.0740/0.0214    0.1168/0.0485       0.0717/0.0385
-//   0.1163/0.0858 200    0.2214/0.0622    0.4298/0.1179       0.2128/0.1398
-//   0.4344/0.1629
-//   400    1.6833/0.3294    3.5505/1.3753       1.5056/0.4810    3.7584/0.8659
+// Complex modes of E x' = F x: the dispatch between the two paths of eigen_paths.cpp (Eigen's
+// Hessenberg-QR below the crossover state dimension, LAPACK from it on; docs/performance.md has
+// the measurements behind kLapackCrossover*), and the pieces both share: mode ordering, exact
+// conjugate pairs, the orthogonality measure, unit-max scaling.
 #include "dynalist/solve/eigen.hpp"
 
-#include <Eigen/Eigenvalues>
-#include <Eigen/LU>
-#include <Eigen/QR>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -135,62 +122,6 @@ using detail::check_pencil;
 constexpr double kTieTolerance = 1e-10;  // |lambda| equal within this relative size: same magnitude
 constexpr double kPairTolerance = 1e-8;  // lambda_b = conj(lambda_a) within this: one conjugate pair
 
-// Shared tail of solve_real / solve_complex: scale, order, pair, left vectors,
-// check.
-EigenResult finish(const CMat& E, const CMat& F, const CMat& D, CVec values, CMat vectors, bool real_system,
-                   const std::string& subject, const EigenOptions& options) {
-  const Eigen::Index m = values.size();
-  for (Eigen::Index k = 0; k < m; ++k) {
-    double nrm = vectors.col(k).norm();
-    if (nrm > 0) vectors.col(k) /= nrm;
-  }
-  EigenResult r;
-  r.modes.eigenvalues = std::move(values);
-  r.modes.right = std::move(vectors);
-  if (real_system)
-    detail::order_real_modes(r.modes);
-  else
-    order_modes(r.modes);
-
-  // A real D has conjugate pairs; make the members exact conjugates so printed
-  // pairs agree digit for digit and the trace stays real.
-  std::vector<bool> pair_second(static_cast<std::size_t>(m), false);
-  if (real_system) pair_second = detail::make_exact_pairs(r.modes);
-  r.trace = D.trace();
-
-  // chi^T E psi = I  <=>  chi = E^-T (psi^-1)^T. A defective D gives a (nearly)
-  // singular psi: then the pseudo-inverse still yields the partially
-  // diagonalized matrix the listing prints.
-  const CMat& psi = r.modes.right;
-  Eigen::FullPivLU<CMat> psi_lu(psi);
-  const bool invertible = psi_lu.isInvertible();
-  const double rcond = invertible ? psi_lu.rcond() : 0.0;  // Eigen's estimate is meaningless when singular
-  r.condition = rcond > 0 ? 1.0 / rcond : std::numeric_limits<double>::infinity();
-  CMat psi_inverse;
-  if (invertible) {
-    psi_inverse = psi_lu.inverse();
-  } else {
-    Eigen::CompleteOrthogonalDecomposition<CMat> cod(psi);
-    psi_inverse = cod.pseudoInverse();
-  }
-  Eigen::FullPivLU<CMat> et_lu(E.transpose());
-  if (!et_lu.isInvertible()) throw NumericalError(subject, "the E matrix of the eigenproblem is singular");
-  r.modes.left = et_lu.solve(psi_inverse.transpose());
-  for (Eigen::Index k = 0; k < m; ++k)
-    if (pair_second[static_cast<std::size_t>(k)]) r.modes.left.col(k) = r.modes.left.col(k - 1).conjugate();
-
-  // Orthogonality check on chi^T E D psi = chi^T F psi (E D = F). Each
-  // off-diagonal term is measured against the eigenvalues it couples, so a
-  // nearly defective block (a free-free pair split into +-1e-9 i by rounding)
-  // fails even when it is tiny beside the largest eigenvalue.
-  r.diagonalized = r.modes.left.transpose() * (F * psi);
-  r.off_diagonal = detail::off_diagonal_measure(r.diagonalized, r.modes.eigenvalues, options.orthogonality_tolerance);
-  r.diagonalizes = invertible && r.off_diagonal <= options.orthogonality_tolerance;
-  detail::add_condition_warning(r, options);
-  r.backend = "eigen";
-  return r;
-}
-
 }  // namespace
 
 std::vector<int> mode_order(const CVec& eigenvalues) {
@@ -237,12 +168,13 @@ EigenBackend choose_backend(Eigen::Index n, bool real_system, const EigenOptions
 }
 
 namespace {
-// The Eigen path's left vectors are the rows of psi^-1: with psi
-// ill-conditioned every mode's force projection carries cond(psi) * eps errors,
-// not only the nearly dependent modes'. LAPACK computes the left vectors on
-// their own, so an automatic solve redoes such a system there.
+// The Eigen path's left vectors are the rows of psi^-1: with psi ill-conditioned every mode's
+// force projection carries cond(psi) * eps errors, not only the nearly dependent modes'. LAPACK
+// computes the left vectors on their own, so an automatic solve redoes such a system there, and
+// one whose basis fails its check (a defective D split by rounding can show a modest cond(psi)).
 bool wants_lapack_left_vectors(const EigenResult& r, const EigenOptions& options) {
-  return options.backend == EigenBackend::automatic && r.condition > options.lapack_above_condition;
+  return options.backend == EigenBackend::automatic &&
+         (r.condition > options.lapack_above_condition || !r.diagonalizes);
 }
 }  // namespace
 
@@ -250,17 +182,7 @@ EigenResult solve_real(const Mat& E, const Mat& F, const std::string& subject, c
   check_pencil(E, F, subject);
   if (choose_backend(E.rows(), true, options) == EigenBackend::lapack)
     return detail::solve_real_lapack(E, F, subject, options);
-  Eigen::FullPivLU<Mat> lu(E);
-  if (!lu.isInvertible()) throw NumericalError(subject, "the E matrix of the eigenproblem is singular");
-  Mat D = lu.solve(F);
-  if (!D.allFinite()) throw NumericalError(subject, "the dynamic matrix E^-1 F is not finite");
-  Eigen::EigenSolver<Mat> es;
-  if (options.max_iterations > 0) es.setMaxIterations(options.max_iterations);
-  es.compute(D, true);
-  if (es.info() != Eigen::Success)
-    throw NumericalError(subject, "the QR algorithm did not converge for the dynamic matrix");
-  EigenResult r = finish(E.cast<cplx>(), F.cast<cplx>(), D.cast<cplx>(), es.eigenvalues(), es.eigenvectors(), true,
-                         subject, options);
+  EigenResult r = detail::solve_real_hqr(E, F, subject, options);
   return wants_lapack_left_vectors(r, options) ? detail::solve_real_lapack(E, F, subject, options) : r;
 }
 
@@ -268,16 +190,7 @@ EigenResult solve_complex(const CMat& E, const CMat& F, const std::string& subje
   check_pencil(E, F, subject);
   if (choose_backend(E.rows(), false, options) == EigenBackend::lapack)
     return detail::solve_complex_lapack(E, F, subject, options);
-  Eigen::FullPivLU<CMat> lu(E);
-  if (!lu.isInvertible()) throw NumericalError(subject, "the E matrix of the eigenproblem is singular");
-  CMat D = lu.solve(F);
-  if (!D.allFinite()) throw NumericalError(subject, "the dynamic matrix E^-1 F is not finite");
-  Eigen::ComplexEigenSolver<CMat> es;
-  if (options.max_iterations > 0) es.setMaxIterations(options.max_iterations);
-  es.compute(D, true);
-  if (es.info() != Eigen::Success)
-    throw NumericalError(subject, "the QR algorithm did not converge for the dynamic matrix");
-  EigenResult r = finish(E, F, D, es.eigenvalues(), es.eigenvectors(), false, subject, options);
+  EigenResult r = detail::solve_complex_hqr(E, F, subject, options);
   return wants_lapack_left_vectors(r, options) ? detail::solve_complex_lapack(E, F, subject, options) : r;
 }
 

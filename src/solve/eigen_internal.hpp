@@ -47,8 +47,51 @@ double off_diagonal_measure(const CMat& X, const CVec& eigenvalues, double toler
 // "the eigenvector matrix is ill-conditioned ..." when condition > options.condition_warning.
 void add_condition_warning(EigenResult& r, const EigenOptions& options);
 
-// The LAPACK path (eigen_lapack.cpp): dgeev/zgeev with left and right vectors.
+template <class M>
+double one_norm(const M& a) {
+  return a.cwiseAbs().colwise().sum().maxCoeff();
+}
+
+// The size h of a leading identity block when a = blockdiag(I_h, B) exactly, h = n/2 (the
+// first-order form E = blockdiag(I, M) of x = [q ; q']); 0 otherwise.
+template <class Scalar>
+Eigen::Index leading_identity(const Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>& a) {
+  const Eigen::Index n = a.rows(), h = n / 2;
+  if (n < 2 || n % 2 != 0) return 0;
+  for (Eigen::Index j = 0; j < n; ++j)
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const bool in_identity = i < h && j < h, off_block = (i < h) != (j < h);
+      if ((in_identity && a(i, j) != Scalar(i == j ? 1.0 : 0.0)) || (off_block && a(i, j) != Scalar(0.0))) return 0;
+    }
+  return h;
+}
+
+// How a path applies E^-T and F in finish_basis. The LAPACK path uses getrs and BLAS gemm; the
+// Eigen path uses Eigen's own kernels, so small systems (every sample deck) give the same bits on
+// every x86-64 machine: OpenBLAS picks its kernels by the CPU at run time.
+class PencilOps {
+ public:
+  virtual ~PencilOps() = default;
+  virtual void solve_transposed(CMat& x) const = 0;                      // x <- E^-T x
+  virtual CMat f_times(const CMat& psi) const = 0;                       // F psi
+  virtual CMat transpose_times(const CMat& a, const CMat& b) const = 0;  // a^T b
+};
+
+// Right vectors psi and left eigenvectors y (y_k^H D = lambda_k y_k^H, of any scale) -> the
+// ordered, exactly paired, biorthonormal basis chi^T E psi = I, with cond_1(psi) and the
+// chi^T F psi check (eigen_basis.cpp).
+EigenResult finish_basis(const PencilOps& pencil, CVec values, CMat right, CMat left_y, cplx trace, bool real_system,
+                         const char* backend, const EigenOptions& options);
+
+// One side's eigenvectors in dgeev's layout (a complex pair, wi > 0 first, as columns
+// v_j +- i v_{j+1}) as complex columns. Eigen's real pseudo-eigenvectors use the same layout.
+CMat unpack_real_vectors(const Vec& wi, const Mat& v);
+
+// The two paths: LAPACK dgeev/zgeev with left and right vectors (eigen_lapack.cpp), and Eigen's
+// Hessenberg-QR with left vectors from psi^-1 (eigen_hqr.cpp). Both check the pencil.
 EigenResult solve_real_lapack(const Mat& E, const Mat& F, const std::string& subject, const EigenOptions& options);
 EigenResult solve_complex_lapack(const CMat& E, const CMat& F, const std::string& subject, const EigenOptions& options);
+EigenResult solve_real_hqr(const Mat& E, const Mat& F, const std::string& subject, const EigenOptions& options);
+EigenResult solve_complex_hqr(const CMat& E, const CMat& F, const std::string& subject, const EigenOptions& options);
 
 }  // namespace dynalist::solve::detail

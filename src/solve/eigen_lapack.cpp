@@ -1,12 +1,7 @@
-// The large-system path of solve_real/solve_complex: LAPACK (OpenBLAS) dgeev/zgeev with left
-// and right eigenvectors, getrf/getrs/gecon for E and for the condition of psi, BLAS gemm for the
-// orthogonality check. Every O(n^3) step runs at BLAS speed; nothing is inverted densely.
-//
-// Left vectors. LAPACK gives y_k with y_k^H D = lambda_k y_k^H. For lambda_j != lambda_k,
-// y_j^H D psi_k = lambda_j y_j^H psi_k = lambda_k y_j^H psi_k, so y_j^H psi_k = 0. With
-//   chi_k = E^-T conj(y_k) / (y_k^H psi_k)
-// chi_j^T E psi_k = (conj(y_j)^T E^-1) E psi_k / (y_j^H psi_j) = y_j^H psi_k / (y_j^H psi_j) = delta_jk,
-// the biorthogonality chi^T E psi = I that the Eigen path gets from psi^-1.
+// The LAPACK path of solve_real/solve_complex (the large systems): dgeev/zgeev with left and right
+// vectors, getrf/getrs/gecon for E (E = blockdiag(I, M) factors only M), BLAS gemm for the
+// orthogonality check. Every O(n^3) step runs at BLAS speed; nothing is inverted densely. The
+// basis is finished by eigen_basis.cpp.
 #include <complex>
 #define lapack_complex_float std::complex<float>
 #define lapack_complex_double std::complex<double>
@@ -33,11 +28,6 @@ lapack_int to_int(Eigen::Index v) { return static_cast<lapack_int>(v); }
 void check_info(lapack_int info, const char* routine, const std::string& subject) {
   if (info < 0)
     throw NumericalError(subject, std::string("LAPACK ") + routine + " rejected argument " + std::to_string(-info));
-}
-
-template <class M>
-double one_norm(const M& a) {
-  return a.cwiseAbs().colwise().sum().maxCoeff();
 }
 
 // LU with partial pivoting and the reciprocal 1-norm condition estimate.
@@ -81,20 +71,6 @@ Lu<Scalar> factor(const Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>& a
   info = gecon(n, f.lu.data(), one_norm(a), &f.rcond);
   check_info(info, "gecon", subject);
   return f;
-}
-
-// The size h of a leading identity block when a = blockdiag(I_h, B) exactly, h = n/2 (the
-// first-order form E = blockdiag(I, M) of x = [q ; q']); 0 otherwise.
-template <class Scalar>
-Eigen::Index leading_identity(const Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>& a) {
-  const Eigen::Index n = a.rows(), h = n / 2;
-  if (n < 2 || n % 2 != 0) return 0;
-  for (Eigen::Index j = 0; j < n; ++j)
-    for (Eigen::Index i = 0; i < n; ++i) {
-      const bool in_identity = i < h && j < h, off_block = (i < h) != (j < h);
-      if ((in_identity && a(i, j) != Scalar(i == j ? 1.0 : 0.0)) || (off_block && a(i, j) != Scalar(0.0))) return 0;
-    }
-  return h;
 }
 
 // factor() of E, using its identity block: (n/2)^3 work instead of n^3. The condition estimate is
@@ -161,120 +137,21 @@ CMat times(const CMat& f, const CMat& psi) {
   return c;
 }
 
-// Columns that are not the second member of a conjugate pair.
-std::vector<Eigen::Index> first_members(const std::vector<bool>& pair_second) {
-  std::vector<Eigen::Index> out;
-  for (std::size_t k = 0; k < pair_second.size(); ++k)
-    if (!pair_second[k]) out.push_back(static_cast<Eigen::Index>(k));
-  return out;
-}
+// E^-T and F for finish_basis, by LAPACK getrs and BLAS gemm.
+template <class Scalar>
+class LapackPencil final : public PencilOps {
+ public:
+  using MatS = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
+  LapackPencil(const MatS& f, const Lu<Scalar>& e, const std::string& subject) : f_(f), e_(e), subject_(subject) {}
+  void solve_transposed(CMat& x) const override { lu_solve(e_, 'T', x, subject_); }
+  CMat f_times(const CMat& psi) const override { return times(f_, psi); }
+  CMat transpose_times(const CMat& a, const CMat& b) const override { return detail::transpose_times(a, b); }
 
-// chi^T F psi (= chi^T E D psi, the orthogonality check). For a real F with exact conjugate
-// pairs only the first members' columns are multiplied: with i* the partner of row i (itself for
-// a real mode), X(i, j+1) = chi_i^T F conj(psi_j) = conj(X(i*, j)). Halves the 12 n^3 flops.
-template <class MatF>
-CMat check_matrix(const MatF& F, const CMat& chi, const CMat& psi, const std::vector<bool>& pair_second) {
-  const Eigen::Index m = psi.cols();
-  const std::vector<Eigen::Index> firsts = first_members(pair_second);
-  CMat psi_first(psi.rows(), static_cast<Eigen::Index>(firsts.size()));
-  for (Eigen::Index c = 0; c < psi_first.cols(); ++c) psi_first.col(c) = psi.col(firsts[static_cast<std::size_t>(c)]);
-  const CMat x_first = transpose_times(chi, times(F, psi_first));
-  std::vector<Eigen::Index> partner(static_cast<std::size_t>(m));
-  for (Eigen::Index k = 0; k < m; ++k) partner[static_cast<std::size_t>(k)] = k;
-  for (Eigen::Index k = 1; k < m; ++k)
-    if (pair_second[static_cast<std::size_t>(k)])
-      std::swap(partner[static_cast<std::size_t>(k)], partner[static_cast<std::size_t>(k - 1)]);
-  CMat x(m, m);
-  for (Eigen::Index c = 0; c < x_first.cols(); ++c) {
-    const Eigen::Index j = firsts[static_cast<std::size_t>(c)];
-    x.col(j) = x_first.col(c);
-    if (j + 1 < m && pair_second[static_cast<std::size_t>(j + 1)])
-      for (Eigen::Index i = 0; i < m; ++i) x(i, j + 1) = std::conj(x_first(partner[static_cast<std::size_t>(i)], c));
-  }
-  return x;
-}
-
-// Shared tail: right vectors psi and LAPACK left vectors y -> ordered, paired, biorthogonal basis.
-template <class MatE>
-EigenResult finish_lapack(const MatE& F, const Lu<typename MatE::Scalar>& e_lu, CVec values, CMat right, CMat left_y,
-                          cplx trace, bool real_system, const std::string& subject, const EigenOptions& options) {
-  const Eigen::Index m = values.size();
-  for (Eigen::Index k = 0; k < m; ++k) {
-    double nrm = right.col(k).norm();
-    if (nrm > 0) right.col(k) /= nrm;
-  }
-  EigenResult r;
-  r.backend = "lapack";
-  r.trace = trace;
-  r.modes.eigenvalues = std::move(values);
-  r.modes.right = std::move(right);
-  r.modes.left = std::move(left_y);
-  if (real_system)
-    order_real_modes(r.modes);  // y travels with its eigenvalue
-  else
-    order_modes(r.modes);
-  std::vector<bool> pair_second(static_cast<std::size_t>(m), false);
-  if (real_system) pair_second = make_exact_pairs(r.modes);
-
-  // chi = E^-T conj(Y) diag(1 / (y_k^H psi_k)) for a simple eigenvalue. Left and right vectors of
-  // different eigenvalues are orthogonal (y_j^H psi_k = 0), but inside a cluster of equal
-  // eigenvalues (identical subsystems: a train's wheelsets agree to 1e-14) LAPACK's y and psi are
-  // not mutually biorthogonal, so a cluster C takes chi_C = E^-T conj(Y_C) (Y_C^H Psi_C)^-T.
-  // A singular Y_C^H Psi_C marks a defective eigenvalue: its columns stay zero and the basis is
-  // reported as not diagonalizing. The second member of a pair is the conjugate of the first:
-  // solved once, copied conjugated.
-  const std::vector<Eigen::Index> firsts = first_members(pair_second);
-  bool invertible = true;
-  CMat w = CMat::Zero(r.modes.right.rows(), static_cast<Eigen::Index>(firsts.size()));
-  for (const std::vector<Eigen::Index>& cluster : equal_eigenvalue_clusters(r.modes.eigenvalues, firsts, 1e-8)) {
-    const auto k = static_cast<Eigen::Index>(cluster.size());
-    CMat y(r.modes.right.rows(), k), psi(r.modes.right.rows(), k);
-    for (Eigen::Index c = 0; c < k; ++c) {
-      y.col(c) = r.modes.left.col(firsts[static_cast<std::size_t>(cluster[static_cast<std::size_t>(c)])]);
-      psi.col(c) = r.modes.right.col(firsts[static_cast<std::size_t>(cluster[static_cast<std::size_t>(c)])]);
-    }
-    const CMat s = y.adjoint() * psi;
-    Eigen::FullPivLU<CMat> s_lu(s);
-    if (!s_lu.isInvertible() || !(s_lu.rcond() > kEpsilon)) {
-      invertible = false;
-      continue;
-    }
-    const CMat wt = s_lu.solve(CMat(y.adjoint()));  // (conj(Y) S^-T)^T = S^-1 Y^H
-    if (!wt.allFinite()) {
-      invertible = false;
-      continue;
-    }
-    for (Eigen::Index c = 0; c < k; ++c) w.col(cluster[static_cast<std::size_t>(c)]) = wt.row(c).transpose();
-  }
-  double inverse_norm = 0;  // ||psi^-1||_1: the largest sum over k of |w_k(j)|, counting pairs twice
-  {
-    Vec row_sums = Vec::Zero(w.rows());
-    for (Eigen::Index c = 0; c < w.cols(); ++c) {
-      const Eigen::Index k = firsts[static_cast<std::size_t>(c)];
-      const bool paired = k + 1 < m && pair_second[static_cast<std::size_t>(k + 1)];
-      row_sums += (paired ? 2.0 : 1.0) * w.col(c).cwiseAbs();
-    }
-    inverse_norm = w.rows() ? row_sums.maxCoeff() : 0.0;
-  }
-  lu_solve(e_lu, 'T', w, subject);
-  for (Eigen::Index c = 0; c < w.cols(); ++c) r.modes.left.col(firsts[static_cast<std::size_t>(c)]) = w.col(c);
-  w.resize(0, 0);
-  for (Eigen::Index k = 0; k < m; ++k)
-    if (pair_second[static_cast<std::size_t>(k)]) r.modes.left.col(k) = r.modes.left.col(k - 1).conjugate();
-
-  // cond_1(psi) = ||psi||_1 ||psi^-1||_1 exactly, in O(n^2): with chi^T E psi = I, psi^-1 = chi^T E,
-  // whose rows are the (E^T chi_k)^T = w_k held before the E^-T solve, a pair's second member the
-  // conjugate of its first (equal magnitudes). No LU of psi (the Eigen path's FullPivLU estimate is
-  // of the same quantity). Numerically singular like FullPivLU: 1/cond below n * epsilon.
-  r.condition = invertible ? one_norm(r.modes.right) * inverse_norm : std::numeric_limits<double>::infinity();
-  if (!(r.condition < 1.0 / (static_cast<double>(m) * kEpsilon))) invertible = false;
-
-  r.diagonalized = check_matrix(F, r.modes.left, r.modes.right, pair_second);
-  r.off_diagonal = off_diagonal_measure(r.diagonalized, r.modes.eigenvalues, options.orthogonality_tolerance);
-  r.diagonalizes = invertible && r.off_diagonal <= options.orthogonality_tolerance;
-  add_condition_warning(r, options);
-  return r;
-}
+ private:
+  const MatS& f_;
+  const Lu<Scalar>& e_;
+  const std::string& subject_;
+};
 
 // D = E^-1 F, checked, with E's factorisation (the left vectors need it again).
 template <typename MatT>
@@ -309,29 +186,11 @@ EigenResult solve_real_lapack(const Mat& E, const Mat& F, const std::string& sub
       LAPACKE_dgeev(LAPACK_COL_MAJOR, 'V', 'V', n, D.data(), n, wr.data(), wi.data(), vl.data(), n, vr.data(), n);
   check_info(info, "dgeev", subject);
   if (info > 0) throw NumericalError(subject, "the QR algorithm did not converge for the dynamic matrix");
-
-  // dgeev stores a complex pair (wi > 0 first) as columns v_j +- i v_{j+1}, for both sides.
+  D.resize(0, 0);
   CVec values(n);
-  CMat right(n, n), left(n, n);
-  for (Eigen::Index k = 0; k < n;) {
-    if (wi(k) != 0 && k + 1 < n) {
-      values(k) = cplx(wr(k), wi(k));
-      values(k + 1) = cplx(wr(k + 1), wi(k + 1));
-      right.col(k).real() = vr.col(k);
-      right.col(k).imag() = vr.col(k + 1);
-      right.col(k + 1) = right.col(k).conjugate();
-      left.col(k).real() = vl.col(k);
-      left.col(k).imag() = vl.col(k + 1);
-      left.col(k + 1) = left.col(k).conjugate();
-      k += 2;
-    } else {
-      values(k) = cplx(wr(k), 0);
-      right.col(k) = vr.col(k).cast<cplx>();
-      left.col(k) = vl.col(k).cast<cplx>();
-      k += 1;
-    }
-  }
-  return finish_lapack(F, e_lu, std::move(values), std::move(right), std::move(left), trace, true, subject, options);
+  for (lapack_int k = 0; k < n; ++k) values(k) = cplx(wr(k), wi(k));
+  return finish_basis(LapackPencil<double>(F, e_lu, subject), std::move(values), unpack_real_vectors(wi, vr),
+                      unpack_real_vectors(wi, vl), trace, true, "lapack", options);
 }
 
 EigenResult solve_complex_lapack(const CMat& E, const CMat& F, const std::string& subject,
@@ -346,7 +205,9 @@ EigenResult solve_complex_lapack(const CMat& E, const CMat& F, const std::string
       LAPACKE_zgeev(LAPACK_COL_MAJOR, 'V', 'V', n, D.data(), n, values.data(), left.data(), n, right.data(), n);
   check_info(info, "zgeev", subject);
   if (info > 0) throw NumericalError(subject, "the QR algorithm did not converge for the dynamic matrix");
-  return finish_lapack(F, e_lu, std::move(values), std::move(right), std::move(left), trace, false, subject, options);
+  D.resize(0, 0);
+  return finish_basis(LapackPencil<cplx>(F, e_lu, subject), std::move(values), std::move(right), std::move(left), trace,
+                      false, "lapack", options);
 }
 
 }  // namespace dynalist::solve::detail

@@ -29,9 +29,10 @@ struct EigenOptions {
   EigenBackend backend = EigenBackend::automatic;
   int lapack_crossover_real = kLapackCrossoverReal;        // automatic: LAPACK when n >= this (real D)
   int lapack_crossover_complex = kLapackCrossoverComplex;  // the same for a complex D
-  // automatic: an Eigen-path result whose eigenvector matrix is worse conditioned than this is
-  // redone by LAPACK, whose left vectors do not come from inverting psi (their errors would be
-  // cond(psi) * eps in every mode; near-defective blocks need the other modes' to be accurate).
+  // automatic: an Eigen-path result whose eigenvector matrix is worse conditioned than this, or
+  // whose basis fails its check, is redone by LAPACK, whose left vectors do not come from
+  // inverting psi (their errors would be cond(psi) * eps in every mode; near-defective blocks need
+  // the other modes' to be accurate).
   double lapack_above_condition = 1e6;
   // Eigen path only: total QR iterations allowed (EigenSolver/ComplexEigenSolver::setMaxIterations);
   // 0 = Eigen's default (40 per row for the real, 30 per row for the complex Schur form).

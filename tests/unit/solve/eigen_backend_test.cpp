@@ -195,6 +195,25 @@ TEST(EigenLapack, DefectiveMatrixDoesNotDiagonalizeOnEitherPath) {
   }
 }
 
+// Two free masses joined by a 1e-12 spring (tests/bad/numerical/ill_conditioned_modes.dat): the
+// rigid-body Jordan block at 0 splits by rounding, and the Eigen path's psi^-1 can look modestly
+// conditioned (7e5 here) while the basis fails its check. The automatic solve redoes it by LAPACK,
+// whose left vectors do not come from psi^-1, and the warning names the condition.
+TEST(EigenDispatch, AutomaticRedoesAFailedEigenBasisByLapack) {
+  Mat E = Mat::Identity(4, 4), F = Mat::Zero(4, 4);
+  F.topRightCorner(2, 2).setIdentity();
+  F.bottomLeftCorner(2, 2) << -1e-12, 1e-12, 1e-12, -1e-12;
+  const EigenResult forced = solve::solve_real(E, F, "t", with(EigenBackend::eigen));
+  EXPECT_EQ(forced.backend, "eigen");
+  EXPECT_FALSE(forced.diagonalizes);
+  const EigenResult automatic = solve::solve_real(E, F, "t", EigenOptions{});
+  EXPECT_EQ(automatic.backend, "lapack");
+  EXPECT_FALSE(automatic.diagonalizes);
+  EXPECT_GT(automatic.condition, 1e10);
+  ASSERT_FALSE(automatic.warnings.empty());
+  EXPECT_NE(automatic.warnings[0].find("ill-conditioned"), std::string::npos);
+}
+
 TEST(EigenLapack, DampedOscillatorMatchesClosedForm) {
   // m p'' + c p' + k p = 0: lambda = -c/2m -+ i sqrt(k/m - (c/2m)^2), negative-imaginary first.
   Mat E(2, 2), F(2, 2);

@@ -1,0 +1,150 @@
+// The Eigen path of solve_real/solve_complex (the small systems, every sample deck): Eigen's
+// Hessenberg-QR (EigenSolver / ComplexEigenSolver) of D = E^-1 F, left vectors from the rows of
+// psi^-1, finished by eigen_basis.cpp. Only Eigen's own kernels run here, never OpenBLAS, so the
+// listings come out the same on every machine.
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+#include <Eigen/QR>
+#include <algorithm>
+#include <limits>
+#include <string>
+#include <type_traits>
+
+#include "dynalist/core/error.hpp"
+#include "eigen_internal.hpp"
+
+namespace dynalist::solve::detail {
+namespace {
+
+constexpr double kEpsilon = std::numeric_limits<double>::epsilon();
+
+// E factored by Eigen's FullPivLU, of M alone when E = blockdiag(I, M); F kept for the check.
+template <class Scalar>
+class EigenPencil final : public PencilOps {
+ public:
+  using MatS = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
+
+  EigenPencil(const MatS& e, const MatS& f, const std::string& subject) : f_(f), h_(leading_identity(e)) {
+    const Eigen::Index b = e.rows() - h_;
+    lu_.compute(e.bottomRightCorner(b, b));
+    if (!regular(e.rows())) throw NumericalError(subject, "the E matrix of the eigenproblem is singular");
+  }
+
+  MatS dynamic_matrix(const std::string& subject) const {
+    MatS d = f_;
+    const Eigen::Index b = d.rows() - h_;
+    d.bottomRows(b) = lu_.solve(f_.bottomRows(b));
+    if (!d.allFinite()) throw NumericalError(subject, "the dynamic matrix E^-1 F is not finite");
+    return d;
+  }
+
+  void solve_transposed(CMat& x) const override {
+    const Eigen::Index b = x.rows() - h_, m = x.cols();
+    if constexpr (std::is_same_v<Scalar, double>) {  // real E: real and imaginary parts as 2m columns
+      Mat parts(b, 2 * m);
+      parts.leftCols(m) = x.bottomRows(b).real();
+      parts.rightCols(m) = x.bottomRows(b).imag();
+      const Mat solved = lu_.transpose().solve(parts);
+      x.bottomRows(b).real() = solved.leftCols(m);
+      x.bottomRows(b).imag() = solved.rightCols(m);
+    } else {
+      x.bottomRows(b) = lu_.transpose().solve(x.bottomRows(b)).eval();
+    }
+  }
+
+  CMat f_times(const CMat& psi) const override {
+    if constexpr (std::is_same_v<Scalar, double>) {
+      const Eigen::Index m = psi.cols();
+      Mat parts(psi.rows(), 2 * m);
+      parts.leftCols(m) = psi.real();
+      parts.rightCols(m) = psi.imag();
+      const Mat product = f_ * parts;
+      CMat out(f_.rows(), m);
+      out.real() = product.leftCols(m);
+      out.imag() = product.rightCols(m);
+      return out;
+    } else {
+      return f_ * psi;
+    }
+  }
+
+  // (Ar + i Ai)^T (Br + i Bi) as one real product [Ar Ai]^T [Br Bi]: the same flops, but Eigen's
+  // real kernels run about twice as fast as its complex ones.
+  CMat transpose_times(const CMat& a, const CMat& b) const override {
+    const Eigen::Index p = a.cols(), q = b.cols();
+    Mat ap(a.rows(), 2 * p), bp(b.rows(), 2 * q);
+    ap << a.real(), a.imag();
+    bp << b.real(), b.imag();
+    const Mat blocks = ap.transpose() * bp;  // [Ar'Br Ar'Bi; Ai'Br Ai'Bi]
+    CMat out(p, q);
+    out.real() = blocks.topLeftCorner(p, q) - blocks.bottomRightCorner(p, q);
+    out.imag() = blocks.topRightCorner(p, q) + blocks.bottomLeftCorner(p, q);
+    return out;
+  }
+
+ private:
+  // FullPivLU's rank rule applied to the whole E = blockdiag(I, M), whose pivots are M's and the
+  // identity's 1s: regular when every pivot exceeds n eps times the largest. The same verdict as
+  // factoring E itself, which model::mass_scale_problem predicts from the deck (1 / (2 NFREE eps)).
+  bool regular(Eigen::Index n) const {
+    const double largest = std::max(h_ > 0 ? 1.0 : 0.0, lu_.maxPivot());
+    const double cut = kEpsilon * static_cast<double>(n) * largest;
+    if (h_ > 0 && !(1.0 > cut)) return false;
+    const auto pivots = lu_.matrixLU().diagonal().cwiseAbs();
+    return lu_.nonzeroPivots() == lu_.rows() && (pivots.array() > cut).all();
+  }
+
+  const MatS& f_;
+  Eigen::Index h_;
+  Eigen::FullPivLU<MatS> lu_;
+};
+
+// V^-1, or V's pseudo-inverse when V is singular to working precision (a defective D). Partial
+// pivoting: no O(n^3) search of complex magnitudes (hypot); finish_basis's exact cond(psi) judges
+// the basis.
+template <class M>
+M inverse_or_pseudo_inverse(const M& v) {
+  Eigen::PartialPivLU<M> lu(v);
+  if (lu.rcond() > static_cast<double>(v.rows()) * kEpsilon) {
+    M inverse = lu.inverse();
+    if (inverse.allFinite()) return inverse;
+  }
+  return Eigen::CompleteOrthogonalDecomposition<M>(v).pseudoInverse();
+}
+
+void require_converged(Eigen::ComputationInfo info, const std::string& subject) {
+  if (info != Eigen::Success) throw NumericalError(subject, "the QR algorithm did not converge for the dynamic matrix");
+}
+
+}  // namespace
+
+EigenResult solve_real_hqr(const Mat& E, const Mat& F, const std::string& subject, const EigenOptions& options) {
+  check_pencil(E, F, subject);
+  const EigenPencil<double> pencil(E, F, subject);
+  const Mat D = pencil.dynamic_matrix(subject);
+  Eigen::EigenSolver<Mat> es;
+  if (options.max_iterations > 0) es.setMaxIterations(options.max_iterations);
+  es.compute(D, true);
+  require_converged(es.info(), subject);
+  // Eigen's real pseudo-eigenvectors V (D V = V blockdiag) are in dgeev's layout: a pair, positive
+  // imaginary part first, is a +- i b in columns j, j + 1. The rows w of V^-1 are then left vectors
+  // in the same layout: row j of Psi^-1 is (w_a - i w_b) / 2, so y_j = (w_a + i w_b)^T.
+  CMat left =
+      unpack_real_vectors(es.eigenvalues().imag(), inverse_or_pseudo_inverse(es.pseudoEigenvectors()).transpose());
+  return finish_basis(pencil, es.eigenvalues(), es.eigenvectors(), std::move(left), cplx(D.trace(), 0), true, "eigen",
+                      options);
+}
+
+EigenResult solve_complex_hqr(const CMat& E, const CMat& F, const std::string& subject, const EigenOptions& options) {
+  check_pencil(E, F, subject);
+  const EigenPencil<cplx> pencil(E, F, subject);
+  const CMat D = pencil.dynamic_matrix(subject);
+  Eigen::ComplexEigenSolver<CMat> es;
+  if (options.max_iterations > 0) es.setMaxIterations(options.max_iterations);
+  es.compute(D, true);
+  require_converged(es.info(), subject);
+  CMat left = inverse_or_pseudo_inverse(es.eigenvectors()).adjoint();  // y_k = (row k of Psi^-1)^H
+  return finish_basis(pencil, es.eigenvalues(), es.eigenvectors(), std::move(left), D.trace(), false, "eigen", options);
+}
+
+}  // namespace dynalist::solve::detail
