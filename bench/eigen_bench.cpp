@@ -1,5 +1,6 @@
 // Dense eigen solvers on damped-chain state matrices (N masses, state n = 2N): Eigen's
-// EigenSolver/ComplexEigenSolver, raw LAPACKE dgeev/zgeev, and our dispatched solve_real /
+// EigenSolver/ComplexEigenSolver (right vectors; _both: left vectors too, from the inverse of the
+// eigenvector matrix), raw LAPACKE dgeev/zgeev (_both: jobvl 'V'), and our dispatched solve_real /
 // solve_complex (whole: LU of E, eigenvectors both sides, ordering, checks); and the sparse
 // least_damped_modes on chains of n = 1600 and 5000 masses.
 // Eigen at N >= 800 takes minutes: registered only when DYNALIST_BENCH_LARGE=1.
@@ -12,6 +13,7 @@
 #include <lapacke.h>
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 #include <cstdlib>
 #include <map>
 #include <memory>
@@ -50,6 +52,21 @@ void eigen_real(benchmark::State& state) {
     Eigen::EigenSolver<Mat> es(d, true);
     if (es.info() != Eigen::Success) state.SkipWithError("EigenSolver did not converge");
     benchmark::DoNotOptimize(es.eigenvectors().data());
+  }
+  set_size(state, masses);
+}
+
+// With left vectors too, the way Eigen gives them: the rows of the inverse of the (pseudo-)
+// eigenvector matrix. The Eigen baseline for solve_real's Eigen path, which delivers both sets.
+void eigen_real_both(benchmark::State& state) {
+  const int masses = static_cast<int>(state.range(0));
+  const Mat d = bench::state_matrix(chain(masses));
+  for (auto _ : state) {
+    Eigen::EigenSolver<Mat> es(d, true);
+    if (es.info() != Eigen::Success) state.SkipWithError("EigenSolver did not converge");
+    const Mat left_rows = Eigen::PartialPivLU<Mat>(es.pseudoEigenvectors()).inverse();
+    benchmark::DoNotOptimize(es.eigenvectors().data());
+    benchmark::DoNotOptimize(left_rows.data());
   }
   set_size(state, masses);
 }
@@ -94,6 +111,18 @@ void eigen_complex(benchmark::State& state) {
     Eigen::ComplexEigenSolver<CMat> es(d, true);
     if (es.info() != Eigen::Success) state.SkipWithError("ComplexEigenSolver did not converge");
     benchmark::DoNotOptimize(es.eigenvectors().data());
+  }
+  set_size(state, masses);
+}
+
+void eigen_complex_both(benchmark::State& state) {
+  const int masses = static_cast<int>(state.range(0));
+  const CMat d = bench::complex_state_matrix(chain(masses));
+  for (auto _ : state) {
+    Eigen::ComplexEigenSolver<CMat> es(d, true);
+    if (es.info() != Eigen::Success) state.SkipWithError("ComplexEigenSolver did not converge");
+    const CMat left_rows = Eigen::PartialPivLU<CMat>(es.eigenvectors()).inverse();
+    benchmark::DoNotOptimize(left_rows.data());
   }
   set_size(state, masses);
 }
@@ -162,12 +191,14 @@ struct Register {
         benchmark::RegisterBenchmark(name.c_str(), fn)->Arg(masses)->Unit(benchmark::kMillisecond)->UseRealTime();
       };
       if (eigen_ok) reg("eigen/EigenSolver", eigen_real);
+      if (eigen_ok) reg("eigen/EigenSolver_both", eigen_real_both);
       reg("eigen/LAPACKE_dgeev", [](benchmark::State& s) { lapack_dgeev(s, 'N'); });
       reg("eigen/LAPACKE_dgeev_both", [](benchmark::State& s) { lapack_dgeev(s, 'V'); });
       reg("eigen/solve_real", [](benchmark::State& s) { solve_real_whole(s, B::automatic); });
       if (eigen_ok) reg("eigen/solve_real_eigen", [](benchmark::State& s) { solve_real_whole(s, B::eigen); });
       reg("eigen/solve_real_lapack", [](benchmark::State& s) { solve_real_whole(s, B::lapack); });
       if (eigen_ok) reg("eigen/ComplexEigenSolver", eigen_complex);
+      if (eigen_ok) reg("eigen/ComplexEigenSolver_both", eigen_complex_both);
       reg("eigen/LAPACKE_zgeev", [](benchmark::State& s) { lapack_zgeev(s, 'N'); });
       reg("eigen/LAPACKE_zgeev_both", [](benchmark::State& s) { lapack_zgeev(s, 'V'); });
       reg("eigen/solve_complex", [](benchmark::State& s) { solve_complex_whole(s, B::automatic); });

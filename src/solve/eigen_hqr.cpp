@@ -112,8 +112,13 @@ M inverse_or_pseudo_inverse(const M& v) {
   return Eigen::CompleteOrthogonalDecomposition<M>(v).pseudoInverse();
 }
 
-void require_converged(Eigen::ComputationInfo info, const std::string& subject) {
-  if (info != Eigen::Success) throw NumericalError(subject, "the QR algorithm did not converge for the dynamic matrix");
+// Eigen's Hessenberg-QR with eigenvectors, of the real or the complex Schur form.
+template <class Solver, class MatS>
+void decompose(Solver& es, const MatS& d, const std::string& subject, const EigenOptions& options) {
+  if (options.max_iterations > 0) es.setMaxIterations(options.max_iterations);
+  es.compute(d, true);
+  if (es.info() != Eigen::Success)
+    throw NumericalError(subject, "the QR algorithm did not converge for the dynamic matrix");
 }
 
 }  // namespace
@@ -123,16 +128,14 @@ EigenResult solve_real_hqr(const Mat& E, const Mat& F, const std::string& subjec
   const EigenPencil<double> pencil(E, F, subject);
   const Mat D = pencil.dynamic_matrix(subject);
   Eigen::EigenSolver<Mat> es;
-  if (options.max_iterations > 0) es.setMaxIterations(options.max_iterations);
-  es.compute(D, true);
-  require_converged(es.info(), subject);
+  decompose(es, D, subject, options);
+  const cplx trace(D.trace(), 0);
   // Eigen's real pseudo-eigenvectors V (D V = V blockdiag) are in dgeev's layout: a pair, positive
   // imaginary part first, is a +- i b in columns j, j + 1. The rows w of V^-1 are then left vectors
   // in the same layout: row j of Psi^-1 is (w_a - i w_b) / 2, so y_j = (w_a + i w_b)^T.
   CMat left =
       unpack_real_vectors(es.eigenvalues().imag(), inverse_or_pseudo_inverse(es.pseudoEigenvectors()).transpose());
-  return finish_basis(pencil, es.eigenvalues(), es.eigenvectors(), std::move(left), cplx(D.trace(), 0), true, "eigen",
-                      options);
+  return finish_basis(pencil, es.eigenvalues(), es.eigenvectors(), std::move(left), trace, true, "eigen", options);
 }
 
 EigenResult solve_complex_hqr(const CMat& E, const CMat& F, const std::string& subject, const EigenOptions& options) {
@@ -140,9 +143,7 @@ EigenResult solve_complex_hqr(const CMat& E, const CMat& F, const std::string& s
   const EigenPencil<cplx> pencil(E, F, subject);
   const CMat D = pencil.dynamic_matrix(subject);
   Eigen::ComplexEigenSolver<CMat> es;
-  if (options.max_iterations > 0) es.setMaxIterations(options.max_iterations);
-  es.compute(D, true);
-  require_converged(es.info(), subject);
+  decompose(es, D, subject, options);
   CMat left = inverse_or_pseudo_inverse(es.eigenvectors()).adjoint();  // y_k = (row k of Psi^-1)^H
   return finish_basis(pencil, es.eigenvalues(), es.eigenvectors(), std::move(left), D.trace(), false, "eigen", options);
 }

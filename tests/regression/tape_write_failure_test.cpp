@@ -12,14 +12,16 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// A non-empty folder where a tape should go: its rename fails.
-void block(const fs::path& tape) { fs::create_directories(tape / "occupied"); }
+// Sample Problem 1 with a non-empty folder where `tape` should go, so that tape's rename fails.
+DeckRun run_blocking(const TempFolder& dir, const std::string& tape) {
+  fs::create_directories(dir / "tapes" / tape / "occupied");
+  return run_deck("decks/sample1.dat", dir / "tapes", dir.path());
+}
 
 TEST(TapeWriteFailure, FirstComponentTapeStopsTheRun) {
   TempFolder dir("tape_failure_cdf");
   const fs::path tapes = dir / "tapes";
-  block(tapes / "TAPE11");
-  const DeckRun r = run_deck("decks/sample1.dat", tapes, dir.path());
+  const DeckRun r = run_blocking(dir, "TAPE11");
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_NE(r.output.find((tapes / "TAPE11").string() + ": error: cannot write (rename"), std::string::npos)
       << r.output;
@@ -33,8 +35,7 @@ TEST(TapeWriteFailure, FirstComponentTapeStopsTheRun) {
 TEST(TapeWriteFailure, ModalTapeFailsAfterTheComponentTapesLanded) {
   TempFolder dir("tape_failure_mdf");
   const fs::path tapes = dir / "tapes";
-  block(tapes / "TAPE12");
-  const DeckRun r = run_deck("decks/sample1.dat", tapes, dir.path());
+  const DeckRun r = run_blocking(dir, "TAPE12");
   EXPECT_EQ(r.status, 2) << r.output;
   const std::string message = (tapes / "TAPE12").string() + ": error: cannot write (rename";
   const auto first = r.output.find(message);
