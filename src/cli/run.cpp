@@ -112,7 +112,8 @@ int run(int argc, char** argv, std::ostream& out, std::ostream& err) {
     if (error_text.find(text) == std::string::npos) error_text += (error_text.empty() ? "" : "\n") + text;
   } catch (const std::bad_alloc&) {
     if (status == ExitStatus::ok) status = ExitStatus::numerical_failure;
-    error_text += (error_text.empty() ? "" : "\n") + options.deck + ": error: out of memory while writing the tapes";
+    error_text += (error_text.empty() ? "" : "\n") + options.deck +
+                  ": error: out of memory (the model is too large for this machine)";
   }
   listing_stream->flush();
   print_diagnostics(diags, err, printed);

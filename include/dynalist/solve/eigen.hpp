@@ -14,14 +14,17 @@ namespace dynalist::solve {
 // dgeev/zgeev) from the crossover up.
 enum class EigenBackend { automatic, eigen, lapack };
 
-// Crossover state dimension n (= 2N). Measured (issue 9 machine, damped chains, whole
-// solve_real/solve_complex): the LAPACK path overtakes the Eigen path at n ~ 24 with one
-// OpenBLAS thread and n ~ 64 (real) / 80-128 (complex) with the default 2 threads, because the
-// Eigen path inverts psi with FullPivLU. The default is set above that, at 128, so every blessed
-// deck (Appendix C samples, n <= 64) keeps the Eigen path bit for bit; below 128 the Eigen path
-// costs at most ~50 ms more. Table in src/solve/eigen.cpp.
+// Crossover state dimension n (= 2N): automatic solves of this size and up take the LAPACK path.
+// Measured with one OpenBLAS thread (docs/performance.md, min of 9 runs, damped chains, whole
+// solve_real/solve_complex calls):
+// - real: Eigen path 0.24 / 5.7 / 40 ms, LAPACK path 0.26 / 6.0 / 25 ms at n = 32 / 100 / 200;
+// - complex: Eigen 0.82 / 22 ms, LAPACK 0.63 / 12.5 ms at n = 32 / 100 (Eigen's complex QR is
+//   slower than zgeev at every size).
+// Below the crossover only Eigen's kernels run, and the listings are the same bits on every
+// machine (OpenBLAS picks its kernels by CPU at run time). The complex crossover is set just
+// above the sample decks' complex systems (n <= 32) rather than at the speed crossover (below 32).
 inline constexpr int kLapackCrossoverReal = 128;
-inline constexpr int kLapackCrossoverComplex = 128;
+inline constexpr int kLapackCrossoverComplex = 48;
 
 struct EigenOptions {
   double orthogonality_tolerance = 1e-8;  // relative off-diagonal size of chi^T E D psi (see off_diagonal)
