@@ -93,7 +93,7 @@ class Pipeline {
   Pipeline(const DeckSource& src, Path path)
       : options_(bench_options(path)),
         deck_(deck::parse_deck(src.text, src.name + ".dat", diags_)),
-        fs_(datafile::real_file_system()),
+        fs_(datafile::write_behind(datafile::real_file_system())),  // as the CLI does
         tapes_(folder_.str(), *fs_),
         ctx_{options_, deck_, listing_, diags_, tapes_, cases_, nullptr, 0} {
     tapes_.lock();

@@ -18,13 +18,22 @@ std::string fit(std::string s, int w) {
 // Decimal digits of |value| rounded to `digits` significant digits, half away from zero as the
 // CDC Fortran library did (printf rounds exact ties to even: 2.8125 -> 2.812, Fortran 2.813).
 // Returns the digit string and exp10 such that |value| = 0.DDDD x 10^exp10.
-// The exact expansions come from std::to_chars, which prints what printf's %.*e / %.*f print (both
-// are exact) several times faster: the listing's numbers were a tenth of Sample Problem 1's time.
+// The expansions come from std::to_chars, which prints what printf's %.*e / %.*f print (both are
+// correctly rounded) several times faster: the listing's numbers were a tenth of Sample Problem
+// 1's time. First with 3 digits beyond the kept ones (rounded): only when they read 500 can the
+// value be an exact tie, which is then decided on 20 more digits.
+constexpr int kGuardDigits = 3;
+
+bool could_be_tie(const char* guard) { return guard[0] == '5' && guard[1] == '0' && guard[2] == '0'; }
+
 void decompose(double value, int digits, std::string& mant, int& exp10) {
   char buf[64];
-  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, std::fabs(value), std::chars_format::scientific,
-                                       digits + 20 > 40 ? 40 : digits + 20);
-  const std::string s = ec == std::errc() ? std::string(buf, end) : std::string("0e+00");
+  std::to_chars_result r = std::to_chars(buf, buf + sizeof buf, std::fabs(value), std::chars_format::scientific,
+                                         digits - 1 + kGuardDigits > 40 ? 40 : digits - 1 + kGuardDigits);
+  if (r.ec == std::errc() && digits - 1 + kGuardDigits <= 40 && could_be_tie(buf + digits + 1))
+    r = std::to_chars(buf, buf + sizeof buf, std::fabs(value), std::chars_format::scientific,
+                      digits + 20 > 40 ? 40 : digits + 20);
+  const std::string s = r.ec == std::errc() ? std::string(buf, r.ptr) : std::string("0e+00");
   auto epos = s.find('e');
   int e = std::atoi(s.c_str() + epos + 1);
   std::string all;
@@ -97,9 +106,12 @@ std::string fmt_f(double value, int w, int d) {
   double a = std::fabs(value);
   // 309 integer digits at most for a double, the point, d + 20 decimals.
   std::string buf(static_cast<std::size_t>(d) + 340, '\0');
-  const auto [end, ec] = std::to_chars(buf.data(), buf.data() + buf.size(), a, std::chars_format::fixed, d + 20);
-  if (ec != std::errc()) return stars(w);
-  buf.resize(static_cast<std::size_t>(end - buf.data()));
+  std::to_chars_result r =
+      std::to_chars(buf.data(), buf.data() + buf.size(), a, std::chars_format::fixed, d + kGuardDigits);
+  if (r.ec == std::errc() && could_be_tie(r.ptr - kGuardDigits))
+    r = std::to_chars(buf.data(), buf.data() + buf.size(), a, std::chars_format::fixed, d + 20);
+  if (r.ec != std::errc()) return stars(w);
+  buf.resize(static_cast<std::size_t>(r.ptr - buf.data()));
   auto point = buf.find('.');
   std::string digits = buf.substr(0, point) + buf.substr(point + 1, static_cast<std::size_t>(d));
   if (buf[point + 1 + static_cast<std::size_t>(d)] >= '5') {

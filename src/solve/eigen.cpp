@@ -223,15 +223,15 @@ std::vector<int> principal_indices(const CVec& v, int count) {
   constexpr double kAmplitudeTie = 1e-9;
   std::vector<int> out;
   std::vector<bool> taken(static_cast<std::size_t>(v.size()), false);
+  const Vec magnitude = v.cwiseAbs();  // once: the scan below is O(count n)
   const int wanted = count < 0 ? static_cast<int>(v.size()) : std::min(count, static_cast<int>(v.size()));
   for (int r = 0; r < wanted; ++r) {
     double top = -1;
     for (Eigen::Index i = 0; i < v.size(); ++i)
-      if (!taken[static_cast<std::size_t>(i)]) top = std::max(top, std::abs(v(i)));
+      if (!taken[static_cast<std::size_t>(i)]) top = std::max(top, magnitude(i));
     int pick = -1;
     for (Eigen::Index i = 0; i < v.size(); ++i)
-      if (!taken[static_cast<std::size_t>(i)] && std::abs(v(i)) >= top * (1 - kAmplitudeTie))
-        pick = static_cast<int>(i);
+      if (!taken[static_cast<std::size_t>(i)] && magnitude(i) >= top * (1 - kAmplitudeTie)) pick = static_cast<int>(i);
     taken[static_cast<std::size_t>(pick)] = true;
     out.push_back(pick);
   }

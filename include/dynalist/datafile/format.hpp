@@ -36,5 +36,9 @@ solve::ModalData decode_mdf(const std::vector<unsigned char>& bytes, const std::
 // CRC-32C (Castagnoli, reflected polynomial 0x82F63B78, init and final xor 0xFFFFFFFF);
 // crc32c("123456789") = 0xE3069283.
 std::uint32_t crc32c(const unsigned char* data, std::size_t size);
+namespace detail {
+// The portable table version; crc32c uses the CPU's crc32 instruction when there is one.
+std::uint32_t crc32c_bytewise(const unsigned char* data, std::size_t size);
+}  // namespace detail
 
 }  // namespace dynalist::datafile

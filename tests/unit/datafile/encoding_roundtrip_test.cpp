@@ -1,6 +1,8 @@
 // Round trips are bit-exact, and the byte layout is the documented one.
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "sample_data.hpp"
 
 namespace dynalist::datafile {
@@ -14,6 +16,21 @@ TEST(Crc32c, MatchesTheStandardCheckValue) {
   const std::string s = "123456789";
   EXPECT_EQ(crc32c(reinterpret_cast<const unsigned char*>(s.data()), s.size()), 0xE3069283U);
   EXPECT_EQ(crc32c(nullptr, 0), 0U);
+}
+
+// The crc32 instruction path (when the CPU has SSE 4.2) and the table agree on every length and
+// alignment: whole 8-byte words, the tail bytes, odd starts.
+TEST(Crc32c, InstructionAndTableAgree) {
+  std::mt19937 gen(7);
+  std::vector<unsigned char> bytes(5000);
+  for (auto& b : bytes) b = static_cast<unsigned char>(gen());
+  for (std::size_t start : {0u, 1u, 3u, 7u})
+    for (std::size_t size : {0u, 1u, 7u, 8u, 9u, 15u, 16u, 17u, 63u, 64u, 100u, 4000u}) {
+      const unsigned char* p = bytes.data() + start;
+      EXPECT_EQ(crc32c(p, size), detail::crc32c_bytewise(p, size)) << start << " " << size;
+    }
+  const std::string s = "123456789";
+  EXPECT_EQ(detail::crc32c_bytewise(reinterpret_cast<const unsigned char*>(s.data()), s.size()), 0xE3069283U);
 }
 
 TEST(CdfEncoding, TwoComponentsRoundTripBitExact) {
