@@ -1,14 +1,15 @@
 #include "dynalist/cli/run.hpp"
 
 #include <filesystem>
-#include <fstream>
+#include <memory>
 #include <new>
 #include <sstream>
 
 #include "dynalist/cli/driver.hpp"
+#include "dynalist/cli/listing_file.hpp"
 #include "dynalist/cli/options.hpp"
-#include "dynalist/cli/text_file.hpp"
 #include "dynalist/cli/sweep.hpp"
+#include "dynalist/cli/text_file.hpp"
 #include "dynalist/cli/train_deck_command.hpp"
 #include "dynalist/report/check_echo.hpp"
 
@@ -55,7 +56,8 @@ int run(int argc, char** argv, std::ostream& out, std::ostream& err) {
   ExitStatus status = ExitStatus::ok;
   std::string error_text;
 
-  std::ofstream listing_file;
+  std::unique_ptr<ListingFile> listing_file;
+  std::unique_ptr<std::ostream> listing_file_stream;
   std::ostream* listing_stream = &out;
   // Tapes are fsynced and renamed in the background while the run goes on; a failed write is
   // reported (and stops the run) at the next tape call, or at the latest below.
@@ -73,9 +75,9 @@ int run(int argc, char** argv, std::ostream& out, std::ostream& err) {
     }
 
     if (!options.output.empty()) {
-      listing_file.open(options.output, std::ios::trunc);
-      if (!listing_file) throw DataFileError(options.output, "cannot open the listing file for writing");
-      listing_stream = &listing_file;
+      listing_file = std::make_unique<ListingFile>(options.output);
+      listing_file_stream = std::make_unique<std::ostream>(listing_file.get());
+      listing_stream = listing_file_stream.get();
     }
     report::Listing listing(*listing_stream);
     datafile::Tapes tapes(options.tapes, *fs);
@@ -116,6 +118,14 @@ int run(int argc, char** argv, std::ostream& out, std::ostream& err) {
                   ": error: out of memory (the model is too large for this machine)";
   }
   listing_stream->flush();
+  if (listing_file) {
+    try {
+      listing_file->close();
+    } catch (const DataFileError& e) {
+      if (status == ExitStatus::ok) status = ExitStatus::datafile_error;
+      error_text += (error_text.empty() ? "" : "\n") + e.formatted();
+    }
+  }
   print_diagnostics(diags, err, printed);
   if (!error_text.empty()) err << error_text << '\n';
 

@@ -1,0 +1,65 @@
+// The -o listing file: written in place and cut to length, so an old, longer listing leaves no
+// tail; devices work; open and write failures name the file.
+#include "dynalist/cli/listing_file.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <ostream>
+#include <sstream>
+
+#include "dynalist/core/error.hpp"
+#include "support/temp_folder.hpp"
+
+namespace dynalist::cli {
+namespace {
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void write_listing(const std::string& path, const std::string& text) {
+  ListingFile file(path);
+  std::ostream out(&file);
+  out << text;
+  out.flush();
+  file.close();
+}
+
+TEST(ListingFile, ReplacesAnOldListingWithoutItsTail) {
+  testing::TempFolder dir;
+  const std::string path = dir / "sp1.lst";
+  write_listing(path, std::string(600000, 'a') + "END\n");  // larger than the 256 KiB buffer
+  EXPECT_EQ(slurp(path).size(), 600004u);
+  write_listing(path, "SHORT\n");
+  EXPECT_EQ(slurp(path), "SHORT\n");
+  write_listing(path, "");
+  EXPECT_EQ(slurp(path), "");
+}
+
+TEST(ListingFile, WritesToADevice) { EXPECT_NO_THROW(write_listing("/dev/null", "ANY TEXT\n")); }
+
+TEST(ListingFile, FailuresNameTheFile) {
+  try {
+    ListingFile file("/dev/null/sp1.lst");
+    FAIL();
+  } catch (const DataFileError& e) {
+    EXPECT_EQ(e.file(), "/dev/null/sp1.lst");
+    EXPECT_STREQ(e.what(), "cannot open the listing file for writing");
+  }
+  if (!std::filesystem::exists("/dev/full")) GTEST_SKIP() << "no /dev/full";
+  try {
+    write_listing("/dev/full", "A LINE\n");
+    FAIL();
+  } catch (const DataFileError& e) {
+    EXPECT_EQ(e.file(), "/dev/full");
+    EXPECT_NE(std::string(e.what()).find("cannot write the listing: "), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace dynalist::cli
