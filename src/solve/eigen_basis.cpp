@@ -123,7 +123,7 @@ EigenResult finish_basis(const PencilOps& pencil, CVec values, CMat right, CMat 
     for (Eigen::Index c = 0; c < w.cols(); ++c) {
       const Eigen::Index k = firsts[static_cast<std::size_t>(c)];
       const bool paired = k + 1 < m && pair_second[static_cast<std::size_t>(k + 1)];
-      row_sums += (paired ? 2.0 : 1.0) * w.col(c).cwiseAbs();
+      row_sums += (paired ? 2.0 : 1.0) * magnitudes(w.col(c));
     }
     inverse_norm = w.rows() ? row_sums.maxCoeff() : 0.0;
   }

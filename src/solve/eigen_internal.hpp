@@ -47,9 +47,20 @@ double off_diagonal_measure(const CMat& X, const CVec& eigenvalues, double toler
 // "the eigenvector matrix is ill-conditioned ..." when condition > options.condition_warning.
 void add_condition_warning(EigenResult& r, const EigenOptions& options);
 
+// |a_ij| for the 1-norms below: complex magnitudes as sqrt(re^2 + im^2), vectorised, instead of
+// std::abs (hypot, n^2 calls: 10% of a 32 x 32 solve). Entries beyond 1e154 would overflow to
+// infinity, which only makes an absurd matrix look singular.
+template <class M>
+auto magnitudes(const M& a) {
+  if constexpr (Eigen::NumTraits<typename M::Scalar>::IsComplex)
+    return a.cwiseAbs2().cwiseSqrt();
+  else
+    return a.cwiseAbs();
+}
+
 template <class M>
 double one_norm(const M& a) {
-  return a.cwiseAbs().colwise().sum().maxCoeff();
+  return magnitudes(a).colwise().sum().maxCoeff();
 }
 
 // The size h of a leading identity block when a = blockdiag(I_h, B) exactly, h = n/2 (the
