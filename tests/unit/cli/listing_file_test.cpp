@@ -5,22 +5,14 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
 #include <ostream>
-#include <sstream>
 
 #include "dynalist/core/error.hpp"
+#include "support/golden.hpp"
 #include "support/temp_folder.hpp"
 
 namespace dynalist::cli {
 namespace {
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 void write_listing(const std::string& path, const std::string& text) {
   ListingFile file(path);
@@ -34,11 +26,11 @@ TEST(ListingFile, ReplacesAnOldListingWithoutItsTail) {
   testing::TempFolder dir;
   const std::string path = dir / "sp1.lst";
   write_listing(path, std::string(600000, 'a') + "END\n");  // larger than the 256 KiB buffer
-  EXPECT_EQ(slurp(path).size(), 600004u);
+  EXPECT_EQ(testing::read_file(path).size(), 600004u);
   write_listing(path, "SHORT\n");
-  EXPECT_EQ(slurp(path), "SHORT\n");
+  EXPECT_EQ(testing::read_file(path), "SHORT\n");
   write_listing(path, "");
-  EXPECT_EQ(slurp(path), "");
+  EXPECT_EQ(testing::read_file(path), "");
 }
 
 TEST(ListingFile, WritesToADevice) { EXPECT_NO_THROW(write_listing("/dev/null", "ANY TEXT\n")); }
