@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <numeric>
 
@@ -117,8 +116,6 @@ void add_condition_warning(EigenResult& r, const EigenOptions& options) {
 
 namespace {
 
-using detail::check_pencil;
-
 constexpr double kTieTolerance = 1e-10;  // |lambda| equal within this relative size: same magnitude
 constexpr double kPairTolerance = 1e-8;  // lambda_b = conj(lambda_a) within this: one conjugate pair
 
@@ -179,7 +176,6 @@ bool wants_lapack_left_vectors(const EigenResult& r, const EigenOptions& options
 }  // namespace
 
 EigenResult solve_real(const Mat& E, const Mat& F, const std::string& subject, const EigenOptions& options) {
-  check_pencil(E, F, subject);
   if (choose_backend(E.rows(), true, options) == EigenBackend::lapack)
     return detail::solve_real_lapack(E, F, subject, options);
   EigenResult r = detail::solve_real_hqr(E, F, subject, options);
@@ -187,7 +183,6 @@ EigenResult solve_real(const Mat& E, const Mat& F, const std::string& subject, c
 }
 
 EigenResult solve_complex(const CMat& E, const CMat& F, const std::string& subject, const EigenOptions& options) {
-  check_pencil(E, F, subject);
   if (choose_backend(E.rows(), false, options) == EigenBackend::lapack)
     return detail::solve_complex_lapack(E, F, subject, options);
   EigenResult r = detail::solve_complex_hqr(E, F, subject, options);

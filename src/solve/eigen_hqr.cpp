@@ -39,14 +39,10 @@ class EigenPencil final : public PencilOps {
   }
 
   void solve_transposed(CMat& x) const override {
-    const Eigen::Index b = x.rows() - h_, m = x.cols();
-    if constexpr (std::is_same_v<Scalar, double>) {  // real E: real and imaginary parts as 2m columns
-      Mat parts(b, 2 * m);
-      parts.leftCols(m) = x.bottomRows(b).real();
-      parts.rightCols(m) = x.bottomRows(b).imag();
-      const Mat solved = lu_.transpose().solve(parts);
-      x.bottomRows(b).real() = solved.leftCols(m);
-      x.bottomRows(b).imag() = solved.rightCols(m);
+    const Eigen::Index b = x.rows() - h_;
+    if constexpr (std::is_same_v<Scalar, double>) {
+      x.bottomRows(b) =
+          through_real_parts(x.bottomRows(b), [&](const Mat& parts) { return Mat(lu_.transpose().solve(parts)); });
     } else {
       x.bottomRows(b) = lu_.transpose().solve(x.bottomRows(b)).eval();
     }
@@ -54,15 +50,7 @@ class EigenPencil final : public PencilOps {
 
   CMat f_times(const CMat& psi) const override {
     if constexpr (std::is_same_v<Scalar, double>) {
-      const Eigen::Index m = psi.cols();
-      Mat parts(psi.rows(), 2 * m);
-      parts.leftCols(m) = psi.real();
-      parts.rightCols(m) = psi.imag();
-      const Mat product = f_ * parts;
-      CMat out(f_.rows(), m);
-      out.real() = product.leftCols(m);
-      out.imag() = product.rightCols(m);
-      return out;
+      return through_real_parts(psi, [&](const Mat& parts) { return Mat(f_ * parts); });
     } else {
       return f_ * psi;
     }

@@ -77,6 +77,22 @@ Eigen::Index leading_identity(const Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen:
   return h;
 }
 
+// A real linear operation on complex columns x: the real and imaginary parts side by side as 2m
+// real columns, one call of op (a Mat -> Mat of the same column count), split again. What a real
+// E or F does to complex vectors, at real-kernel speed.
+template <class X, class Op>
+CMat through_real_parts(const X& x, Op op) {
+  const Eigen::Index m = x.cols();
+  Mat parts(x.rows(), 2 * m);
+  parts.leftCols(m) = x.real();
+  parts.rightCols(m) = x.imag();
+  const Mat done = op(parts);
+  CMat out(done.rows(), m);
+  out.real() = done.leftCols(m);
+  out.imag() = done.rightCols(m);
+  return out;
+}
+
 // How a path applies E^-T and F in finish_basis. The LAPACK path uses getrs and BLAS gemm; the
 // Eigen path uses Eigen's own kernels, so small systems (every sample deck) give the same bits on
 // every x86-64 machine: OpenBLAS picks its kernels by the CPU at run time.

@@ -105,37 +105,36 @@ void lu_solve(const Lu<cplx>& f, char trans, CMat& x, const std::string& subject
                                    x.data() + f.identity_rows, to_int(x.rows()));
   check_info(info, "zgetrs", subject);
 }
-// A real LU applied to a complex right-hand side: real and imaginary parts as 2m real columns.
+// A real LU applied to a complex right-hand side.
 void lu_solve(const Lu<double>& f, char trans, CMat& x, const std::string& subject) {
-  const Eigen::Index m = x.cols();
-  Mat parts(x.rows(), 2 * m);
-  parts.leftCols(m) = x.real();
-  parts.rightCols(m) = x.imag();
-  lu_solve(f, trans, parts, subject);
-  x.real() = parts.leftCols(m);
-  x.imag() = parts.rightCols(m);
+  x = through_real_parts(x, [&](Mat parts) {
+    lu_solve(f, trans, parts, subject);
+    return parts;
+  });
+}
+
+// op(A) B by zgemm, op = transpose or not.
+CMat zgemm(CBLAS_TRANSPOSE op_a, const CMat& a, const CMat& b) {
+  const Eigen::Index rows = op_a == CblasNoTrans ? a.rows() : a.cols(),
+                     inner = op_a == CblasNoTrans ? a.cols() : a.rows();
+  CMat c(rows, b.cols());
+  const cplx one(1, 0), zero(0, 0);
+  cblas_zgemm(CblasColMajor, op_a, CblasNoTrans, to_int(rows), to_int(b.cols()), to_int(inner), &one, a.data(),
+              to_int(a.rows()), b.data(), to_int(b.rows()), &zero, c.data(), to_int(c.rows()));
+  return c;
 }
 
 // F psi: a real F multiplies the real and imaginary parts in one dgemm; a complex F by zgemm.
 CMat times(const Mat& f, const CMat& psi) {
-  const Eigen::Index m = psi.cols();
-  Mat parts(psi.rows(), 2 * m), out(f.rows(), 2 * m);
-  parts.leftCols(m) = psi.real();
-  parts.rightCols(m) = psi.imag();
-  cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, to_int(f.rows()), to_int(2 * m), to_int(f.cols()), 1.0,
-              f.data(), to_int(f.rows()), parts.data(), to_int(parts.rows()), 0.0, out.data(), to_int(out.rows()));
-  CMat c(f.rows(), m);
-  c.real() = out.leftCols(m);
-  c.imag() = out.rightCols(m);
-  return c;
+  return through_real_parts(psi, [&](const Mat& parts) {
+    Mat out(f.rows(), parts.cols());
+    cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, to_int(f.rows()), to_int(parts.cols()), to_int(f.cols()),
+                1.0, f.data(), to_int(f.rows()), parts.data(), to_int(parts.rows()), 0.0, out.data(),
+                to_int(out.rows()));
+    return out;
+  });
 }
-CMat times(const CMat& f, const CMat& psi) {
-  CMat c(f.rows(), psi.cols());
-  const cplx one(1, 0), zero(0, 0);
-  cblas_zgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, to_int(f.rows()), to_int(psi.cols()), to_int(f.cols()), &one,
-              f.data(), to_int(f.rows()), psi.data(), to_int(psi.rows()), &zero, c.data(), to_int(c.rows()));
-  return c;
-}
+CMat times(const CMat& f, const CMat& psi) { return zgemm(CblasNoTrans, f, psi); }
 
 // E^-T and F for finish_basis, by LAPACK getrs and BLAS gemm.
 template <class Scalar>
@@ -167,13 +166,7 @@ std::pair<Lu<typename MatT::Scalar>, MatT> dynamic_matrix(const MatT& E, const M
 
 }  // namespace
 
-CMat transpose_times(const CMat& a, const CMat& b) {
-  CMat c(a.cols(), b.cols());
-  const cplx one(1, 0), zero(0, 0);
-  cblas_zgemm(CblasColMajor, CblasTrans, CblasNoTrans, to_int(a.cols()), to_int(b.cols()), to_int(a.rows()), &one,
-              a.data(), to_int(a.rows()), b.data(), to_int(b.rows()), &zero, c.data(), to_int(c.rows()));
-  return c;
-}
+CMat transpose_times(const CMat& a, const CMat& b) { return zgemm(CblasTrans, a, b); }
 
 EigenResult solve_real_lapack(const Mat& E, const Mat& F, const std::string& subject, const EigenOptions& options) {
   const lapack_int n = to_int(E.rows());
