@@ -19,12 +19,7 @@ ListingFile::ListingFile(const std::string& path) : path_(path), buffer_(256 * 1
   setp(buffer_.data(), buffer_.data() + buffer_.size());
 }
 
-ListingFile::~ListingFile() {
-  if (fd_ < 0) return;
-  drain();
-  if (regular_) (void)::ftruncate(fd_, written_);
-  ::close(fd_);
-}
+ListingFile::~ListingFile() { finish(); }
 
 bool ListingFile::drain() {
   const char* p = pbase();
@@ -55,14 +50,18 @@ ListingFile::int_type ListingFile::overflow(int_type c) {
 
 int ListingFile::sync() { return drain() ? 0 : -1; }
 
-void ListingFile::close() {
-  if (fd_ < 0) return;
+int ListingFile::finish() {
+  if (fd_ < 0) return error_;
   drain();
   // The old listing's tail, past what this run wrote, goes (a pipe or device has none).
   if (error_ == 0 && regular_ && ::ftruncate(fd_, written_) != 0) error_ = errno;
   if (::close(fd_) != 0 && error_ == 0) error_ = errno;
   fd_ = -1;
-  if (error_ != 0) throw DataFileError(path_, std::string("cannot write the listing: ") + std::strerror(error_));
+  return error_;
+}
+
+void ListingFile::close() {
+  if (finish() != 0) throw DataFileError(path_, std::string("cannot write the listing: ") + std::strerror(error_));
 }
 
 }  // namespace dynalist::cli

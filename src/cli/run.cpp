@@ -105,25 +105,26 @@ int run(int argc, char** argv, std::ostream& out, std::ostream& err) {
     status = ExitStatus::numerical_failure;
     error_text = options.deck + ": error: out of memory (the model is too large for this machine)";
   }
+  // Errors met while finishing the files: the first error decides the status; a message already
+  // given (a failed tape write that also stopped the run at a later tape call) is not repeated.
+  auto also = [&](ExitStatus kind, const std::string& text) {
+    if (status == ExitStatus::ok) status = kind;
+    if (error_text.find(text) == std::string::npos) error_text += (error_text.empty() ? "" : "\n") + text;
+  };
   try {
     fs->flush();
   } catch (const DataFileError& e) {
-    // The same failure may already have stopped the run at a later tape call.
-    const std::string text = e.formatted();
-    if (status == ExitStatus::ok) status = ExitStatus::datafile_error;
-    if (error_text.find(text) == std::string::npos) error_text += (error_text.empty() ? "" : "\n") + text;
+    also(ExitStatus::datafile_error, e.formatted());
   } catch (const std::bad_alloc&) {
-    if (status == ExitStatus::ok) status = ExitStatus::numerical_failure;
-    error_text += (error_text.empty() ? "" : "\n") + options.deck +
-                  ": error: out of memory (the model is too large for this machine)";
+    also(ExitStatus::numerical_failure,
+         options.deck + ": error: out of memory (the model is too large for this machine)");
   }
   listing_stream->flush();
   if (listing_file) {
     try {
       listing_file->close();
     } catch (const DataFileError& e) {
-      if (status == ExitStatus::ok) status = ExitStatus::datafile_error;
-      error_text += (error_text.empty() ? "" : "\n") + e.formatted();
+      also(ExitStatus::datafile_error, e.formatted());
     }
   }
   print_diagnostics(diags, err, printed);

@@ -1,5 +1,6 @@
 #include "dynalist/report/fortran_format.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
@@ -28,11 +29,12 @@ bool could_be_tie(const char* guard) { return guard[0] == '5' && guard[1] == '0'
 
 void decompose(double value, int digits, std::string& mant, int& exp10) {
   char buf[64];
-  std::to_chars_result r = std::to_chars(buf, buf + sizeof buf, std::fabs(value), std::chars_format::scientific,
-                                         digits - 1 + kGuardDigits > 40 ? 40 : digits - 1 + kGuardDigits);
-  if (r.ec == std::errc() && digits - 1 + kGuardDigits <= 40 && could_be_tie(buf + digits + 1))
+  const int guarded = digits - 1 + kGuardDigits;  // decimals after the first digit
+  std::to_chars_result r =
+      std::to_chars(buf, buf + sizeof buf, std::fabs(value), std::chars_format::scientific, std::min(guarded, 40));
+  if (r.ec == std::errc() && (guarded > 40 || could_be_tie(buf + digits + 1)))
     r = std::to_chars(buf, buf + sizeof buf, std::fabs(value), std::chars_format::scientific,
-                      digits + 20 > 40 ? 40 : digits + 20);
+                      std::min(digits + 20, 40));
   const std::string s = r.ec == std::errc() ? std::string(buf, r.ptr) : std::string("0e+00");
   auto epos = s.find('e');
   int e = std::atoi(s.c_str() + epos + 1);

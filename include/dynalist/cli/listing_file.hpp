@@ -27,6 +27,7 @@ class ListingFile final : public std::streambuf {
 
  private:
   bool drain();  // the buffer to the file; false (and error_ set) on a failed write
+  int finish();  // drain, cut, close once; the errno of the first failure, or 0
 
   std::string path_;
   int fd_ = -1;
