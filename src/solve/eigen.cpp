@@ -16,20 +16,34 @@
 namespace dynalist::solve {
 namespace detail {
 
+// In place, cycle by cycle (each column moved once through one spare column): no second pair of
+// n x n complex matrices, whose allocation and first touch cost more than the moves at n = 100.
 void apply_order(ModalBasis& modes, const std::vector<int>& order) {
   const Eigen::Index m = modes.eigenvalues.size();
   const bool with_right = modes.right.cols() == m, with_left = modes.left.cols() == m;
-  CVec values(m);
-  CMat right(modes.right.rows(), with_right ? m : 0), left(modes.left.rows(), with_left ? m : 0);
-  for (Eigen::Index k = 0; k < m; ++k) {
-    const Eigen::Index from = order[static_cast<std::size_t>(k)];
-    values(k) = modes.eigenvalues(from);
-    if (with_right) right.col(k) = modes.right.col(from);
-    if (with_left) left.col(k) = modes.left.col(from);
+  std::vector<char> placed(static_cast<std::size_t>(m), 0);
+  CVec spare_right(with_right ? modes.right.rows() : 0), spare_left(with_left ? modes.left.rows() : 0);
+  for (Eigen::Index start = 0; start < m; ++start) {
+    if (placed[static_cast<std::size_t>(start)] || order[static_cast<std::size_t>(start)] == start) continue;
+    const cplx spare_value = modes.eigenvalues(start);
+    if (with_right) spare_right = modes.right.col(start);
+    if (with_left) spare_left = modes.left.col(start);
+    Eigen::Index k = start;
+    for (;;) {  // position k takes old entry order[k]; the cycle closes when that is start
+      placed[static_cast<std::size_t>(k)] = 1;
+      const Eigen::Index from = order[static_cast<std::size_t>(k)];
+      if (from == start) {
+        modes.eigenvalues(k) = spare_value;
+        if (with_right) modes.right.col(k) = spare_right;
+        if (with_left) modes.left.col(k) = spare_left;
+        break;
+      }
+      modes.eigenvalues(k) = modes.eigenvalues(from);
+      if (with_right) modes.right.col(k) = modes.right.col(from);
+      if (with_left) modes.left.col(k) = modes.left.col(from);
+      k = from;
+    }
   }
-  modes.eigenvalues = std::move(values);
-  if (with_right) modes.right = std::move(right);
-  if (with_left) modes.left = std::move(left);
 }
 
 void order_real_modes(ModalBasis& modes) {

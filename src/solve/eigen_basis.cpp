@@ -140,28 +140,20 @@ EigenResult finish_basis(const PencilOps& pencil, CVec values, CMat right, CMat 
   r.condition = invertible ? one_norm(r.modes.right) * inverse_norm : std::numeric_limits<double>::infinity();
   if (!(r.condition < 1.0 / (static_cast<double>(m) * kEpsilon))) invertible = false;
 
-  r.diagonalized = check_matrix(pencil, r.modes.left, r.modes.right, pair_second);
-  r.off_diagonal = off_diagonal_measure(r.diagonalized, r.modes.eigenvalues, options.orthogonality_tolerance);
-  r.diagonalizes = invertible && r.off_diagonal <= options.orthogonality_tolerance;
+  const double tolerance = options.orthogonality_tolerance;
+  const double estimate = invertible && options.orthogonality_check == OrthogonalityCheck::probe
+                              ? probe_off_diagonal(pencil, r.modes, pair_second, real_system, tolerance)
+                              : std::numeric_limits<double>::infinity();
+  if (estimate <= kProbeMargin * tolerance) {
+    r.off_diagonal = estimate;
+    r.off_diagonal_exact = false;
+  } else {
+    r.diagonalized = check_matrix(pencil, r.modes.left, r.modes.right, pair_second);
+    r.off_diagonal = off_diagonal_measure(r.diagonalized, r.modes.eigenvalues, tolerance);
+  }
+  r.diagonalizes = invertible && r.off_diagonal <= tolerance;
   add_condition_warning(r, options);
   return r;
-}
-
-CMat unpack_real_vectors(const Vec& wi, const Mat& v) {
-  const Eigen::Index n = wi.size();
-  CMat out(v.rows(), n);
-  for (Eigen::Index k = 0; k < n;) {
-    if (wi(k) != 0 && k + 1 < n) {
-      out.col(k).real() = v.col(k);
-      out.col(k).imag() = v.col(k + 1);
-      out.col(k + 1) = out.col(k).conjugate();
-      k += 2;
-    } else {
-      out.col(k) = v.col(k).cast<cplx>();
-      k += 1;
-    }
-  }
-  return out;
 }
 
 }  // namespace dynalist::solve::detail

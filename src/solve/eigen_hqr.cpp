@@ -56,6 +56,13 @@ class EigenPencil final : public PencilOps {
     }
   }
 
+  Mat f_times_real(const Mat& x) const override {
+    if constexpr (std::is_same_v<Scalar, double>)
+      return f_ * x;
+    else
+      return PencilOps::f_times_real(x);
+  }
+
   // (Ar + i Ai)^T (Br + i Bi) as one real product [Ar Ai]^T [Br Bi]: the same flops, but Eigen's
   // real kernels run about twice as fast as its complex ones.
   CMat transpose_times(const CMat& a, const CMat& b) const override {
@@ -87,16 +94,15 @@ class EigenPencil final : public PencilOps {
   Eigen::FullPivLU<MatS> lu_;
 };
 
-// V^-1, or V's pseudo-inverse when V is singular to working precision (a defective D). Partial
-// pivoting: no O(n^3) search of complex magnitudes (hypot); finish_basis's exact cond(psi) judges
-// the basis.
+// V^-1, or V's pseudo-inverse when V is singular to working precision (a defective D): then the
+// inverse is not finite or its exact cond_1 = ||V||_1 ||V^-1||_1 (O(n^2) once V^-1 is there; no
+// rcond estimate's extra solves) exceeds 1 / (n eps). Partial pivoting: no O(n^3) search of complex
+// magnitudes (hypot); finish_basis's exact cond(psi) judges the basis.
 template <class M>
 M inverse_or_pseudo_inverse(const M& v) {
-  Eigen::PartialPivLU<M> lu(v);
-  if (lu.rcond() > static_cast<double>(v.rows()) * kEpsilon) {
-    M inverse = lu.inverse();
-    if (inverse.allFinite()) return inverse;
-  }
+  M inverse = Eigen::PartialPivLU<M>(v).inverse();
+  if (inverse.allFinite() && one_norm(v) * one_norm(inverse) * static_cast<double>(v.rows()) * kEpsilon < 1.0)
+    return inverse;
   return Eigen::CompleteOrthogonalDecomposition<M>(v).pseudoInverse();
 }
 
@@ -121,8 +127,8 @@ EigenResult solve_real_hqr(const Mat& E, const Mat& F, const std::string& subjec
   // Eigen's real pseudo-eigenvectors V (D V = V blockdiag) are in dgeev's layout: a pair, positive
   // imaginary part first, is a +- i b in columns j, j + 1. The rows w of V^-1 are then left vectors
   // in the same layout: row j of Psi^-1 is (w_a - i w_b) / 2, so y_j = (w_a + i w_b)^T.
-  CMat left =
-      unpack_real_vectors(es.eigenvalues().imag(), inverse_or_pseudo_inverse(es.pseudoEigenvectors()).transpose());
+  const Mat v_inverse = inverse_or_pseudo_inverse(es.pseudoEigenvectors());
+  CMat left = unpack_real_vectors(es.eigenvalues().imag(), v_inverse.transpose());
   return finish_basis(pencil, es.eigenvalues(), es.eigenvectors(), std::move(left), trace, true, "eigen", options);
 }
 

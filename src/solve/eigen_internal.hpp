@@ -64,16 +64,17 @@ double one_norm(const M& a) {
 }
 
 // The size h of a leading identity block when a = blockdiag(I_h, B) exactly, h = n/2 (the
-// first-order form E = blockdiag(I, M) of x = [q ; q']); 0 otherwise.
+// first-order form E = blockdiag(I, M) of x = [q ; q']); 0 otherwise. For a finite a (checked
+// before): a sum of magnitudes is 0 exactly when every term is, and sums vectorise.
 template <class Scalar>
 Eigen::Index leading_identity(const Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>& a) {
   const Eigen::Index n = a.rows(), h = n / 2;
   if (n < 2 || n % 2 != 0) return 0;
-  for (Eigen::Index j = 0; j < n; ++j)
-    for (Eigen::Index i = 0; i < n; ++i) {
-      const bool in_identity = i < h && j < h, off_block = (i < h) != (j < h);
-      if ((in_identity && a(i, j) != Scalar(i == j ? 1.0 : 0.0)) || (off_block && a(i, j) != Scalar(0.0))) return 0;
-    }
+  auto zero = [](const auto& segment) { return segment.size() == 0 || segment.cwiseAbs().sum() == 0.0; };
+  for (Eigen::Index j = 0; j < h; ++j)
+    if (a(j, j) != Scalar(1.0) || !zero(a.col(j).head(j)) || !zero(a.col(j).segment(j + 1, n - j - 1))) return 0;
+  for (Eigen::Index j = h; j < n; ++j)
+    if (!zero(a.col(j).head(h))) return 0;
   return h;
 }
 
@@ -101,6 +102,8 @@ class PencilOps {
   virtual ~PencilOps() = default;
   virtual void solve_transposed(CMat& x) const = 0;                      // x <- E^-T x
   virtual CMat f_times(const CMat& psi) const = 0;                       // F psi
+  // F x for a real F and real x (the real-form probes); the real pencils multiply in real arithmetic.
+  virtual Mat f_times_real(const Mat& x) const { return f_times(CMat(x.cast<cplx>())).real(); }
   virtual CMat transpose_times(const CMat& a, const CMat& b) const = 0;  // a^T b
 };
 
@@ -110,9 +113,33 @@ class PencilOps {
 EigenResult finish_basis(const PencilOps& pencil, CVec values, CMat right, CMat left_y, cplx trace, bool real_system,
                          const char* backend, const EigenOptions& options);
 
+// The probes' estimate of a bound on off_diagonal_measure (eigen_probe.cpp): a basis whose estimate
+// is at most kProbeMargin * tolerance passes without the exact chi^T F psi; infinity when a scale
+// is zero (only the exact check judges then).
+inline constexpr double kProbeMargin = 1e-2;
+double probe_off_diagonal(const PencilOps& pencil, const ModalBasis& modes, const std::vector<bool>& pair_second,
+                          bool real_system, double tolerance);
+
 // One side's eigenvectors in dgeev's layout (a complex pair, wi > 0 first, as columns
 // v_j +- i v_{j+1}) as complex columns. Eigen's real pseudo-eigenvectors use the same layout.
-CMat unpack_real_vectors(const Vec& wi, const Mat& v);
+// Any matrix expression: the Eigen path passes the rows of V^-1 as a transpose, not a copy.
+template <class Derived>
+CMat unpack_real_vectors(const Vec& wi, const Eigen::MatrixBase<Derived>& v) {
+  const Eigen::Index n = wi.size();
+  CMat out(v.rows(), n);
+  for (Eigen::Index k = 0; k < n;) {
+    if (wi(k) != 0 && k + 1 < n) {
+      out.col(k).real() = v.col(k);
+      out.col(k).imag() = v.col(k + 1);
+      out.col(k + 1) = out.col(k).conjugate();
+      k += 2;
+    } else {
+      out.col(k) = v.col(k).template cast<cplx>();
+      k += 1;
+    }
+  }
+  return out;
+}
 
 // The two paths: LAPACK dgeev/zgeev with left and right vectors (eigen_lapack.cpp), and Eigen's
 // Hessenberg-QR with left vectors from psi^-1 (eigen_hqr.cpp). Both check the pencil.

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -124,15 +125,16 @@ CMat zgemm(CBLAS_TRANSPOSE op_a, const CMat& a, const CMat& b) {
   return c;
 }
 
-// F psi: a real F multiplies the real and imaginary parts in one dgemm; a complex F by zgemm.
+// F x by dgemm; F psi: a real F multiplies the real and imaginary parts in one dgemm, a complex F
+// by zgemm.
+Mat times(const Mat& f, const Mat& x) {
+  Mat out(f.rows(), x.cols());
+  cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, to_int(f.rows()), to_int(x.cols()), to_int(f.cols()), 1.0,
+              f.data(), to_int(f.rows()), x.data(), to_int(x.rows()), 0.0, out.data(), to_int(out.rows()));
+  return out;
+}
 CMat times(const Mat& f, const CMat& psi) {
-  return through_real_parts(psi, [&](const Mat& parts) {
-    Mat out(f.rows(), parts.cols());
-    cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, to_int(f.rows()), to_int(parts.cols()), to_int(f.cols()),
-                1.0, f.data(), to_int(f.rows()), parts.data(), to_int(parts.rows()), 0.0, out.data(),
-                to_int(out.rows()));
-    return out;
-  });
+  return through_real_parts(psi, [&](const Mat& parts) { return times(f, parts); });
 }
 CMat times(const CMat& f, const CMat& psi) { return zgemm(CblasNoTrans, f, psi); }
 
@@ -144,6 +146,12 @@ class LapackPencil final : public PencilOps {
   LapackPencil(const MatS& f, const Lu<Scalar>& e, const std::string& subject) : f_(f), e_(e), subject_(subject) {}
   void solve_transposed(CMat& x) const override { lu_solve(e_, 'T', x, subject_); }
   CMat f_times(const CMat& psi) const override { return times(f_, psi); }
+  Mat f_times_real(const Mat& x) const override {
+    if constexpr (std::is_same_v<Scalar, double>)
+      return times(f_, x);
+    else
+      return PencilOps::f_times_real(x);
+  }
   CMat transpose_times(const CMat& a, const CMat& b) const override { return detail::transpose_times(a, b); }
 
  private:

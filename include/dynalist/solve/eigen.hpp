@@ -17,14 +17,21 @@ enum class EigenBackend { automatic, eigen, lapack };
 // Crossover state dimension n (= 2N): automatic solves of this size and up take the LAPACK path.
 // Measured with one OpenBLAS thread (docs/performance.md, min of 9 runs, damped chains, whole
 // solve_real/solve_complex calls):
-// - real: Eigen path 0.24 / 5.7 / 40 ms, LAPACK path 0.26 / 6.0 / 25 ms at n = 32 / 100 / 200;
-// - complex: Eigen 0.82 / 22 ms, LAPACK 0.63 / 12.5 ms at n = 32 / 100 (Eigen's complex QR is
-//   slower than zgeev at every size).
-// Below the crossover only Eigen's kernels run, and the listings are the same bits on every
-// machine (OpenBLAS picks its kernels by CPU at run time). The complex crossover is set just
-// above the sample decks' complex systems (n <= 32) rather than at the speed crossover (below 32).
+// - real: Eigen path 0.19 / 5.0 / 40 ms, LAPACK path 0.21 / 5.4 / 22 ms at n = 32 / 100 / 200;
+// - complex: Eigen 7 / 25 / 120 / 340 / 730 us, LAPACK 12 / 30 / 119 / 306 / 582 us at
+//   n = 4 / 8 / 16 / 24 / 32 (Eigen's complex QR is the slower from n = 16 on).
+// Below the crossover only Eigen's kernels run, and the results are the same bits on every
+// machine; above it OpenBLAS picks its kernels by the CPU at run time. The five sample listings
+// are the same bytes under six OpenBLAS kernels (Prescott to SkylakeX, Zen) with the complex
+// systems (SP3, n = 24) on either path. The real ones stay on Eigen: SP1's truck modes (n = 32)
+// are equal to 6 digits, and OpenBLAS kernels moved small entries of their eigenvectors by 2%.
 inline constexpr int kLapackCrossoverReal = 128;
-inline constexpr int kLapackCrossoverComplex = 48;
+inline constexpr int kLapackCrossoverComplex = 16;
+
+// How finish_basis judges chi^T E D psi. probe: three random probes bound the off-diagonal measure
+// in O(n^2) (eigen_basis.cpp, docs/theory.md); only a basis they cannot pass gets the exact
+// O(n^3) product, which is then the verdict and the printed matrix. exact: always the product.
+enum class OrthogonalityCheck { probe, exact };
 
 struct EigenOptions {
   double orthogonality_tolerance = 1e-8;  // relative off-diagonal size of chi^T E D psi (see off_diagonal)
@@ -40,6 +47,7 @@ struct EigenOptions {
   // Eigen path only: total QR iterations allowed (EigenSolver/ComplexEigenSolver::setMaxIterations);
   // 0 = Eigen's default (40 per row for the real, 30 per row for the complex Schur form).
   int max_iterations = 0;
+  OrthogonalityCheck orthogonality_check = OrthogonalityCheck::probe;
 };
 
 struct ModalBasis {
@@ -52,9 +60,12 @@ struct EigenResult {
   ModalBasis modes;
   cplx trace{0, 0};           // trace of D (must equal the sum of eigenvalues)
   bool diagonalizes = false;  // chi^T E D psi is diagonal within tolerance
-  // max over i != j of |X_ij| / max(|lambda_i|, |lambda_j|, tolerance * max|lambda|), X = chi^T E D psi
+  // max over i != j of |X_ij| / max(|lambda_i|, |lambda_j|, tolerance * max|lambda|), X = chi^T E D psi;
+  // when off_diagonal_exact is false, the probes' estimate of a bound on it (||A||_F, eigen_basis.cpp),
+  // at most 1/100 of the tolerance.
   double off_diagonal = 0;
-  CMat diagonalized;                  // chi^T E D psi (printed when it does not diagonalize)
+  bool off_diagonal_exact = true;
+  CMat diagonalized;                  // chi^T E D psi when computed exactly (always when it does not diagonalize)
   double condition = 1;               // condition estimate of the right eigenvector matrix
   std::vector<std::string> warnings;  // e.g. an ill-conditioned eigenvector matrix (for Diagnostics)
   std::string backend;                // which solver ran: "eigen" or "lapack"

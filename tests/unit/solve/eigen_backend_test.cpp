@@ -57,10 +57,16 @@ void expect_invariants(const EigenResult& r, const CMat& E, const CMat& F) {
   for (Eigen::Index k = 1; k < m; ++k)
     EXPECT_LE(std::abs(r.modes.eigenvalues(k - 1)), std::abs(r.modes.eigenvalues(k)) * (1 + 1e-10));
   EXPECT_TRUE(r.diagonalizes) << "off-diagonal " << r.off_diagonal;
-  // The printed check matrix is chi^T F psi (diagonal Lambda), however it was computed.
+  // chi^T F psi is diagonal Lambda. The check matrix is kept when computed exactly (it is printed
+  // then); a basis the probes passed has none, and its estimate is within their margin.
   const CMat check = r.modes.left.transpose() * F * r.modes.right;
-  EXPECT_LT((r.diagonalized - check).norm(), 1e-9 * (1 + check.norm()));
-  EXPECT_LT((r.diagonalized.diagonal() - r.modes.eigenvalues).norm(), 1e-9 * (1 + r.modes.eigenvalues.norm()));
+  EXPECT_LT((check.diagonal() - r.modes.eigenvalues).norm(), 1e-9 * (1 + r.modes.eigenvalues.norm()));
+  if (r.off_diagonal_exact) {
+    EXPECT_LT((r.diagonalized - check).norm(), 1e-9 * (1 + check.norm()));
+  } else {
+    EXPECT_EQ(r.diagonalized.size(), 0);
+    EXPECT_LE(r.off_diagonal, 1e-10);
+  }
 }
 
 void expect_same_values(const EigenResult& a, const EigenResult& b) {

@@ -101,7 +101,8 @@ TEST(SolveComplex, RandomComplexPencilSatisfiesInvariants) {
   expect_invariants(r, E, F);
   EXPECT_TRUE(r.diagonalizes);
   // Ties in |lambda| aside, the diagonal of chi^T F psi is the eigenvalues.
-  EXPECT_LT((r.diagonalized.diagonal() - r.modes.eigenvalues).norm(), 1e-10);
+  const CMat check = r.modes.left.transpose() * F * r.modes.right;
+  EXPECT_LT((check.diagonal() - r.modes.eigenvalues).norm(), 1e-10);
 }
 
 TEST(SolveReal, SingularEIsANumericalError) {
