@@ -9,6 +9,7 @@
 #include <Eigen/LU>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -141,11 +142,11 @@ EigenResult finish_basis(const PencilOps& pencil, CVec values, CMat right, CMat 
   if (!(r.condition < 1.0 / (static_cast<double>(m) * kEpsilon))) invertible = false;
 
   const double tolerance = options.orthogonality_tolerance;
-  const double estimate = invertible && options.orthogonality_check == OrthogonalityCheck::probe
-                              ? probe_off_diagonal(pencil, r.modes, pair_second, real_system, tolerance)
-                              : std::numeric_limits<double>::infinity();
-  if (estimate <= kProbeMargin * tolerance) {
-    r.off_diagonal = estimate;
+  const std::optional<double> estimate = invertible && options.orthogonality_check == OrthogonalityCheck::probe
+                                             ? probe_passes(pencil, r.modes, pair_second, real_system, tolerance)
+                                             : std::nullopt;
+  if (estimate) {
+    r.off_diagonal = *estimate;
     r.off_diagonal_exact = false;
   } else {
     r.diagonalized = check_matrix(pencil, r.modes.left, r.modes.right, pair_second);

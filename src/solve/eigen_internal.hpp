@@ -1,6 +1,7 @@
 // Pieces shared by the Eigen (small) and LAPACK (large) paths of solve_real/solve_complex, so
 // both give the same ordering, exact conjugate pairs, orthogonality measure and warnings.
 #pragma once
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -113,12 +114,12 @@ class PencilOps {
 EigenResult finish_basis(const PencilOps& pencil, CVec values, CMat right, CMat left_y, cplx trace, bool real_system,
                          const char* backend, const EigenOptions& options);
 
-// The probes' estimate of a bound on off_diagonal_measure (eigen_probe.cpp): a basis whose estimate
-// is at most kProbeMargin * tolerance passes without the exact chi^T F psi; infinity when a scale
-// is zero (only the exact check judges then).
-inline constexpr double kProbeMargin = 1e-2;
-double probe_off_diagonal(const PencilOps& pencil, const ModalBasis& modes, const std::vector<bool>& pair_second,
-                          bool real_system, double tolerance);
+// The probes' estimate of a bound on off_diagonal_measure (eigen_probe.cpp) when they pass the
+// basis without the exact chi^T F psi: at most tolerance / 100 by a first stage of probes, else at
+// most tolerance / 10 by a second. nullopt: the exact product must judge.
+inline constexpr double kProbeLimit = 1e-1;  // the largest estimate a pass reports, over tolerance
+std::optional<double> probe_passes(const PencilOps& pencil, const ModalBasis& modes,
+                                   const std::vector<bool>& pair_second, bool real_system, double tolerance);
 
 // One side's eigenvectors in dgeev's layout (a complex pair, wi > 0 first, as columns
 // v_j +- i v_{j+1}) as complex columns. Eigen's real pseudo-eigenvectors use the same layout.

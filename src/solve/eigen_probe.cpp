@@ -4,22 +4,34 @@
 // With s_i = max(|lambda_i|, tolerance * max|lambda|) and A = S^-1/2 (X - Lambda) S^-1/2,
 // X = chi^T F psi, every term |X_ij| / max(s_i, s_j) of off_diagonal_measure is at most |A_ij|
 // (the larger of two numbers is at least their geometric mean), so the measure is at most
-// ||A||_F. For a probe g with E[g g^H] = I, E ||A g||^2 = ||A||_F^2. The mean of ||A g||^2 over
-// the probes falls below ||A||_F^2 / 100^2 with probability at most 4.5e-12, A of rank one being
-// the worst case: 3 complex Gaussian probes ((3/10^4)^3 / 3!), or 6 real ones for a real A
-// (a chi-square of 6 degrees: (3/10^4)^3 / 3!). Healthy bases estimate 1e-15 to 1e-10 (the sample
-// decks, damped chains up to n = 400), so a margin of 1000 would send many to the exact product.
+// ||A||_F. For a probe g with E[g g^H] = I, E ||A g||^2 = ||A||_F^2. A stage passes the basis when
+// the mean of ||A g||^2 over its probes is at most (margin tolerance)^2. A failing basis
+// (||A||_F > tolerance) passes a stage only if that mean falls below margin^2 of its expectation;
+// A of rank one is the worst case, and the probability is then at most
+//   stage 1, margin 1/100: 4.5e-12 = (3/10^4)^3 / 3!, by 3 complex Gaussian probes (the mean is
+//     Gamma(3)/3) or 6 real ones (chi-square of 6 degrees over 6);
+//   stage 2, margin 1/10, fresh probes: 4e-14 = 0.08^8 / 8!, by 8 complex or 16 real probes.
+// Healthy bases estimate 1e-15 to 1e-10, 3 to 15 times their exact measure (the sample decks,
+// damped chains up to n = 1600); the second stage takes the large ones (8e-11 at n = 1600) that
+// the first would send to the exact product.
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <optional>
 
 #include "eigen_internal.hpp"
 
 namespace dynalist::solve::detail {
 namespace {
 
-constexpr int kComplexProbes = 3;
-constexpr int kRealProbes = 6;
+struct Stage {
+  int complex_probes, real_probes;
+  double margin;
+};
+constexpr Stage kStages[] = {{3, 6, 1e-2}, {8, 16, 1e-1}};
+// From this many rows a stage's probes go through each product together (each matrix read once);
+// below it one at a time (Eigen's thin gemm costs more than its matrix-vector product there).
+constexpr Eigen::Index kBatchRows = 128;
 constexpr double kSqrt2 = 1.4142135623730951;
 constexpr double kTwoPi = 6.283185307179586;
 
@@ -34,28 +46,31 @@ class ProbeSource {
     return (static_cast<double>(z >> 11U) + 1.0) * 0x1.0p-53;
   }
   // Circular complex Gaussians: |g|^2 = -log u is Exp(1), the phase uniform; E |g|^2 = 1.
-  CVec complex_gaussians(Eigen::Index rows) {
-    CVec g(rows);
-    for (Eigen::Index i = 0; i < rows; ++i) {
-      const double radius = std::sqrt(-std::log(uniform()));
-      g(i) = std::polar(radius, kTwoPi * uniform());
-    }
+  // Drawn column by column, so a batch holds the same probes as single draws.
+  CMat complex_gaussians(Eigen::Index rows, Eigen::Index cols) {
+    CMat g(rows, cols);
+    for (Eigen::Index c = 0; c < cols; ++c)
+      for (Eigen::Index i = 0; i < rows; ++i) {
+        const double radius = std::sqrt(-std::log(uniform()));
+        g(i, c) = std::polar(radius, kTwoPi * uniform());
+      }
     return g;
   }
   // Standard normals, two per accepted point of Marsaglia's polar method (no sine or cosine).
-  Vec real_gaussians(Eigen::Index rows) {
-    Vec g(rows);
-    for (Eigen::Index i = 0; i < rows; i += 2) {
-      double x = 0, y = 0, r2 = 0;
-      do {
-        x = 2 * uniform() - 1;
-        y = 2 * uniform() - 1;
-        r2 = x * x + y * y;
-      } while (r2 >= 1 || r2 == 0);
-      const double factor = std::sqrt(-2.0 * std::log(r2) / r2);
-      g(i) = x * factor;
-      if (i + 1 < rows) g(i + 1) = y * factor;
-    }
+  Mat real_gaussians(Eigen::Index rows, Eigen::Index cols) {
+    Mat g(rows, cols);
+    for (Eigen::Index c = 0; c < cols; ++c)
+      for (Eigen::Index i = 0; i < rows; i += 2) {
+        double x = 0, y = 0, r2 = 0;
+        do {
+          x = 2 * uniform() - 1;
+          y = 2 * uniform() - 1;
+          r2 = x * x + y * y;
+        } while (r2 >= 1 || r2 == 0);
+        const double factor = std::sqrt(-2.0 * std::log(r2) / r2);
+        g(i, c) = x * factor;
+        if (i + 1 < rows) g(i + 1, c) = y * factor;
+      }
     return g;
   }
 
@@ -63,15 +78,16 @@ class ProbeSource {
   std::uint64_t state_ = 0;
 };
 
-double complex_probes(const PencilOps& pencil, const ModalBasis& modes, const Vec& root) {
-  ProbeSource source;
+// The mean of ||A g||^2 over `count` complex probes.
+double complex_mean(const PencilOps& pencil, const ModalBasis& modes, const Vec& root, int count, ProbeSource& source) {
+  const Eigen::Index m = root.size(), batch = m >= kBatchRows ? count : 1;
   double sum = 0;
-  for (int probe = 0; probe < kComplexProbes; ++probe) {  // matrix-vector products: faster than a thin gemm
-    const CVec u = root.asDiagonal() * source.complex_gaussians(root.size());
-    const CVec x_u = modes.left.transpose() * pencil.f_times(modes.right * u);
+  for (Eigen::Index done = 0; done < count; done += batch) {
+    const CMat u = root.asDiagonal() * source.complex_gaussians(m, batch);
+    const CMat x_u = modes.left.transpose() * pencil.f_times(modes.right * u);
     sum += (root.asDiagonal() * (x_u - modes.eigenvalues.asDiagonal() * u)).squaredNorm();
   }
-  return sum / kComplexProbes;
+  return sum / count;
 }
 
 // A real F with exact conjugate pairs: X(i*, j*) = conj(X(i, j)), i* the partner of i. In the
@@ -79,58 +95,89 @@ double complex_probes(const PencilOps& pencil, const ModalBasis& modes, const Ve
 // a real mode e_j) T^H A T = S^-1/2 (Q^T F P - Lambda_R) S^-1/2 is real, of the same Frobenius
 // norm, with P = psi T (sqrt 2 Re psi_j, -sqrt 2 Im psi_j), Q = chi conj(T) (sqrt 2 Re chi_j,
 // sqrt 2 Im chi_j) and Lambda_R's block [a -b; b a] for lambda_j = a + i b. Every product is then
-// real. Returns -1 when a column breaks the pattern (a real mode with an imaginary part).
-double real_form_probes(const PencilOps& pencil, const ModalBasis& modes, const std::vector<bool>& pair_second,
-                        const Vec& root) {
-  const Eigen::Index rows = modes.right.rows(), m = modes.eigenvalues.size();
-  Mat p(rows, m), q(modes.left.rows(), m);
-  for (Eigen::Index j = 0; j < m; ++j) {
-    if (j + 1 < m && pair_second[static_cast<std::size_t>(j + 1)]) {
-      p.col(j) = kSqrt2 * modes.right.col(j).real();
-      p.col(j + 1) = -kSqrt2 * modes.right.col(j).imag();
-      q.col(j) = kSqrt2 * modes.left.col(j).real();
-      q.col(j + 1) = kSqrt2 * modes.left.col(j).imag();
-      ++j;
-      continue;
-    }
-    if (modes.eigenvalues(j).imag() != 0 || !modes.right.col(j).imag().isZero(0.0) ||
-        !modes.left.col(j).imag().isZero(0.0))
-      return -1;
-    p.col(j) = modes.right.col(j).real();
-    q.col(j) = modes.left.col(j).real();
-  }
-  ProbeSource source;
-  double sum = 0;
-  for (int probe = 0; probe < kRealProbes; ++probe) {
-    const Vec u = root.cwiseProduct(source.real_gaussians(m));
-    Vec x_u = q.transpose() * pencil.f_times_real(p * u);
+// real.
+class RealForm {
+ public:
+  RealForm(const PencilOps& pencil, const ModalBasis& modes, const std::vector<bool>& pair_second, const Vec& root)
+      : pencil_(pencil), modes_(modes), pair_second_(pair_second), root_(root) {
+    const Eigen::Index m = modes.eigenvalues.size();
+    p_.resize(modes.right.rows(), m);
+    q_.resize(modes.left.rows(), m);
     for (Eigen::Index j = 0; j < m; ++j) {
-      const cplx lambda = modes.eigenvalues(j);
-      if (j + 1 < m && pair_second[static_cast<std::size_t>(j + 1)]) {
-        x_u(j) -= lambda.real() * u(j) - lambda.imag() * u(j + 1);
-        x_u(j + 1) -= lambda.imag() * u(j) + lambda.real() * u(j + 1);
+      if (paired(j)) {
+        p_.col(j) = kSqrt2 * modes.right.col(j).real();
+        p_.col(j + 1) = -kSqrt2 * modes.right.col(j).imag();
+        q_.col(j) = kSqrt2 * modes.left.col(j).real();
+        q_.col(j + 1) = kSqrt2 * modes.left.col(j).imag();
         ++j;
-      } else {
-        x_u(j) -= lambda.real() * u(j);
+        continue;
       }
+      if (modes.eigenvalues(j).imag() != 0 || !modes.right.col(j).imag().isZero(0.0) ||
+          !modes.left.col(j).imag().isZero(0.0))
+        return;  // a real mode with an imaginary part: not this pattern
+      p_.col(j) = modes.right.col(j).real();
+      q_.col(j) = modes.left.col(j).real();
     }
-    sum += root.cwiseProduct(x_u).squaredNorm();
+    valid_ = true;
   }
-  return sum / kRealProbes;
-}
+
+  bool valid() const { return valid_; }
+
+  // The mean of ||A g||^2 over `count` real probes.
+  double mean(int count, ProbeSource& source) const {
+    const Eigen::Index m = root_.size(), batch = m >= kBatchRows ? count : 1;
+    double sum = 0;
+    for (Eigen::Index done = 0; done < count; done += batch) {
+      const Mat u = root_.asDiagonal() * source.real_gaussians(m, batch);
+      Mat x_u = q_.transpose() * pencil_.f_times_real(p_ * u);
+      for (Eigen::Index j = 0; j < m; ++j) {  // - Lambda_R u
+        const cplx lambda = modes_.eigenvalues(j);
+        if (paired(j)) {
+          x_u.row(j) -= lambda.real() * u.row(j) - lambda.imag() * u.row(j + 1);
+          x_u.row(j + 1) -= lambda.imag() * u.row(j) + lambda.real() * u.row(j + 1);
+          ++j;
+        } else {
+          x_u.row(j) -= lambda.real() * u.row(j);
+        }
+      }
+      sum += (root_.asDiagonal() * x_u).squaredNorm();
+    }
+    return sum / count;
+  }
+
+ private:
+  bool paired(Eigen::Index j) const {
+    return j + 1 < modes_.eigenvalues.size() && pair_second_[static_cast<std::size_t>(j + 1)];
+  }
+
+  const PencilOps& pencil_;
+  const ModalBasis& modes_;
+  const std::vector<bool>& pair_second_;
+  const Vec& root_;
+  Mat p_, q_;
+  bool valid_ = false;
+};
 
 }  // namespace
 
-double probe_off_diagonal(const PencilOps& pencil, const ModalBasis& modes, const std::vector<bool>& pair_second,
-                          bool real_system, double tolerance) {
+std::optional<double> probe_passes(const PencilOps& pencil, const ModalBasis& modes,
+                                   const std::vector<bool>& pair_second, bool real_system, double tolerance) {
   const CVec& lambda = modes.eigenvalues;
-  if (lambda.size() == 0) return 0;
+  if (lambda.size() == 0) return 0.0;
   const Vec magnitude = magnitudes(lambda);
   const Vec s = magnitude.cwiseMax(tolerance * magnitude.maxCoeff());
-  if (!(s.minCoeff() > 0)) return std::numeric_limits<double>::infinity();
+  if (!(s.minCoeff() > 0)) return std::nullopt;  // no scale: only the exact product judges
   const Vec root = s.cwiseSqrt().cwiseInverse();
-  const double mean = real_system ? real_form_probes(pencil, modes, pair_second, root) : -1;
-  return std::sqrt(mean >= 0 ? mean : complex_probes(pencil, modes, root));
+  std::optional<RealForm> real;
+  if (real_system) real.emplace(pencil, modes, pair_second, root);
+  ProbeSource source;  // one stream: the second stage's probes are fresh
+  for (const Stage& stage : kStages) {
+    const double mean = real && real->valid() ? real->mean(stage.real_probes, source)
+                                              : complex_mean(pencil, modes, root, stage.complex_probes, source);
+    const double estimate = std::sqrt(mean);
+    if (estimate <= stage.margin * tolerance) return estimate;
+  }
+  return std::nullopt;
 }
 
 }  // namespace dynalist::solve::detail

@@ -61,8 +61,8 @@ struct EigenResult {
   cplx trace{0, 0};           // trace of D (must equal the sum of eigenvalues)
   bool diagonalizes = false;  // chi^T E D psi is diagonal within tolerance
   // max over i != j of |X_ij| / max(|lambda_i|, |lambda_j|, tolerance * max|lambda|), X = chi^T E D psi;
-  // when off_diagonal_exact is false, the probes' estimate of a bound on it (||A||_F, eigen_basis.cpp),
-  // at most 1/100 of the tolerance.
+  // when off_diagonal_exact is false, the probes' estimate of a bound on it (||A||_F, eigen_probe.cpp),
+  // at most a tenth of the tolerance.
   double off_diagonal = 0;
   bool off_diagonal_exact = true;
   CMat diagonalized;                  // chi^T E D psi when computed exactly (always when it does not diagonalize)

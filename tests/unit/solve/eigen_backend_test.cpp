@@ -65,7 +65,7 @@ void expect_invariants(const EigenResult& r, const CMat& E, const CMat& F) {
     EXPECT_LT((r.diagonalized - check).norm(), 1e-9 * (1 + check.norm()));
   } else {
     EXPECT_EQ(r.diagonalized.size(), 0);
-    EXPECT_LE(r.off_diagonal, 1e-10);
+    EXPECT_LE(r.off_diagonal, 1e-9);
   }
 }
 

@@ -149,7 +149,7 @@ TEST(OrthogonalityProbe, ReachesTheExactVerdictAndBoundsTheMeasure) {
         }
         ++probed;
         EXPECT_EQ(a->diagonalized.size(), 0);
-        EXPECT_LE(a->off_diagonal, solve::detail::kProbeMargin * EigenOptions{}.orthogonality_tolerance);
+        EXPECT_LE(a->off_diagonal, solve::detail::kProbeLimit * EigenOptions{}.orthogonality_tolerance);
         // The estimate is of ||A||_F, which bounds the measure; a factor 10 below it is a
         // (3e-4)^3-probability event for six real probes.
         EXPECT_LE(b->off_diagonal, 10 * a->off_diagonal) << "n = " << n;
