@@ -93,8 +93,8 @@ EigenResult finish_basis(const PencilOps& pencil, CVec values, CMat right, CMat 
         invertible = false;
         continue;
       }
-      w.col(c) = r.modes.left.col(j).conjugate() / s;
-      if (!w.col(c).allFinite()) {
+      w.col(c) = r.modes.left.col(j).conjugate() * (cplx(1.0, 0.0) / s);  // one complex division, not n
+      if (!all_finite(w.col(c))) {
         w.col(c).setZero();
         invertible = false;
       }
@@ -112,7 +112,7 @@ EigenResult finish_basis(const PencilOps& pencil, CVec values, CMat right, CMat 
       continue;
     }
     const CMat wt = s_lu.solve(CMat(y.adjoint()));  // (conj(Y) S^-T)^T = S^-1 Y^H
-    if (!wt.allFinite()) {
+    if (!all_finite(wt)) {
       invertible = false;
       continue;
     }

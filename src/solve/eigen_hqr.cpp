@@ -18,36 +18,42 @@ namespace {
 
 constexpr double kEpsilon = std::numeric_limits<double>::epsilon();
 
-// E factored by Eigen's FullPivLU, of M alone when E = blockdiag(I, M); F kept for the check.
+// E factored by Eigen's FullPivLU, of M alone when E = blockdiag(I, M), or not at all when M is
+// diagonal (divided by); F kept for the check.
 template <class Scalar>
 class EigenPencil final : public PencilOps {
  public:
   using MatS = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
 
-  EigenPencil(const MatS& e, const MatS& f, const std::string& subject) : f_(f), h_(leading_identity(e)) {
+  EigenPencil(const MatS& e, const MatS& f, const std::string& subject)
+      : f_(f), h_(leading_identity(e)), diagonal_(real_diagonal_block(e, h_)) {
     const Eigen::Index b = e.rows() - h_;
-    lu_.compute(e.bottomRightCorner(b, b));
+    if (diagonal_.size() == 0) lu_.compute(e.bottomRightCorner(b, b));
     if (!regular(e.rows())) throw NumericalError(subject, "the E matrix of the eigenproblem is singular");
   }
 
   MatS dynamic_matrix(const std::string& subject) const {
     MatS d = f_;
     const Eigen::Index b = d.rows() - h_;
-    d.bottomRows(b) = lu_.solve(f_.bottomRows(b));
-    if (!d.allFinite()) throw NumericalError(subject, "the dynamic matrix E^-1 F is not finite");
+    if (diagonal_.size() > 0)
+      divide_trailing_rows(d, diagonal_);
+    else
+      d.bottomRows(b) = lu_.solve(f_.bottomRows(b));
+    if (!all_finite(d)) throw NumericalError(subject, "the dynamic matrix E^-1 F is not finite");
     return d;
   }
 
   void solve_transposed(CMat& x) const override {
     const Eigen::Index b = x.rows() - h_;
-    if constexpr (std::is_same_v<Scalar, double>) {
+    if (diagonal_.size() > 0) {
+      divide_trailing_rows(x, diagonal_);  // a diagonal M is its own transpose
+    } else if constexpr (std::is_same_v<Scalar, double>) {
       x.bottomRows(b) =
           through_real_parts(x.bottomRows(b), [&](const Mat& parts) { return Mat(lu_.transpose().solve(parts)); });
     } else {
       x.bottomRows(b) = lu_.transpose().solve(x.bottomRows(b)).eval();
     }
   }
-
   CMat f_times(const CMat& psi) const override {
     if constexpr (std::is_same_v<Scalar, double>) {
       return through_real_parts(psi, [&](const Mat& parts) { return Mat(f_ * parts); });
@@ -78,19 +84,22 @@ class EigenPencil final : public PencilOps {
   }
 
  private:
-  // FullPivLU's rank rule applied to the whole E = blockdiag(I, M), whose pivots are M's and the
-  // identity's 1s: regular when every pivot exceeds n eps times the largest. The same verdict as
-  // factoring E itself, which model::mass_scale_problem predicts from the deck (1 / (2 NFREE eps)).
+  // FullPivLU's rank rule applied to the whole E = blockdiag(I, M), whose pivots are M's (a
+  // diagonal M's entries) and the identity's 1s: regular when every pivot exceeds n eps times the
+  // largest. The same verdict as factoring E itself, which model::mass_scale_problem predicts from
+  // the deck (1 / (2 NFREE eps)).
   bool regular(Eigen::Index n) const {
-    const double largest = std::max(h_ > 0 ? 1.0 : 0.0, lu_.maxPivot());
+    const Vec pivots = diagonal_.size() > 0 ? Vec(diagonal_.cwiseAbs()) : Vec(lu_.matrixLU().diagonal().cwiseAbs());
+    const double largest = std::max(h_ > 0 ? 1.0 : 0.0, pivots.size() > 0 ? pivots.maxCoeff() : 0.0);
     const double cut = kEpsilon * static_cast<double>(n) * largest;
     if (h_ > 0 && !(1.0 > cut)) return false;
-    const auto pivots = lu_.matrixLU().diagonal().cwiseAbs();
-    return lu_.nonzeroPivots() == lu_.rows() && (pivots.array() > cut).all();
+    if (diagonal_.size() == 0 && lu_.nonzeroPivots() != lu_.rows()) return false;
+    return (pivots.array() > cut).all();
   }
 
   const MatS& f_;
   Eigen::Index h_;
+  Vec diagonal_;  // M's diagonal when M is diagonal; lu_ is then unused
   Eigen::FullPivLU<MatS> lu_;
 };
 
@@ -101,7 +110,7 @@ class EigenPencil final : public PencilOps {
 template <class M>
 M inverse_or_pseudo_inverse(const M& v) {
   M inverse = Eigen::PartialPivLU<M>(v).inverse();
-  if (inverse.allFinite() && one_norm(v) * one_norm(inverse) * static_cast<double>(v.rows()) * kEpsilon < 1.0)
+  if (all_finite(inverse) && one_norm(v) * one_norm(inverse) * static_cast<double>(v.rows()) * kEpsilon < 1.0)
     return inverse;
   return Eigen::CompleteOrthogonalDecomposition<M>(v).pseudoInverse();
 }

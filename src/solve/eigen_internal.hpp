@@ -10,11 +10,19 @@
 
 namespace dynalist::solve::detail {
 
+// Every entry finite, in one vectorised pass: x * 0 is 0 for a finite x and NaN for an infinite or
+// NaN one, and a NaN makes the sum NaN. (Eigen's allFinite compares entry by entry, scalar: 1.6 us
+// of a 32 x 32 solve for the pencil alone.)
+template <class M>
+bool all_finite(const Eigen::DenseBase<M>& a) {
+  return (a.derived().array() * 0.0).sum() == typename M::Scalar(0.0);
+}
+
 template <class M>
 void check_pencil(const M& E, const M& F, const std::string& subject) {
   if (E.rows() == 0 || E.rows() != E.cols() || F.rows() != E.rows() || F.cols() != E.cols())
     throw NumericalError(subject, "the E and F matrices of the eigenproblem are not square of one size");
-  if (!E.allFinite() || !F.allFinite())
+  if (!all_finite(E) || !all_finite(F))
     throw NumericalError(subject, "the eigenproblem matrices contain a non-finite value");
 }
 
@@ -64,19 +72,55 @@ double one_norm(const M& a) {
   return magnitudes(a).colwise().sum().maxCoeff();
 }
 
+// For a finite a (checked before): a sum of magnitudes is 0 exactly when every term is, and sums
+// vectorise.
+template <class Segment>
+bool exactly_zero(const Segment& segment) {
+  return segment.size() == 0 || segment.cwiseAbs().sum() == 0.0;
+}
+
 // The size h of a leading identity block when a = blockdiag(I_h, B) exactly, h = n/2 (the
-// first-order form E = blockdiag(I, M) of x = [q ; q']); 0 otherwise. For a finite a (checked
-// before): a sum of magnitudes is 0 exactly when every term is, and sums vectorise.
+// first-order form E = blockdiag(I, M) of x = [q ; q']); 0 otherwise.
 template <class Scalar>
 Eigen::Index leading_identity(const Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>& a) {
   const Eigen::Index n = a.rows(), h = n / 2;
   if (n < 2 || n % 2 != 0) return 0;
-  auto zero = [](const auto& segment) { return segment.size() == 0 || segment.cwiseAbs().sum() == 0.0; };
   for (Eigen::Index j = 0; j < h; ++j)
-    if (a(j, j) != Scalar(1.0) || !zero(a.col(j).head(j)) || !zero(a.col(j).segment(j + 1, n - j - 1))) return 0;
+    if (a(j, j) != Scalar(1.0) || !exactly_zero(a.col(j).head(j)) || !exactly_zero(a.col(j).segment(j + 1, n - j - 1)))
+      return 0;
   for (Eigen::Index j = h; j < n; ++j)
-    if (!zero(a.col(j).head(h))) return 0;
+    if (!exactly_zero(a.col(j).head(h))) return 0;
   return h;
+}
+
+// M of E = blockdiag(I_h, M) when M is diagonal with real entries (lumped masses): its diagonal;
+// empty otherwise (or h = 0). Such an E is solved by dividing rows, which is exact: D is then F's
+// rows divided by the masses, bit for bit, and no LU is formed.
+template <class Scalar>
+Vec real_diagonal_block(const Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>& e, Eigen::Index h) {
+  const Eigen::Index b = e.rows() - h;
+  if (h == 0) return {};
+  const auto m = e.bottomRightCorner(b, b);
+  Vec d(b);
+  for (Eigen::Index j = 0; j < b; ++j) {
+    if (std::imag(m(j, j)) != 0 || !exactly_zero(m.col(j).head(j)) || !exactly_zero(m.col(j).tail(b - j - 1)))
+      return {};
+    d(j) = std::real(m(j, j));
+  }
+  return d;
+}
+
+// The trailing d.size() rows of x divided by d, a real or complex x (each part divided: the same
+// bits as x / d).
+template <class X>
+void divide_trailing_rows(X& x, const Vec& d) {
+  auto rows = x.bottomRows(d.size());
+  if constexpr (Eigen::NumTraits<typename X::Scalar>::IsComplex) {
+    rows.real().array().colwise() /= d.array();
+    rows.imag().array().colwise() /= d.array();
+  } else {
+    rows.array().colwise() /= d.array();
+  }
 }
 
 // A real linear operation on complex columns x: the real and imaginary parts side by side as 2m

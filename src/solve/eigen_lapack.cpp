@@ -41,6 +41,7 @@ struct Lu {
   // The factored matrix is blockdiag(I, B) with I of this size: only B is in lu, and solves act on
   // the trailing rows.
   Eigen::Index identity_rows = 0;
+  Vec diagonal;  // B's diagonal when B is diagonal and real: solves divide by it, lu is empty
 };
 
 // The real and complex LAPACK routines behind one name, so factor() is written once.
@@ -80,6 +81,15 @@ template <class Scalar>
 Lu<Scalar> factor_pencil_e(const Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>& e, const std::string& subject) {
   const Eigen::Index h = leading_identity(e);
   if (h == 0) return factor(e, subject);
+  if (Vec d = real_diagonal_block(e, h); d.size() > 0) {  // rcond_1 of a diagonal is min / max exactly
+    Lu<Scalar> f;
+    f.identity_rows = h;
+    const Vec magnitude = d.cwiseAbs();
+    f.exactly_singular = magnitude.minCoeff() == 0;
+    f.rcond = f.exactly_singular ? 0.0 : magnitude.minCoeff() / magnitude.maxCoeff();
+    f.diagonal = std::move(d);
+    return f;
+  }
   const Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic> m = e.bottomRightCorner(e.rows() - h, e.cols() - h);
   Lu<Scalar> f = factor(m, subject);
   f.identity_rows = h;
@@ -93,14 +103,16 @@ void require_regular(const Lu<Scalar>& e, const std::string& subject) {
     throw NumericalError(subject, "the E matrix of the eigenproblem is singular");
 }
 
-// X <- op(A)^-1 X for a factored A; op = 'N' or 'T' (plain transpose).
+// X <- op(A)^-1 X for a factored A; op = 'N' or 'T' (plain transpose; a diagonal is its own).
 void lu_solve(const Lu<double>& f, char trans, Mat& x, const std::string& subject) {
+  if (f.diagonal.size() > 0) return divide_trailing_rows(x, f.diagonal);
   const lapack_int n = to_int(f.lu.rows());
   lapack_int info = LAPACKE_dgetrs(LAPACK_COL_MAJOR, trans, n, to_int(x.cols()), f.lu.data(), n, f.pivots.data(),
                                    x.data() + f.identity_rows, to_int(x.rows()));
   check_info(info, "dgetrs", subject);
 }
 void lu_solve(const Lu<cplx>& f, char trans, CMat& x, const std::string& subject) {
+  if (f.diagonal.size() > 0) return divide_trailing_rows(x, f.diagonal);
   const lapack_int n = to_int(f.lu.rows());
   lapack_int info = LAPACKE_zgetrs(LAPACK_COL_MAJOR, trans, n, to_int(x.cols()), f.lu.data(), n, f.pivots.data(),
                                    x.data() + f.identity_rows, to_int(x.rows()));
@@ -108,6 +120,7 @@ void lu_solve(const Lu<cplx>& f, char trans, CMat& x, const std::string& subject
 }
 // A real LU applied to a complex right-hand side.
 void lu_solve(const Lu<double>& f, char trans, CMat& x, const std::string& subject) {
+  if (f.diagonal.size() > 0) return divide_trailing_rows(x, f.diagonal);
   x = through_real_parts(x, [&](Mat parts) {
     lu_solve(f, trans, parts, subject);
     return parts;
@@ -168,7 +181,7 @@ std::pair<Lu<typename MatT::Scalar>, MatT> dynamic_matrix(const MatT& E, const M
   require_regular(e_lu, subject);
   MatT D = F;
   lu_solve(e_lu, 'N', D, subject);
-  if (!D.allFinite()) throw NumericalError(subject, "the dynamic matrix E^-1 F is not finite");
+  if (!all_finite(D)) throw NumericalError(subject, "the dynamic matrix E^-1 F is not finite");
   return {std::move(e_lu), std::move(D)};
 }
 

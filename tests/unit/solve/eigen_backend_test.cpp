@@ -266,3 +266,35 @@ TEST(EigenLapack, BlockIdentityEAndExactConditionNumber) {
   EXPECT_NEAR(block.condition, exact, 1e-8 * exact);
   EXPECT_GT(block.condition, 1.0);
 }
+
+// A diagonal mass (lumped masses, E = blockdiag(I, diag m)) is divided by, not factored: D is F's
+// rows divided by the masses bit for bit, so the solve equals that of E = I with that D, on both
+// paths (an LU's reciprocal-multiply would differ in last bits, and QR would follow).
+TEST(EigenPencil, ADiagonalMassDividesRowsExactly) {
+  const Eigen::Index n = 5;
+  const Mat k = random_real(n, 41) + 6.0 * Mat::Identity(n, n), c = 0.1 * random_real(n, 42);
+  Vec m(n);
+  m << 3.7, 0.3, 1.9, 7.1, 0.77;
+  Mat E = Mat::Identity(2 * n, 2 * n), F = Mat::Zero(2 * n, 2 * n);
+  E.bottomRightCorner(n, n) = m.asDiagonal();
+  F.topRightCorner(n, n).setIdentity();
+  F.bottomLeftCorner(n, n) = -k;
+  F.bottomRightCorner(n, n) = -c;
+  Mat D = F;
+  for (Eigen::Index i = 0; i < n; ++i) D.row(n + i) /= m(i);
+  for (EigenBackend b : {EigenBackend::eigen, EigenBackend::lapack}) {
+    const EigenResult pencil = solve::solve_real(E, F, "t", with(b));
+    const EigenResult direct = solve::solve_real(Mat::Identity(2 * n, 2 * n), D, "t", with(b));
+    EXPECT_EQ(pencil.modes.eigenvalues, direct.modes.eigenvalues) << pencil.backend;
+    EXPECT_EQ(pencil.modes.right, direct.modes.right) << pencil.backend;
+    expect_invariants(pencil, E.cast<cplx>(), F.cast<cplx>());
+    CMat ce = E.cast<cplx>(), cf = F.cast<cplx>(), cd = D.cast<cplx>();
+    cf.bottomLeftCorner(n, n) *= cplx(1, 0.05);
+    cd.bottomLeftCorner(n, n) = cf.bottomLeftCorner(n, n);
+    for (Eigen::Index i = 0; i < n; ++i) cd.row(n + i) = cf.row(n + i) / m(i);
+    const EigenResult cpencil = solve::solve_complex(ce, cf, "t", with(b));
+    const EigenResult cdirect = solve::solve_complex(CMat::Identity(2 * n, 2 * n), cd, "t", with(b));
+    EXPECT_EQ(cpencil.modes.eigenvalues, cdirect.modes.eigenvalues) << cpencil.backend;
+    expect_invariants(cpencil, ce, cf);
+  }
+}
