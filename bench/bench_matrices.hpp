@@ -88,7 +88,9 @@ inline ComplexPencil complex_first_order(const Chain& ch) {
   return c;
 }
 
-// The dynamic (state) matrices D = E^-1 F, exact since M is diagonal.
+// The dynamic (state) matrices D = E^-1 F, exact since M is diagonal: the same bits solve_real and
+// solve_complex form from first_order (they divide a diagonal M's rows too), so the raw baselines
+// decompose the very matrix the whole solves do.
 inline Mat state_matrix(const Chain& ch) {
   Pencil p = first_order(ch);
   const Eigen::Index n = ch.m.rows();

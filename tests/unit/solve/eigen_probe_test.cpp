@@ -29,10 +29,7 @@ EigenOptions options(EigenBackend backend, OrthogonalityCheck check) {
 Mat random_real(Eigen::Index rows, Eigen::Index cols, unsigned seed) {
   std::mt19937 gen(seed);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  Mat a(rows, cols);
-  for (Eigen::Index j = 0; j < cols; ++j)
-    for (Eigen::Index i = 0; i < rows; ++i) a(i, j) = u(gen);
-  return a;
+  return Mat::NullaryExpr(rows, cols, [&] { return u(gen); });  // filled in storage order
 }
 
 // A chain of n masses in first-order form; DOF 0 is damped hard enough for two real roots.
