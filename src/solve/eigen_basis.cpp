@@ -1,5 +1,6 @@
 // The tail both eigen paths share (eigen_lapack.cpp, eigen_hqr.cpp): right and left eigenvectors
-// -> the ordered, paired, biorthonormal basis, its exact cond_1(psi) and the chi^T F psi check.
+// -> the ordered, paired, biorthonormal basis, its exact cond_1(psi) and the chi^T F psi check (by
+// the probes of eigen_probe.cpp, and by the exact product when they cannot pass the basis).
 //
 // Left vectors. y_k with y_k^H D = lambda_k y_k^H. For lambda_j != lambda_k,
 // y_j^H D psi_k = lambda_j y_j^H psi_k = lambda_k y_j^H psi_k, so y_j^H psi_k = 0. With
