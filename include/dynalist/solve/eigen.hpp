@@ -15,11 +15,13 @@ namespace dynalist::solve {
 enum class EigenBackend { automatic, eigen, lapack };
 
 // Crossover state dimension n (= 2N): automatic solves of this size and up take the LAPACK path.
-// Measured with one OpenBLAS thread (docs/performance.md, min of 9 runs, damped chains, whole
-// solve_real/solve_complex calls):
-// - real: Eigen path 0.19 / 5.0 / 40 ms, LAPACK path 0.21 / 5.4 / 22 ms at n = 32 / 100 / 200;
-// - complex: Eigen 7 / 25 / 120 / 340 / 730 us, LAPACK 12 / 30 / 119 / 306 / 582 us at
-//   n = 4 / 8 / 16 / 24 / 32 (Eigen's complex QR is the slower from n = 16 on).
+// Measured with one OpenBLAS thread on damped chains, whole solve_real/solve_complex calls
+// (docs/performance.md, session 5):
+// - real (dynalist_bench, min of 5): Eigen path 0.19 / 4.6 / 29 ms, LAPACK path 0.20 / 4.8 / 21 ms
+//   at n = 32 / 100 / 200;
+// - complex (a timing loop, min of 1000 or more): Eigen 7 / 25 / 120 / 340 / 730 us, LAPACK
+//   12 / 30 / 119 / 306 / 582 us at n = 4 / 8 / 16 / 24 / 32 (Eigen's complex QR is the slower
+//   from n = 16 on).
 // Below the crossover only Eigen's kernels run, and the results are the same bits on every
 // machine; above it OpenBLAS picks its kernels by the CPU at run time. The five sample listings
 // are the same bytes under six OpenBLAS kernels (Prescott to SkylakeX, Zen) with the complex
