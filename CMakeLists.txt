@@ -67,11 +67,13 @@ target_include_directories(dynalist_solve PRIVATE ${KLU_INCLUDE_DIR} ${LAPACKE_I
 target_link_libraries(dynalist_solve PRIVATE ${KLU_LIBRARY} ${BTF_LIBRARY} ${AMD_LIBRARY} ${COLAMD_LIBRARY} ${SSCONFIG_LIBRARY}
   ${LAPACKE_LIBRARY} ${OPENBLAS_LIBRARY})
 dynalist_stage(datafile DEPS dynalist_core dynalist_model dynalist_solve Threads::Threads)
+# Deck-to-request translation: namelist values -> solver inputs, errors at the card.
+dynalist_stage(request DEPS dynalist_core dynalist_deck dynalist_model dynalist_solve)
 dynalist_stage(report DEPS dynalist_core dynalist_deck dynalist_model dynalist_solve nlohmann_json::nlohmann_json)
 dynalist_stage(plot DEPS dynalist_core dynalist_solve PkgConfig::CAIRO)
 # Deck generators (an N-car train built the way a user would): writes deck text only.
 dynalist_stage(deckgen DEPS dynalist_core)
-dynalist_stage(cli DEPS dynalist_core dynalist_deck dynalist_model dynalist_solve dynalist_datafile dynalist_report dynalist_plot
+dynalist_stage(cli DEPS dynalist_core dynalist_deck dynalist_model dynalist_solve dynalist_request dynalist_datafile dynalist_report dynalist_plot
   dynalist_deckgen)
 
 add_executable(dynalist app/main.cpp)
@@ -105,6 +107,7 @@ dynalist_tests(core)
 dynalist_tests(deck)
 dynalist_tests(model)
 dynalist_tests(solve)
+dynalist_tests(request)
 dynalist_tests(datafile)
 dynalist_tests(report)
 dynalist_tests(plot)

@@ -2,7 +2,7 @@
 #include <algorithm>
 
 #include "dynalist/cli/driver.hpp"
-#include "dynalist/cli/edit_request.hpp"
+#include "dynalist/request/edit_request.hpp"
 #include "dynalist/report/segment1_listing.hpp"
 #include "dynalist/report/segment2_listing.hpp"
 #include "dynalist/solve/synthesis.hpp"
@@ -11,7 +11,7 @@ namespace dynalist::cli {
 
 void run_segment2(RunContext& ctx, const deck::Case& c) {
   datafile::ComponentDataFile cdf = ctx.tapes.read_cdf();
-  EditRequest edit = edit_request(*c.group, cdf.components, ctx.diags);
+  request::EditRequest edit = request::edit_request(*c.group, cdf.components, ctx.diags);
   nlohmann::json j = {{"case", ctx.case_number}, {"ntype", 2}, {"segment", 2}};
 
   ctx.listing.blank();

@@ -2,7 +2,7 @@
 // (--system-method sparse) keep the assembled sparse system and its few least-damped modes.
 #include "dynalist/cli/driver.hpp"
 #include "dynalist/cli/strict_limits.hpp"
-#include "dynalist/cli/syn_request.hpp"
+#include "dynalist/request/syn_request.hpp"
 #include "dynalist/report/json_system.hpp"
 #include "dynalist/report/segment3_listing.hpp"
 #include "dynalist/solve/least_damped.hpp"
@@ -11,7 +11,7 @@
 namespace dynalist::cli {
 namespace {
 
-report::SystemSummary summary_of(const SynRequest& syn, int nu) {
+report::SystemSummary summary_of(const request::SynRequest& syn, int nu) {
   report::SystemSummary summary;
   summary.names = syn.names;
   summary.nrowg = static_cast<int>(syn.input.kdep.size());
@@ -36,7 +36,7 @@ FoundModes least_damped(const solve::ModalData& md, const solve::ReducedSystem& 
   return out;
 }
 
-void run_sparse(RunContext& ctx, const deck::Case& c, const SynRequest& syn, const datafile::ComponentDataFile& cdf) {
+void run_sparse(RunContext& ctx, const deck::Case& c, const request::SynRequest& syn, const datafile::ComponentDataFile& cdf) {
   solve::ModalData md = solve::assemble_sparse(cdf.components, syn.input);
   const int np = static_cast<int>(md.beta.rows()), dof = static_cast<int>(md.beta.cols());
   if (ctx.options.strict_limits) check_legacy_system_size(np, md.nu, 2 * dof, c.group->loc());
@@ -84,7 +84,7 @@ void run_sparse(RunContext& ctx, const deck::Case& c, const SynRequest& syn, con
 
 void run_segment3(RunContext& ctx, const deck::Case& c) {
   datafile::ComponentDataFile cdf = ctx.tapes.read_cdf();
-  SynRequest syn = syn_request(*c.group, cdf.components);
+  request::SynRequest syn = request::syn_request(*c.group, cdf.components);
   if (ctx.options.system_method == SystemMethod::sparse) {
     run_sparse(ctx, c, syn, cdf);
     return;

@@ -1,6 +1,6 @@
 // Segment 4 (NTYPE=4): response of the system on the M.D.F., its listing, JSON and plots.
 #include "dynalist/cli/driver.hpp"
-#include "dynalist/cli/shake_request.hpp"
+#include "dynalist/request/shake_request.hpp"
 #include "dynalist/cli/strict_limits.hpp"
 #include "dynalist/report/json_response.hpp"
 #include "dynalist/report/segment4_listing.hpp"
@@ -18,7 +18,7 @@ std::vector<plot::Scale> scales(const deck::GroupValues& start, const char* name
   return out;
 }
 
-void draw_plots(RunContext& ctx, const deck::Case& c, const ShakeRequest& shake, const solve::ResponseResult& result) {
+void draw_plots(RunContext& ctx, const deck::Case& c, const request::ShakeRequest& shake, const solve::ResponseResult& result) {
   if (ctx.options.no_plots || c.start.integer("IPLOT") != 1) return;
   plot::PlotJob job;
   job.title = ctx.deck.title;
@@ -48,7 +48,7 @@ void run_segment4(RunContext& ctx, const deck::Case& c) {
     throw DataFileError(ctx.tapes.path(12), "there is no modal data file on TAPE12: run Segment 1 with NFREE > 0 or "
                                             "Segment 3 first, or place a saved M.D.F. as TAPE12 in the tapes folder");
   solve::ModalData mdf = ctx.tapes.read_mdf();
-  ShakeRequest shake = shake_request(*c.group, c.wheelsets, mdf.nu);
+  request::ShakeRequest shake = request::shake_request(*c.group, c.wheelsets, mdf.nu);
   shake.request.method = ctx.options.response_method;
   if (ctx.options.strict_limits)
     check_legacy_response_size(shake.request.nfreq, static_cast<int>(mdf.eigenvalues.size()), c.group->loc_of("NFREQ"));

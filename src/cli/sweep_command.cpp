@@ -14,17 +14,6 @@
 #include "dynalist/plot/root_locus.hpp"
 
 namespace dynalist::cli {
-namespace {
-double first_velocity(const std::vector<deck::Case>& cases) {
-  for (const auto& c : cases) {
-    if (c.comgen && !c.comgen->wheelsets.empty()) return c.comgen->wheelsets.front().velocity;
-    if (c.train) return c.train->wheelset.velocity;
-  }
-  return 0;
-}
-
-}  // namespace
-
 std::string sweep_usage() {
   return "usage: dynalist sweep [--from V0 --to V1 --steps N] [--tolerance T] [--threads N]\n"
          "                      [--json F] [--csv F] [--plots P] [--no-sensitivities] DECK\n"
@@ -102,14 +91,11 @@ int run_sweep_command(const std::vector<std::string>& args, std::ostream& out, s
   try {
     deck::Deck deck = deck::read_deck(o.deck, diags);
     for (const auto& d : diags.items()) err << format(d) << '\n';
-    if (!has_wheelsets(deck.cases))
+    if (!request::has_wheelsets(deck.cases))
       err << o.deck << ": warning: the deck has no wheelset element; its modes do not depend on speed\n";
-    if (o.from == 0 && o.to == 0) {
-      const double v0 = first_velocity(deck.cases);
-      if (v0 <= 0) throw InputError(SourceLoc{o.deck, 0, 0}, "give --from and --to: the deck has no wheelset velocity");
-      o.from = 0.1 * v0;
-      o.to = 2.0 * v0;
-    }
+    const request::VelocityRange range = request::sweep_range(deck, {o.from, o.to});
+    o.from = range.from;
+    o.to = range.to;
     const std::vector<deck::Case>& cases = deck.cases;
     solve::SweepEvaluator eval = [&cases](double v) { return sweep_sample(cases, v); };
     const solve::TrackedSweep sweep = solve::run_sweep(eval, solve::velocity_grid(o.from, o.to, o.steps), o.threads);

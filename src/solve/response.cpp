@@ -57,8 +57,10 @@ std::vector<Eigen::Index> scatter_map(const SpMat& s, const CSpMat& pattern) {
   return map;
 }
 
+// The request stage (request::shake_request) has checked all of this against the deck; a request
+// that still fails is a caller's mistake, reported against the system like any numerical failure.
 void check_request(const ModalData& mdf, const ResponseRequest& rq) {
-  auto bad = [](const std::string& m) { throw InputError(SourceLoc{}, m); };
+  auto bad = [](const std::string& m) { throw NumericalError(kSubject, "invalid response request: " + m); };
   const auto nax = rq.forces.u.size();
   for (int u : rq.forces.u)
     if (u < 0 || u >= mdf.nu)

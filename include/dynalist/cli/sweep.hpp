@@ -7,15 +7,11 @@
 
 #include "dynalist/core/error.hpp"
 #include "dynalist/deck/deck.hpp"
+#include "dynalist/request/sweep_parameters.hpp"
 #include "dynalist/solve/sweep.hpp"
 #include "dynalist/solve/synthesis.hpp"
 
 namespace dynalist::cli {
-
-// Every wheelset element velocity (COMGEN wheelset cards, TRAIN wheelset card) set to v.
-void set_wheelset_velocity(std::vector<deck::Case>& cases, double v);
-// True when the deck has at least one wheelset element (otherwise speed changes nothing).
-bool has_wheelsets(const std::vector<deck::Case>& cases);
 
 // Segments 1-3 in memory, through the last NTYPE=3 case (Segment 4 and later cases are skipped).
 struct DeckSystem {
@@ -29,21 +25,8 @@ DeckSystem evaluate_deck(const std::vector<deck::Case>& cases, Diagnostics& diag
 // The system modes at velocity v as a sweep sample (u-vectors unscaled, chi^T E psi = I).
 solve::SweepSample sweep_sample(const std::vector<deck::Case>& cases, double v);
 
-// A physical parameter of the deck records that sensitivities are taken with respect to.
-struct DeckParameter {
-  std::string name;   // e.g. "case 2 spring 1 stiffness", "case 1 node 2 mass Izz", "case 1 truck_mass"
-  int case_index = 0;  // 0-based into Deck::cases
-  enum class Kind { spring_stiffness, spring_damping, nodal_mass, train } kind = Kind::spring_stiffness;
-  int record = 0;  // spring / nodal-mass card index, or TRAIN parameter index
-  int field = 0;   // nodal mass component 0..5
-  double value = 0;
-};
-// Every non-zero COMGEN spring stiffness/damping, nodal mass and TRAIN parameter (not the wheelset).
-std::vector<DeckParameter> deck_parameters(const std::vector<deck::Case>& cases);
-double& parameter_ref(std::vector<deck::Case>& cases, const DeckParameter& p);
-
 struct Sensitivity {
-  DeckParameter parameter;
+  request::DeckParameter parameter;
   cplx derivative{0, 0};  // d lambda / d p
   double relative = 0;    // d Re(lambda)/dp * p
 };

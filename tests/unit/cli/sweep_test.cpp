@@ -159,7 +159,7 @@ void check_sensitivities(const std::vector<deck::Case>& cases, double v, int col
     const double h = 1e-4 * std::abs(s.parameter.value);
     auto at = [&](double value) {
       std::vector<deck::Case> c = cases;
-      parameter_ref(c, s.parameter) = value;
+      request::parameter_ref(c, s.parameter) = value;
       const auto smp = sweep_sample(c, v);
       int best = 0;
       double cost = 1e300;

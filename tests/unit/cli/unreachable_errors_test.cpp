@@ -9,7 +9,7 @@
 #include <string>
 
 #include "dynalist/cli/driver.hpp"
-#include "dynalist/cli/shake_request.hpp"
+#include "dynalist/request/shake_request.hpp"
 #include "dynalist/cli/strict_limits.hpp"
 #include "dynalist/cli/sweep.hpp"
 #include "dynalist/deck/deck.hpp"
@@ -117,10 +117,11 @@ TEST(UnreachableCli, SweepRequestsTheDeckCannotAnswer) {
 TEST(UnreachableCli, NegativeNwheel) {
   deck::Case c = parse(" T\n $START NTYPE=4,$END\n $SHAKE NAXLE=0,$END\n $START NTYPE=5,$END\n").cases.at(0);
   set(*c.group, "NWHEEL", -1);
-  EXPECT_EQ(error_of([&] { shake_request(*c.group, c.wheelsets, 1); }), "NWHEEL must not be negative");
+  EXPECT_EQ(error_of([&] { request::shake_request(*c.group, c.wheelsets, 1); }), "NWHEEL must not be negative");
 }
 
-// ---- Segment 4 library guards: shake_request has checked all of these ----
+// ---- Segment 4 library guards: shake_request has checked all of these, so what reaches the
+// solver is a caller's mistake, a numerical error against the system ----
 
 TEST(UnreachableCli, ResponseRequestGuards) {
   model::ComponentModel m;
@@ -140,19 +141,24 @@ TEST(UnreachableCli, ResponseRequestGuards) {
     rq.omax = 10;
     rq.nfreq = 5;
     change(rq);
-    return error_of([&] { solve::compute_response(mdf, rq); });
+    try {
+      solve::compute_response(mdf, rq);
+    } catch (const NumericalError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
   };
-  EXPECT_EQ(error([](solve::ResponseRequest& r) { r.forces.u = {4}; }), "force coordinate u5 outside 1..1");
-  EXPECT_EQ(error([](solve::ResponseRequest& r) { r.look = {2}; }), "response coordinate u3 outside 1..1");
-  EXPECT_EQ(error([](solve::ResponseRequest& r) { r.forces.forc0 = Vec::Ones(2); }), "force coefficients do not match LAXLE");
-  EXPECT_EQ(error([](solve::ResponseRequest& r) { r.kind = 3; }), "KIND must be 0, 1 or 2");
-  EXPECT_EQ(error([](solve::ResponseRequest& r) { r.omin = 0; }), "frequency range needs 0 < OMIN < OMAX");
+  EXPECT_EQ(error([](solve::ResponseRequest& r) { r.forces.u = {4}; }), "invalid response request: force coordinate u5 outside 1..1");
+  EXPECT_EQ(error([](solve::ResponseRequest& r) { r.look = {2}; }), "invalid response request: response coordinate u3 outside 1..1");
+  EXPECT_EQ(error([](solve::ResponseRequest& r) { r.forces.forc0 = Vec::Ones(2); }), "invalid response request: force coefficients do not match LAXLE");
+  EXPECT_EQ(error([](solve::ResponseRequest& r) { r.kind = 3; }), "invalid response request: KIND must be 0, 1 or 2");
+  EXPECT_EQ(error([](solve::ResponseRequest& r) { r.omin = 0; }), "invalid response request: frequency range needs 0 < OMIN < OMAX");
   EXPECT_EQ(error([](solve::ResponseRequest& r) {
               r.nfreq = 0;
               r.psd = true;
             }),
-            "PSD or sine response needs NFREQ > 0");
-  EXPECT_EQ(error([](solve::ResponseRequest& r) { r.nfour = 3; }), "periodic response needs PERIOD > 0");
+            "invalid response request: PSD or sine response needs NFREQ > 0");
+  EXPECT_EQ(error([](solve::ResponseRequest& r) { r.nfour = 3; }), "invalid response request: periodic response needs PERIOD > 0");
 }
 
 // ---- SYN library checks: syn_request has checked these ----

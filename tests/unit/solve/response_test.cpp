@@ -262,11 +262,13 @@ TEST(DirectMethod, SingularDynamicStiffnessThrows) {
   EXPECT_THROW(compute_response(empty, rq), NumericalError);
 }
 
-TEST(Request, CoordinatesOutsideTheSystemAreInputErrors) {
+// The request stage locates input errors at their card; what still reaches the solver is a
+// caller's mistake, a numerical error against the system.
+TEST(Request, CoordinatesOutsideTheSystemAreNumericalErrors) {
   TestSystem sys;
   ResponseRequest rq = base_request();
   rq.look = {3};
-  EXPECT_THROW(compute_response(sys.mdf, rq), InputError);
+  EXPECT_THROW(compute_response(sys.mdf, rq), NumericalError);
 }
 
 }  // namespace

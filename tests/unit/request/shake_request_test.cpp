@@ -1,11 +1,11 @@
 // SHAKE namelist + wheelset cards -> ResponseRequest; each validation error at its element.
 #include <gtest/gtest.h>
 
-#include "dynalist/cli/shake_request.hpp"
+#include "dynalist/request/shake_request.hpp"
 #include "dynalist/core/error.hpp"
 #include "dynalist/deck/deck.hpp"
 
-namespace dynalist::cli {
+namespace dynalist::request {
 namespace {
 
 // Parses "title / START NTYPE=4 / <shake> / <cards> / START NTYPE=5" and builds the request.
@@ -128,4 +128,4 @@ TEST(ShakeRequest, FewerWheelsetCardsThanNwheel) {
 }
 
 }  // namespace
-}  // namespace dynalist::cli
+}  // namespace dynalist::request

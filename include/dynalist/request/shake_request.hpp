@@ -8,7 +8,7 @@
 #include "dynalist/deck/group_values.hpp"
 #include "dynalist/solve/response.hpp"
 
-namespace dynalist::cli {
+namespace dynalist::request {
 
 struct ShakeRequest {
   solve::ResponseRequest request;  // 0-based coordinates
@@ -22,4 +22,4 @@ struct ShakeRequest {
 ShakeRequest shake_request(const deck::GroupValues& shake, const std::vector<deck::WheelsetForceCard>& wheelsets,
                            int nu);
 
-}  // namespace dynalist::cli
+}  // namespace dynalist::request

@@ -1,6 +1,6 @@
 // SHAKE -> solve::ResponseRequest, with the validation of Section 3.3 at the offending element.
 #include "dynalist/core/format.hpp"
-#include "dynalist/cli/shake_request.hpp"
+#include "dynalist/request/shake_request.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -8,7 +8,7 @@
 
 #include "dynalist/core/error.hpp"
 
-namespace dynalist::cli {
+namespace dynalist::request {
 namespace {
 class Reader {
  public:
@@ -171,4 +171,4 @@ ShakeRequest shake_request(const deck::GroupValues& shake, const std::vector<dec
   return out;
 }
 
-}  // namespace dynalist::cli
+}  // namespace dynalist::request

@@ -1,5 +1,5 @@
 // SYN -> solve::SynthesisInput; the Section 2.3 rules are cited at the KDEP / G card.
-#include "dynalist/cli/syn_request.hpp"
+#include "dynalist/request/syn_request.hpp"
 
 #include <algorithm>
 #include <string>
@@ -7,7 +7,7 @@
 #include "dynalist/core/error.hpp"
 #include "dynalist/model/component.hpp"
 
-namespace dynalist::cli {
+namespace dynalist::request {
 namespace {
 
 std::string sub(const std::string& name, long i) { return name + "(" + std::to_string(i) + ")"; }
@@ -90,4 +90,4 @@ SynRequest syn_request(const deck::GroupValues& syn, const std::vector<solve::Co
   return out;
 }
 
-}  // namespace dynalist::cli
+}  // namespace dynalist::request

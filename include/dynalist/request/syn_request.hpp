@@ -7,7 +7,7 @@
 #include "dynalist/deck/group_values.hpp"
 #include "dynalist/solve/synthesis.hpp"
 
-namespace dynalist::cli {
+namespace dynalist::request {
 
 struct SynRequest {
   solve::SynthesisInput input;
@@ -16,4 +16,4 @@ struct SynRequest {
 
 SynRequest syn_request(const deck::GroupValues& syn, const std::vector<solve::ComponentData>& cdf);
 
-}  // namespace dynalist::cli
+}  // namespace dynalist::request

@@ -8,7 +8,7 @@
 #include "dynalist/deck/group_values.hpp"
 #include "dynalist/solve/synthesis.hpp"
 
-namespace dynalist::cli {
+namespace dynalist::request {
 
 struct EditRequest {
   bool delete_component = false;  // DELETE given (non-zero)
@@ -20,4 +20,4 @@ struct EditRequest {
 EditRequest edit_request(const deck::GroupValues& editt, const std::vector<solve::ComponentData>& cdf,
                          Diagnostics& diags);
 
-}  // namespace dynalist::cli
+}  // namespace dynalist::request

@@ -1,12 +1,12 @@
 // SYN and EDITT namelists -> solver inputs; every error at its element's card.
 #include <gtest/gtest.h>
 
-#include "dynalist/cli/edit_request.hpp"
-#include "dynalist/cli/syn_request.hpp"
+#include "dynalist/request/edit_request.hpp"
+#include "dynalist/request/syn_request.hpp"
 #include "dynalist/core/error.hpp"
 #include "dynalist/deck/deck.hpp"
 
-namespace dynalist::cli {
+namespace dynalist::request {
 namespace {
 
 // Component `name` with nu u-coordinates, ncon constrained + nfree free p (PHI = identity-like).
@@ -158,4 +158,4 @@ TEST(EditRequest, ErrorsAtNmode2AndModes) {
 }
 
 }  // namespace
-}  // namespace dynalist::cli
+}  // namespace dynalist::request

@@ -1,9 +1,9 @@
 // EDITT -> delete-by-name or per-component keep lists, errors at the element's card.
-#include "dynalist/cli/edit_request.hpp"
+#include "dynalist/request/edit_request.hpp"
 
 #include <string>
 
-namespace dynalist::cli {
+namespace dynalist::request {
 namespace {
 
 std::string sub(const std::string& name, long i) { return name + "(" + std::to_string(i) + ")"; }
@@ -80,4 +80,4 @@ EditRequest edit_request(const deck::GroupValues& editt, const std::vector<solve
   return out;
 }
 
-}  // namespace dynalist::cli
+}  // namespace dynalist::request
