@@ -2,11 +2,9 @@
 
 #include <filesystem>
 
-#include "arg_values.hpp"
+#include "option_table.hpp"
 
 namespace dynalist::cli {
-using detail::take_value;
-
 std::string version_text() { return "dynalist 0.1.0 (DYNALIST II, FRA 1976, reimplemented)\n"; }
 
 std::string usage_text() {
@@ -43,82 +41,56 @@ exit status: 0 success, 1 input error, 2 data-file error, 3 numerical failure
 )";
 }
 
+namespace {
+
+// --max-size N: every guard at least N (an array may hold 40 values per dimension).
+void raise_limits(SizeLimits& limits, long n) {
+  limits.max_dimension = n;
+  if (limits.max_subscript < n) limits.max_subscript = n;
+  if (limits.max_array_elements < n * 40) limits.max_array_elements = n * 40;
+  if (limits.max_frequencies < n) limits.max_frequencies = n;
+  if (limits.max_fourier_terms < n) limits.max_fourier_terms = n;
+  if (limits.max_time_points < n) limits.max_time_points = n;
+}
+
+}  // namespace
+
 ParsedOptions parse_options(const std::vector<std::string>& args) {
   ParsedOptions r;
   Options& o = r.options;
   bool least_damped_given = false;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto is = [&](const char* name) { return a == name || a.rfind(std::string(name) + "=", 0) == 0; };
-    std::string v;
-    if (a == "-h" || a == "--help") {
-      o.show_help = true;
-    } else if (a == "--version") {
-      o.show_version = true;
-    } else if (a == "-o" || is("--output")) {
-      if (!take_value(args, i, "--output", o.output, r.error)) return r;
-    } else if (is("--tapes")) {
-      if (!take_value(args, i, "--tapes", o.tapes, r.error)) return r;
-    } else if (is("--json")) {
-      if (!take_value(args, i, "--json", o.json, r.error)) return r;
-    } else if (is("--plots")) {
-      if (!take_value(args, i, "--plots", o.plots, r.error)) return r;
-    } else if (a == "--no-plots") {
-      o.no_plots = true;
-    } else if (a == "--check") {
-      o.check = true;
-    } else if (a == "--strict-limits") {
-      o.strict_limits = true;
-    } else if (a == "--no-echo") {
-      o.no_echo = true;
-    } else if (is("--response-method")) {
-      if (!take_value(args, i, "--response-method", v, r.error)) return r;
-      if (v == "modal") o.response_method = solve::ResponseMethod::modal;
-      else if (v == "direct") o.response_method = solve::ResponseMethod::direct;
-      else {
-        r.error = "--response-method must be 'modal' or 'direct', not '" + v + "'";
-        return r;
-      }
-    } else if (is("--system-method")) {
-      if (!take_value(args, i, "--system-method", v, r.error)) return r;
-      if (v == "dense") o.system_method = SystemMethod::dense;
-      else if (v == "sparse") o.system_method = SystemMethod::sparse;
-      else {
-        r.error = "--system-method must be 'dense' or 'sparse', not '" + v + "'";
-        return r;
-      }
-    } else if (is("--least-damped")) {
-      if (!take_value(args, i, "--least-damped", v, r.error)) return r;
-      long n = -1;
-      if (!detail::parse_whole(v, 0, 1e9, n)) {
-        r.error = "--least-damped needs a whole number >= 0, not '" + v + "'";
-        return r;
-      }
-      o.least_damped = static_cast<int>(n);
-      least_damped_given = true;
-    } else if (is("--max-size")) {
-      if (!take_value(args, i, "--max-size", v, r.error)) return r;
-      long n = 0;
-      if (!detail::parse_whole(v, 1, 1e15, n)) {
-        r.error = "--max-size needs a positive whole number, not '" + v + "'";
-        return r;
-      }
-      o.limits.max_dimension = n;
-      if (o.limits.max_subscript < n) o.limits.max_subscript = n;
-      if (o.limits.max_array_elements < n * 40) o.limits.max_array_elements = n * 40;
-      if (o.limits.max_frequencies < n) o.limits.max_frequencies = n;
-      if (o.limits.max_fourier_terms < n) o.limits.max_fourier_terms = n;
-      if (o.limits.max_time_points < n) o.limits.max_time_points = n;
-    } else if (!a.empty() && a[0] == '-' && a != "-") {
-      r.error = "unknown option '" + a + "' (see --help)";
-      return r;
-    } else if (o.deck.empty()) {
-      o.deck = a;
-    } else {
-      r.error = "only one deck may be given ('" + o.deck + "' and '" + a + "')";
-      return r;
-    }
-  }
+  using namespace detail;
+  const CommandSyntax syntax{
+      {
+          flag({"-h", "--help"}, o.show_help),
+          flag({"--version"}, o.show_version),
+          text({"--output", "-o"}, o.output),
+          text({"--tapes"}, o.tapes),
+          text({"--json"}, o.json),
+          text({"--plots"}, o.plots),
+          flag({"--no-plots"}, o.no_plots),
+          flag({"--check"}, o.check),
+          flag({"--strict-limits"}, o.strict_limits),
+          flag({"--no-echo"}, o.no_echo),
+          choice<solve::ResponseMethod>({"--response-method"}, o.response_method,
+                                        {{"modal", solve::ResponseMethod::modal}, {"direct", solve::ResponseMethod::direct}}),
+          choice<SystemMethod>({"--system-method"}, o.system_method,
+                               {{"dense", SystemMethod::dense}, {"sparse", SystemMethod::sparse}}),
+          whole_number({"--least-damped"}, 0, 1e9, "whole number >= 0",
+                       [&](long n) {
+                         o.least_damped = static_cast<int>(n);
+                         least_damped_given = true;
+                       }),
+          whole_number({"--max-size"}, 1, 1e15, "positive whole number", [&](long n) { raise_limits(o.limits, n); }),
+      },
+      [&](const std::string& a) {
+        if (!o.deck.empty()) return "only one deck may be given ('" + o.deck + "' and '" + a + "')";
+        o.deck = a;
+        return std::string();
+      },
+      [](const std::string& a) { return "unknown option '" + a + "' (see --help)"; }};
+  r.error = parse_command_line(args, syntax);
+  if (!r.error.empty()) return r;
   if (least_damped_given && o.system_method != SystemMethod::sparse) {
     r.error = "--least-damped applies to --system-method sparse only (the dense method finds every mode)";
     return r;

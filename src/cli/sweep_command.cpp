@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "arg_values.hpp"
+#include "option_table.hpp"
 #include "dynalist/core/format.hpp"
 #include "dynalist/cli/sweep.hpp"
 #include "dynalist/cli/text_file.hpp"
@@ -25,49 +25,28 @@ std::string sweep_usage() {
 ParsedSweep parse_sweep_options(const std::vector<std::string>& args) {
   ParsedSweep p;
   auto& o = p.options;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string a = detail::option_name(args[i]);
-    auto value = [&](std::string& out) { return detail::take_value(args, i, a, out, p.error); };
-    std::string v;
-    if (args[i] == "-h" || args[i] == "--help") {
-      p.help = true;
-    } else if (a == "--from" || a == "--to" || a == "--tolerance") {
-      if (!value(v)) return p;
-      double d = 0;
-      if (!detail::parse_number(v, d)) {
-        p.error = a + " needs a number, not '" + v + "'";
-        return p;
-      }
-      (a == "--from" ? o.from : a == "--to" ? o.to : o.tolerance) = d;
-    } else if (a == "--steps" || a == "--threads") {
-      if (!value(v)) return p;
-      long n = 0;
-      if (!detail::parse_whole(v, a == "--steps" ? 1 : 0, 1e6, n)) {
-        p.error = a + " needs a " + (a == "--steps" ? "positive" : "non-negative") + " whole number, not '" + v + "'";
-        return p;
-      }
-      if (a == "--steps")
-        o.steps = static_cast<int>(n);
-      else
-        o.threads = static_cast<unsigned>(n);
-    } else if (a == "--json") {
-      if (!value(o.json)) return p;
-    } else if (a == "--csv") {
-      if (!value(o.csv)) return p;
-    } else if (a == "--plots") {
-      if (!value(o.plots)) return p;
-    } else if (args[i] == "--no-sensitivities") {
-      o.sensitivities = false;
-    } else if (!a.empty() && a[0] == '-') {
-      p.error = "unknown sweep option " + args[i];
-      return p;
-    } else if (o.deck.empty()) {
-      o.deck = a;
-    } else {
-      p.error = "more than one deck given ('" + o.deck + "' and '" + a + "')";
-      return p;
-    }
-  }
+  using namespace detail;
+  const CommandSyntax syntax{
+      {
+          flag({"-h", "--help"}, p.help),
+          number({"--from"}, o.from),
+          number({"--to"}, o.to),
+          number({"--tolerance"}, o.tolerance),
+          whole({"--steps"}, o.steps, 1, 1e6, "positive whole number"),
+          whole({"--threads"}, o.threads, 0, 1e6, "non-negative whole number"),
+          text({"--json"}, o.json),
+          text({"--csv"}, o.csv),
+          text({"--plots"}, o.plots),
+          flag({"--no-sensitivities"}, o.sensitivities, false),
+      },
+      [&](const std::string& a) {
+        if (!o.deck.empty()) return "more than one deck given ('" + o.deck + "' and '" + a + "')";
+        o.deck = a;
+        return std::string();
+      },
+      [](const std::string& a) { return "unknown sweep option " + a; }};
+  p.error = parse_command_line(args, syntax);
+  if (!p.error.empty()) return p;
   if (p.help) return p;
   if (o.deck.empty()) p.error = "no deck given";
   else if (!(o.tolerance > 0 && o.tolerance < 0.1)) p.error = "--tolerance must be between 0 and 0.1";

@@ -3,7 +3,7 @@
 
 #include <stdexcept>
 
-#include "arg_values.hpp"
+#include "option_table.hpp"
 #include "dynalist/cli/text_file.hpp"
 #include "dynalist/core/error.hpp"
 
@@ -23,40 +23,27 @@ ParsedTrainDeck parse_train_deck_options(const std::vector<std::string>& args) {
   ParsedTrainDeck p;
   auto& o = p.options;
   bool cars_given = false;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string a = detail::option_name(args[i]);
-    auto value = [&](std::string& v) { return detail::take_value(args, i, a, v, p.error); };
-    std::string v;
-    if (args[i] == "-h" || args[i] == "--help") {
-      p.help = true;
-    } else if (a == "--cars" || a == "--nfreq") {
-      long n = 0;
-      if (!value(v)) return p;
-      if (!detail::parse_whole(v, 1, 1e6, n)) {
-        p.error = a + " needs a positive whole number, not '" + v + "'";
-        return p;
-      }
-      (a == "--cars" ? o.cars : o.nfreq) = static_cast<int>(n);
-      cars_given = cars_given || a == "--cars";
-    } else if (a == "--coupler-stiffness" || a == "--coupler-damping" || a == "--car-length") {
-      if (!value(v)) return p;
-      double d = 0;
-      if (!detail::parse_number(v, d)) {
-        p.error = a + " needs a number, not '" + v + "'";
-        return p;
-      }
-      (a == "--coupler-stiffness" ? o.coupler_stiffness : a == "--coupler-damping" ? o.coupler_damping : o.car_length) = d;
-    } else if (args[i] == "--no-periodic") {
-      o.periodic = false;
-    } else if (args[i] == "--plots") {
-      o.plots = true;
-    } else if (a == "-o" || a == "--output") {
-      if (!value(p.output)) return p;
-    } else {
-      p.error = "unknown train-deck option or argument '" + args[i] + "'";
-      return p;
-    }
-  }
+  using namespace detail;
+  const auto unknown = [](const std::string& a) { return "unknown train-deck option or argument '" + a + "'"; };
+  const CommandSyntax syntax{
+      {
+          flag({"-h", "--help"}, p.help),
+          whole_number({"--cars"}, 1, 1e6, "positive whole number",
+                       [&](long n) {
+                         o.cars = static_cast<int>(n);
+                         cars_given = true;
+                       }),
+          whole({"--nfreq"}, o.nfreq, 1, 1e6, "positive whole number"),
+          number({"--coupler-stiffness"}, o.coupler_stiffness),
+          number({"--coupler-damping"}, o.coupler_damping),
+          number({"--car-length"}, o.car_length),
+          flag({"--no-periodic"}, o.periodic, false),
+          flag({"--plots"}, o.plots),
+          text({"--output", "-o"}, p.output),
+      },
+      unknown, unknown};
+  p.error = parse_command_line(args, syntax);
+  if (!p.error.empty()) return p;
   if (p.help) return p;
   if (!cars_given) {
     p.error = "--cars N is required";

@@ -55,6 +55,16 @@ TEST(Options, SystemMethodAndLeastDamped) {
   EXPECT_NE(usage_text().find("--system-method M"), std::string::npos);
 }
 
+// One table drives every command line: flags take no value, short names take no '='.
+TEST(Options, FlagsAndShortNamesAreMatchedExactly) {
+  EXPECT_EQ(parse_options({"--check=1", "d.dat"}).error, "unknown option '--check=1' (see --help)");
+  EXPECT_EQ(parse_options({"-o=x.lst", "d.dat"}).error, "unknown option '-o=x.lst' (see --help)");
+  EXPECT_EQ(parse_options({"--outputs=x", "d.dat"}).error, "unknown option '--outputs=x' (see --help)");
+  EXPECT_EQ(parse_options({"--tapes", "d.dat"}).error, "no deck given (see --help)");  // d.dat is --tapes' value
+  EXPECT_EQ(parse_options({"--max-size=1e6", "d.dat"}).options.limits.max_dimension, 1000000);
+  EXPECT_EQ(parse_options({"--max-size=1.5", "d.dat"}).error, "--max-size needs a positive whole number, not '1.5'");
+}
+
 TEST(Options, HelpAndVersionNeedNoDeck) {
   EXPECT_TRUE(parse_options({"--help"}).error.empty());
   EXPECT_TRUE(parse_options({"--version"}).options.show_version);
