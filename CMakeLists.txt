@@ -73,8 +73,10 @@ dynalist_stage(report DEPS dynalist_core dynalist_deck dynalist_model dynalist_s
 dynalist_stage(plot DEPS dynalist_core dynalist_solve PkgConfig::CAIRO)
 # Deck generators (an N-car train built the way a user would): writes deck text only.
 dynalist_stage(deckgen DEPS dynalist_core)
+# Listing comparison (`dynalist compare`, the golden tests): text and numbers only.
+dynalist_stage(compare)
 dynalist_stage(cli DEPS dynalist_core dynalist_deck dynalist_model dynalist_solve dynalist_request dynalist_datafile dynalist_report dynalist_plot
-  dynalist_deckgen)
+  dynalist_deckgen dynalist_compare)
 
 add_executable(dynalist app/main.cpp)
 target_link_libraries(dynalist PRIVATE dynalist_cli)
@@ -85,7 +87,7 @@ include(GoogleTest)
 file(GLOB support_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/support/*.cpp)
 add_library(dynalist_test_support STATIC ${support_srcs})
 target_include_directories(dynalist_test_support PUBLIC ${CMAKE_SOURCE_DIR}/tests)
-target_link_libraries(dynalist_test_support PUBLIC dynalist_options)
+target_link_libraries(dynalist_test_support PUBLIC dynalist_options dynalist_compare)
 # One unit-test executable per stage (tests/unit/<stage>/*_test.cpp).
 function(dynalist_tests stage)
   file(GLOB_RECURSE tsrcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/unit/${stage}/*_test.cpp)
@@ -112,6 +114,7 @@ dynalist_tests(datafile)
 dynalist_tests(report)
 dynalist_tests(plot)
 dynalist_tests(deckgen)
+dynalist_tests(compare)
 dynalist_tests(cli)
 
 # Whole-deck golden regressions and the bad-deck walk run the real executable.

@@ -11,6 +11,7 @@ std::string usage_text() {
   return R"(usage: dynalist [options] DECK
        dynalist sweep [sweep options] DECK   (critical-speed search: dynalist sweep --help)
        dynalist train-deck --cars N [-o FILE] (write an N-car train deck: dynalist train-deck --help)
+       dynalist compare OLD NEW              (two listings number by number: dynalist compare --help)
 
 Runs a DYNALIST II card deck: Segment 1 (components), 2 (edit the component data file),
 3 (synthesis and system modes) and 4 (response), as its stacked cases say.

@@ -5,6 +5,7 @@
 #include <new>
 #include <sstream>
 
+#include "dynalist/cli/compare_command.hpp"
 #include "dynalist/cli/driver.hpp"
 #include "dynalist/cli/listing_file.hpp"
 #include "dynalist/cli/options.hpp"
@@ -34,6 +35,8 @@ int run(int argc, char** argv, std::ostream& out, std::ostream& err) {
     return run_sweep_command(std::vector<std::string>(args.begin() + 1, args.end()), out, err);
   if (!args.empty() && args.front() == "train-deck")  // issue 9: N-car train decks (src/cli/train_deck_command.cpp)
     return run_train_deck_command(std::vector<std::string>(args.begin() + 1, args.end()), out, err);
+  if (!args.empty() && args.front() == "compare")  // listings number by number (src/cli/compare_command.cpp)
+    return run_compare_command(std::vector<std::string>(args.begin() + 1, args.end()), out, err);
   ParsedOptions parsed = parse_options(args);
   if (!parsed.error.empty()) {
     err << "dynalist: error: " << parsed.error << '\n';

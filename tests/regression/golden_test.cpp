@@ -1,5 +1,5 @@
 // Golden ("blessed") listings of the five sample decks, compared number by number to their
-// printed precision (tests/support/golden.hpp). After a reviewed change of the listing,
+// printed precision by the comparison `dynalist compare` runs (tests/support/golden.hpp). After a reviewed change of the listing,
 // re-bless with scripts/bless.sh and commit the new files with the change.
 #include <gtest/gtest.h>
 
@@ -17,8 +17,7 @@ void expect_golden(const std::string& stem, const std::string& listing) {
   ASSERT_TRUE(fs::exists(golden)) << golden << " is missing: run scripts/bless.sh";
   auto mismatches = compare_listings(read_file(golden.string()), listing);
   for (const auto& m : mismatches)
-    ADD_FAILURE() << stem << ".lst line " << m.line << ": " << m.reason << "\n  expected: " << m.expected
-                  << "\n  actual:   " << m.actual;
+    ADD_FAILURE() << stem << ".lst line " << m.line << " (new listing line " << m.new_line << "): " << m.reason;
 }
 
 TEST(Golden, SampleProblemsOneToThreeInOneTapesFolder) {
@@ -46,6 +45,9 @@ TEST(Golden, ComparisonCatchesAChangedDigit) {
   EXPECT_FALSE(compare_listings(" X = 1.021E+00\n", " X = 1.031E+00\n").empty());
   EXPECT_FALSE(compare_listings(" TAPE 10\n", " TAPE 11\n").empty());
   EXPECT_FALSE(compare_listings(" A\n", " A\n B\n").empty());
+  EXPECT_FALSE(compare_listings(" A\n ROW 1 .0\n ROW 2 .0\n", " A\n ROW 1 .0\n").empty());
+  EXPECT_FALSE(compare_listings(" DYNALIST II  -  PROGRAM CARD INPUT\n    1 TITLE\n\n A\n",
+                                " DYNALIST II  -  PROGRAM CARD INPUT\n    1 TITLF\n\n A\n").empty());
 }
 
 }  // namespace

@@ -2,106 +2,40 @@
 
 #include <sys/wait.h>
 
-#include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <fstream>
 #include <sstream>
+
+#include "dynalist/compare/listing_compare.hpp"
 
 namespace dynalist::testing {
 namespace {
 
-std::vector<std::string> split_lines(const std::string& s) {
-  std::vector<std::string> out;
-  std::istringstream in(s);
-  std::string line;
-  while (std::getline(in, line)) out.push_back(line);
-  return out;
-}
-
-std::vector<std::string> split_tokens(const std::string& s) {
-  std::vector<std::string> out;
-  std::string cur;
-  for (char c : s) {
-    if (c == ' ' || c == '\t' || c == ',' || c == '(' || c == ')' || c == '=') {
-      if (!cur.empty()) out.push_back(cur);
-      cur.clear();
-    } else {
-      cur.push_back(c);
-    }
-  }
-  if (!cur.empty()) out.push_back(cur);
-  return out;
-}
-
-// Parses a Fortran-printed number; returns false if the token is not one. `ulp` receives the
-// value of one unit in the last printed digit.
-bool parse_number(const std::string& t, double& value, double& ulp) {
-  if (t.empty()) return false;
-  std::size_t i = 0;
-  if (t[i] == '+' || t[i] == '-') ++i;
-  std::size_t digits_before = 0, digits_after = 0;
-  while (i < t.size() && std::isdigit(static_cast<unsigned char>(t[i]))) ++i, ++digits_before;
-  bool point = false;
-  if (i < t.size() && t[i] == '.') {
-    point = true;
-    ++i;
-    while (i < t.size() && std::isdigit(static_cast<unsigned char>(t[i]))) ++i, ++digits_after;
-  }
-  if (digits_before + digits_after == 0) return false;
-  int exponent = 0;
-  if (i < t.size()) {
-    if (t[i] != 'E' && t[i] != 'e' && t[i] != 'D' && t[i] != '+' && t[i] != '-') return false;
-    if (t[i] == 'E' || t[i] == 'e' || t[i] == 'D') ++i;
-    std::size_t start = i;
-    if (i < t.size() && (t[i] == '+' || t[i] == '-')) ++i;
-    std::size_t ed = 0;
-    while (i < t.size() && std::isdigit(static_cast<unsigned char>(t[i]))) ++i, ++ed;
-    if (ed == 0 || i != t.size()) return false;
-    exponent = std::atoi(t.substr(start).c_str());
-  }
-  std::string mant = t.substr(0, t.find_first_of("EeD", 1) == std::string::npos ? t.size() : t.find_first_of("EeD", 1));
-  // Exponent without E (e.g. 1.5-101): the mantissa ends before the exponent sign.
-  if (mant.size() > 1) {
-    auto s = mant.find_first_of("+-", 1);
-    if (s != std::string::npos) mant = mant.substr(0, s);
-  }
-  value = std::strtod(mant.c_str(), nullptr) * std::pow(10.0, exponent);
-  // Whole numbers (coordinate numbers, tape numbers, counts, degrees) must match exactly.
-  bool whole = !point && t.find_first_of("EeD") == std::string::npos && exponent == 0;
-  ulp = whole ? 0.0 : std::pow(10.0, exponent - static_cast<int>(point ? digits_after : 0));
-  return true;
+// The card-echo header (up to its first blank line), which the comparison ignores.
+std::string card_echo(const std::string& listing) {
+  const auto start = listing.find("PROGRAM CARD INPUT");
+  if (start == std::string::npos) return {};
+  const auto end = listing.find("\n\n", start);
+  return listing.substr(0, end == std::string::npos ? listing.size() : end);
 }
 
 }  // namespace
 
-std::vector<GoldenMismatch> compare_listings(const std::string& expected, const std::string& actual,
-                                             double digits_slack, double abs_floor) {
+std::vector<GoldenMismatch> compare_listings(const std::string& expected, const std::string& actual, double digits_slack) {
+  compare::Options options;
+  options.ulps = digits_slack;
+  options.complete = true;
   std::vector<GoldenMismatch> out;
-  auto e = split_lines(expected), a = split_lines(actual);
-  if (e.size() != a.size())
-    out.push_back({0, std::to_string(e.size()) + " lines", std::to_string(a.size()) + " lines", "line count differs"});
-  std::size_t n = std::min(e.size(), a.size());
-  for (std::size_t k = 0; k < n && out.size() < 50; ++k) {
-    auto te = split_tokens(e[k]), ta = split_tokens(a[k]);
-    if (te.size() != ta.size()) {
-      out.push_back({static_cast<int>(k + 1), e[k], a[k], "token count differs"});
-      continue;
+  if (card_echo(expected) != card_echo(actual)) out.push_back({1, 1, "the card echo differs"});
+  for (const auto& f : compare::compare_listings(expected, actual, options).findings) {
+    if (!f.is_difference()) continue;
+    std::string reason = f.section + (f.place.empty() ? "" : ", " + f.place) + ": ";
+    switch (f.kind) {
+      case compare::FindingKind::missing_in_new: reason += "not in the new listing"; break;
+      case compare::FindingKind::extra_in_new: reason += "only in the new listing"; break;
+      default: reason += "'" + f.old_text + "' vs '" + f.new_text + "'";
     }
-    for (std::size_t t = 0; t < te.size(); ++t) {
-      double ve, ue, va, ua;
-      bool ne = parse_number(te[t], ve, ue), na = parse_number(ta[t], va, ua);
-      if (ne && na) {
-        double tol = digits_slack * std::max(ue, ua);
-        if (std::fabs(ve - va) > std::max(tol, abs_floor)) {
-          out.push_back({static_cast<int>(k + 1), e[k], a[k], "number '" + te[t] + "' vs '" + ta[t] + "'"});
-          break;
-        }
-      } else if (te[t] != ta[t]) {
-        out.push_back({static_cast<int>(k + 1), e[k], a[k], "text '" + te[t] + "' vs '" + ta[t] + "'"});
-        break;
-      }
-    }
+    out.push_back({f.old_line, f.new_line, reason});
   }
   return out;
 }

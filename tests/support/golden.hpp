@@ -1,4 +1,5 @@
-// Golden ("blessed") listing comparison: numbers compared to their printed precision, text exactly.
+// Golden ("blessed") listing comparison: the same comparison as `dynalist compare --complete`
+// (dynalist/compare/listing_compare.hpp), with the golden listing as OLD.
 #pragma once
 #include <string>
 #include <vector>
@@ -6,16 +7,17 @@
 namespace dynalist::testing {
 
 struct GoldenMismatch {
-  int line = 0;  // 1-based line in the expected text
-  std::string expected, actual, reason;
+  int line = 0;      // 1-based line in the expected (golden) text; 0 when only the new listing has it
+  int new_line = 0;  // 1-based line in the new listing; 0 when it lacks the golden line
+  std::string reason;  // "SECTION, row/column: 'old' vs 'new'"
 };
 
-// Tokens that parse as numbers (Fortran forms like -0.18704E-01, 1.021E+00, .0, 450.0000, 2)
-// must agree within `digits_slack` units of their last printed digit (a mantissa printed with
-// 4 digits may differ by slack in the 4th), with a floor `abs_floor` for values that print as
-// near-zero noise. Whole numbers (no point, no exponent) and text must match exactly. Blank-line differences are not ignored.
+// Numbers must agree within `digits_slack` units of the last digit printed (a mantissa printed
+// with 4 digits may differ by the slack in the 4th); whole numbers (coordinates, counts, degrees)
+// and words exactly. Headings and rows of either listing that the other lacks are mismatches.
+// The card echo, which the comparison ignores, must be the same text.
 std::vector<GoldenMismatch> compare_listings(const std::string& expected, const std::string& actual,
-                                             double digits_slack = 2.0, double abs_floor = 0.0);
+                                             double digits_slack = 2.0);
 
 std::string read_file(const std::string& path);
 // Runs a shell command, captures stdout+stderr into `output`, returns the exit status.
