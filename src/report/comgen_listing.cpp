@@ -38,9 +38,10 @@ void banner(Listing& out, const char* title, double name) {
 }
 
 void size_lines(Listing& out, const model::ComponentModel& m) {
-  out.line(count_line("PHYSICAL RESPONSE COORDINATES (NU)", m.nu));
+  // Appendix C's order: the dynamic counts before the physical one.
   out.line(count_line("CONSTRAINED DYNAMIC DOF (NCON)", m.ncon));
   out.line(count_line("UNCONSTRAINED DYNAMIC DOF (NFREE)", m.nfree));
+  out.line(count_line("PHYSICAL RESPONSE COORDINATES (NU)", m.nu));
 }
 
 void node_tables(Listing& out, const deck::ComgenInput& c) {

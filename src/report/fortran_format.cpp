@@ -102,6 +102,13 @@ std::string fmt_1pe(double value, int w, int d) {
   return fit(s, w);
 }
 
+std::string fmt_f_fraction(double value, int d) {
+  const std::string narrow = fmt_f(value, d + (value < 0 ? 2 : 1), d);
+  if (narrow.find('*') == std::string::npos) return narrow;
+  const std::string wide = fmt_f(value, 24, d);
+  return wide.substr(std::min(wide.find_first_not_of(' '), wide.size()));
+}
+
 std::string fmt_f(double value, int w, int d) {
   if (!std::isfinite(value)) return fit(std::isnan(value) ? "NaN" : (value > 0 ? "Inf" : "-Inf"), w);
   // Exact decimal expansion, then round half away from zero at d decimals (see decompose).

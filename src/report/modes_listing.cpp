@@ -94,7 +94,7 @@ std::string principal_line(const std::vector<int>& principal) {
 
 std::string vector_row(int coordinate, cplx value) {
   return fmt_i(coordinate, 10) + std::string(8, ' ') + pad_left(fmt_1pe(value.real(), 13, 5), 15) +
-         pad_left(fmt_1pe(value.imag(), 13, 5), 15) + pad_left(fmt_f(std::abs(value), 8, 5), 20) +
+         pad_left(fmt_1pe(value.imag(), 13, 5), 15) + pad_left(fmt_f_fraction(std::abs(value), 5), 20) +
          pad_left(fmt_i(phase_degrees(value), 5), 13);
 }
 
@@ -152,7 +152,7 @@ void print_eigenvalue_table(Listing& out, const ModesListing& modes) {
     const ModeSummary& s = summary[static_cast<std::size_t>(group.front())];
     std::string line = fmt_i(++row, 8) + std::string(5, ' ') + pad_left(fmt_1pe(s.eigenvalue.real(), 12, 5), 14) +
                        pad_left(fmt_1pe(s.eigenvalue.imag(), 12, 5), 14) + pad_left(fmt_1pe(s.magnitude, 11, 4), 14) +
-                       pad_left(fmt_f(s.frequency_hz, 10, 3), 17) + pad_left(fmt_f(s.damping_ratio, 8, 3), 15) + "  ";
+                       pad_left(fmt_f(s.frequency_hz, 10, 3), 17) + pad_left(fmt_f_fraction(s.damping_ratio, 3), 15) + "  ";
     for (int p : s.principal_u) line += fmt_i(p, 4);
     out.line(line);
   }

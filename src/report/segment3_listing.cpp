@@ -36,7 +36,7 @@ void print_system_summary(Listing& out, const SystemSummary& s) {
   if (!row.empty()) out.line(row);
   out.blank();
   out.line(" THE EIGENVALUES ARE LISTED AS A GROUP, IN INCREASING");
-  out.line(" ORDER OF MAGNITUDE, AFTER THE EIGENVECTOR PRIORITIES.");
+  out.line(" ORDER OF MAGNITUDE, AFTER THE EIGENVECTOR PRINTOUTS.");
   out.line(" THE FREQUENCY AND DAMPING RATIO OF EACH EIGENVALUE IS");
   out.line(" ALSO PROVIDED.");
   out.blank();

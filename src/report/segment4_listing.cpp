@@ -16,10 +16,7 @@ std::string trim(const std::string& s) {
 }
 
 // Fd.d as the printout shows it: no leading zero below 1 (".20000"), widened when it does not fit.
-std::string f_number(double v, int d) {
-  const std::string narrow = fmt_f(v, d + 1, d);
-  return narrow.find('*') == std::string::npos ? narrow : trim(fmt_f(v, 24, d));
-}
+std::string f_number(double v, int d) { return fmt_f_fraction(v, d); }
 
 std::string coordinate_list(const std::vector<int>& zero_based) {
   std::string s;
@@ -115,7 +112,7 @@ void print_frequency(Listing& out, const Segment4Listing& w) {
 }
 
 // Coefficients, time history, RMS, extremes of one periodic curve.
-void print_series(Listing& out, const solve::PeriodicCurve& c, const std::string& what) {
+void print_coefficients(Listing& out, const solve::PeriodicCurve& c) {
   out.blank();
   out.line(" MODE      A (COS)       B (SIN)     MODE      A (COS)       B (SIN)");
   const Eigen::Index n = c.series.a.size();
@@ -128,9 +125,10 @@ void print_series(Listing& out, const solve::PeriodicCurve& c, const std::string
       row.clear();
     }
   }
-  out.blank();
-  out.line(" THE APPROXIMATED " + what + " OVER ONE PERIOD");
-  out.blank();
+}
+
+// The series summed over one period: its table, RMS and extremes.
+void print_over_period(Listing& out, const solve::PeriodicCurve& c, const std::string& what) {
   across(out, c.time.size(), 3, "         TIME    " + pad_left(what, 12) + "  ", [&](Eigen::Index k) {
     return "  " + s4_number(c.time(k), 13, 5) + s4_number(c.value(k), 14, 5) + "  ";
   });
@@ -159,7 +157,9 @@ void print_periodic(Listing& out, const Segment4Listing& w) {
              std::to_string(w.ntime) + " POINTS.");
     out.blank();
     across(out, rq.wave_time.size(), 3, "       TIME  EXCITATION  ", [&](Eigen::Index k) {
-      return "  " + s4_number(rq.wave_time(k), 10, 4) + s4_number(rq.wave(k), 12, 4) + "  ";
+      // Times in F as Appendix C prints them (".10000"); an exact zero as ".0".
+      const double t = rq.wave_time(k);
+      return "  " + (t == 0.0 ? s4_number(t, 10, 4) : pad_left(f_number(t, 5), 10)) + s4_number(rq.wave(k), 12, 4) + "  ";
     });
     out.blank();
   } else {
@@ -168,12 +168,23 @@ void print_periodic(Listing& out, const Segment4Listing& w) {
   }
   out.line(" THE PERIODIC EXCITATION IS BEING APPROXIMATED AS A FOURIER SERIES HAVING " + std::to_string(rq.nfour) +
            " TERMS.");
-  if (r.input_wave) print_series(out, *r.input_wave, "EXCITATION");
+  if (r.input_wave) {
+    print_coefficients(out, *r.input_wave);
+    out.blank();
+    out.line(" THE APPROXIMATED EXCITATION OVER ONE PERIOD");
+    out.blank();
+    print_over_period(out, *r.input_wave, "EXCITATION");
+  }
+  // Appendix C's order: the heading, the response over one period, then (as the manual's text
+  // promises) the response's Fourier coefficients.
   for (const solve::PeriodicCurve& c : r.periodic) {
     out.blank();
-    out.line(" " + response_kind_word(rq.kind) + ". RESPONSE TO THE PERIODIC INPUT AT COORDINATE " +
-             std::to_string(c.u + 1));
-    print_series(out, c, "RESPONSE");
+    out.line(" " + response_kind_word(rq.kind) + " RESPONSE AT COORDINATE " + std::to_string(c.u + 1) + " OVER ONE PERIOD");
+    out.blank();
+    print_over_period(out, c, "RESPONSE");
+    out.blank();
+    out.line(" THE FOURIER COEFFICIENTS OF THE RESPONSE AT COORDINATE " + std::to_string(c.u + 1));
+    print_coefficients(out, c);
   }
 }
 

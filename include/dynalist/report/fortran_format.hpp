@@ -15,6 +15,9 @@ std::string fmt_e(double value, int w, int d);       // Ew.d
 std::string fmt_1pe(double value, int w, int d);     // 1PEw.d
 std::string fmt_f(double value, int w, int d);       // Fw.d
 std::string fmt_i(long value, int w);                // Iw
+// F with d decimals as CDC printed a fraction: no leading zero below 1 (".184", "-.184"),
+// otherwise as narrow as it fits ("1.00000", "49.836"); unpadded.
+std::string fmt_f_fraction(double value, int d);
 std::string fmt_g(double value, int w, int d);       // Gw.d (F when 0.1 <= |x| < 10^d, else E)
 // "(-0.18704E-01, -0.36709E+00)"
 std::string fmt_complex(std::complex<double> value, int w, int d);

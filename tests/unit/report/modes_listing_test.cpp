@@ -62,7 +62,7 @@ TEST(ModesListing, VectorRowAmplitudeAndPhaseColumns) {
   EXPECT_EQ(row.substr(0, 10), "         2");
   EXPECT_EQ(row.substr(18, 15), pad_left("-3.07790E-03", 15));
   EXPECT_EQ(row.substr(33, 15), pad_left("1.02469E-03", 15));
-  EXPECT_EQ(row.substr(48, 20), pad_left("0.00324", 20));  // |u2| = 3.2440E-03
+  EXPECT_EQ(row.substr(48, 20), pad_left(".00324", 20));  // |u2| = 3.2440E-03, CDC style
   EXPECT_EQ(row.substr(68), "          162");
   // The scaled maximum: 1 + 0i, amplitude 1, phase 0.
   std::string unit = vector_row(10, cplx(1, 0));
@@ -111,7 +111,7 @@ TEST(ModesListing, Segment1OscillatorPrintsModesTraceAndTable) {
   EXPECT_EQ(im, "-9.37754E+00");
   EXPECT_EQ(mag, "9.4248E+00");
   EXPECT_EQ(freq, "1.492");
-  EXPECT_EQ(zeta, "0.100");
+  EXPECT_EQ(zeta, ".100");  // CDC style, as Appendix C prints it
   EXPECT_EQ(p1 + " " + p2, "2 1");
 }
 

@@ -79,7 +79,7 @@ TEST(Segment3Listing, SparseSystemSizesAndLeastDampedTable) {
   EXPECT_TRUE(has_line(lines, " NON-ZEROS OF THE REDUCED K, C, M ARE 80, 34, 20"));
   EXPECT_TRUE(has_line(lines, " *** LEAST-DAMPED SYSTEM EIGENVALUES ***"));
   // Appendix C's first system mode, one row per conjugate pair as the dense table prints it.
-  EXPECT_TRUE(has_line(lines, "       1       -8.15784E-01  -4.36749E+00    4.4430E+00            0.695          0.184    10  16  14"));
+  EXPECT_TRUE(has_line(lines, "       1       -8.15784E-01  -4.36749E+00    4.4430E+00            0.695           .184    10  16  14"));
   const nlohmann::json j = sparse_system_json(sp.summary, sizes, {&ld, &u});
   EXPECT_EQ(j["system_method"], "sparse");
   EXPECT_EQ(j["dof"], 16);
