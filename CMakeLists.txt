@@ -12,13 +12,17 @@ endif()
 option(DYNALIST_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(DYNALIST_WERROR "Treat warnings as errors" OFF)
 option(DYNALIST_BENCHMARKS "Build the Google Benchmark suite" ON)
+option(DYNALIST_TESTS "Build the unit and regression tests (needs GoogleTest)" ON)
+option(DYNALIST_PCH "Precompile the Eigen, JSON and standard headers every stage includes" OFF)
 option(DYNALIST_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 
 find_package(PkgConfig REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 find_package(nlohmann_json 3 REQUIRED)
-find_package(GTest REQUIRED)
+if(DYNALIST_TESTS)
+  find_package(GTest REQUIRED)
+endif()
 find_library(KLU_LIBRARY klu REQUIRED)
 find_library(AMD_LIBRARY amd REQUIRED)
 find_library(COLAMD_LIBRARY colamd REQUIRED)
@@ -43,6 +47,23 @@ endif()
 # Eigen: never let it print or abort on its own; we check .info() ourselves.
 target_compile_definitions(dynalist_options INTERFACE EIGEN_NO_DEBUG_PRINT)
 
+# Precompiled headers (DYNALIST_PCH, on in the main job): parsing Eigen's headers is most of the
+# compile time of the many translation units that include them (docs/performance.md, "Build
+# time"); one header precompiled by the core stage is reused by every stage and the executable
+# (they share compile options). Off by default: ccache does not cache PCH builds without extra
+# sloppiness settings, and developers' builds are mostly cache hits.
+function(dynalist_pch target)
+  if(NOT DYNALIST_PCH)
+    return()
+  endif()
+  if(target STREQUAL "dynalist_core")
+    target_precompile_headers(dynalist_core PRIVATE <Eigen/Dense> <Eigen/SparseCore> <nlohmann/json.hpp>
+      <algorithm> <complex> <functional> <map> <memory> <optional> <string> <string_view> <vector>)
+  else()
+    target_precompile_headers(${target} REUSE_FROM dynalist_core)
+  endif()
+endfunction()
+
 # One static library per pipeline stage; a stage links only the stages it may use.
 function(dynalist_stage name)
   cmake_parse_arguments(S "" "" "DEPS" ${ARGN})
@@ -56,6 +77,9 @@ function(dynalist_stage name)
   add_library(dynalist_${name} STATIC ${srcs})
   target_include_directories(dynalist_${name} PUBLIC ${CMAKE_SOURCE_DIR}/include)
   target_link_libraries(dynalist_${name} PUBLIC dynalist_options ${S_DEPS})
+  if(name STREQUAL "core" OR "dynalist_core" IN_LIST S_DEPS)  # the header needs core's include paths
+    dynalist_pch(dynalist_${name})
+  endif()
 endfunction()
 
 find_package(Threads REQUIRED)
@@ -80,53 +104,93 @@ dynalist_stage(cli DEPS dynalist_core dynalist_deck dynalist_model dynalist_solv
 
 add_executable(dynalist app/main.cpp)
 target_link_libraries(dynalist PRIVATE dynalist_cli)
+dynalist_pch(dynalist)
 
-enable_testing()
-include(GoogleTest)
+# Installation: the program on the PATH, its manual page and the documentation; CPack makes a
+# .deb of the same files (cpack -G DEB in the build folder).
+include(GNUInstallDirs)
+add_executable(dynalist_man_page app/man_page.cpp)
+target_link_libraries(dynalist_man_page PRIVATE dynalist_cli)
+dynalist_pch(dynalist_man_page)
+# The page is generated from the option text --help prints (dynalist/cli/man_page.hpp).
+add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/dynalist.1
+  COMMAND dynalist_man_page ${CMAKE_INSTALL_DOCDIR} > ${CMAKE_BINARY_DIR}/dynalist.1
+  DEPENDS dynalist_man_page VERBATIM)
+add_custom_target(man_page ALL DEPENDS ${CMAKE_BINARY_DIR}/dynalist.1)
+install(TARGETS dynalist RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES ${CMAKE_BINARY_DIR}/dynalist.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+install(FILES README.md LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs)
+install(DIRECTORY decks/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/decks)
+
+set(CPACK_PACKAGE_NAME dynalist)
+set(CPACK_PACKAGE_VENDOR "dynalist")
+set(CPACK_PACKAGE_CONTACT "dynalist maintainers")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY
+  "DYNALIST II (FRA 1976): stability and dynamic response of linear rail vehicle systems")
+set(CPACK_RESOURCE_FILE_LICENSE ${CMAKE_SOURCE_DIR}/LICENSE)
+set(CPACK_GENERATOR DEB)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)  # Depends: from the libraries the binary links
+include(CPack)
+
 # Shared test helpers (golden listing comparison, running the executable).
 file(GLOB support_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/support/*.cpp)
 add_library(dynalist_test_support STATIC ${support_srcs})
 target_include_directories(dynalist_test_support PUBLIC ${CMAKE_SOURCE_DIR}/tests)
 target_link_libraries(dynalist_test_support PUBLIC dynalist_options dynalist_compare)
-# One unit-test executable per stage (tests/unit/<stage>/*_test.cpp).
-function(dynalist_tests stage)
-  file(GLOB_RECURSE tsrcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/unit/${stage}/*_test.cpp)
-  if(tsrcs)
-    add_executable(${stage}_tests ${tsrcs})
-    target_include_directories(${stage}_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
-    target_link_libraries(${stage}_tests PRIVATE dynalist_${stage} dynalist_test_support GTest::gtest_main ${ARGN})
-    target_compile_definitions(${stage}_tests PRIVATE DYNALIST_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-    if(stage STREQUAL "cli")
-      # Only the cli tests run the executable; naming it elsewhere would make every stage's
-      # tests wait for the whole program to build.
-      target_compile_definitions(${stage}_tests PRIVATE DYNALIST_BINARY="$<TARGET_FILE:dynalist>")
-      add_dependencies(${stage}_tests dynalist)
+# The tests need GoogleTest; the main job (scripts/main-job.sh) builds without them.
+if(DYNALIST_TESTS)
+  enable_testing()
+  include(GoogleTest)
+  # One unit-test executable per stage (tests/unit/<stage>/*_test.cpp).
+  function(dynalist_tests stage)
+    file(GLOB_RECURSE tsrcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/unit/${stage}/*_test.cpp)
+    if(tsrcs)
+      add_executable(${stage}_tests ${tsrcs})
+      target_include_directories(${stage}_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+      target_link_libraries(${stage}_tests PRIVATE dynalist_${stage} dynalist_test_support GTest::gtest_main ${ARGN})
+      target_compile_definitions(${stage}_tests PRIVATE DYNALIST_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+      if(stage STREQUAL "cli")
+        # Only the cli tests run the executable; naming it elsewhere would make every stage's
+        # tests wait for the whole program to build.
+        target_compile_definitions(${stage}_tests PRIVATE DYNALIST_BINARY="$<TARGET_FILE:dynalist>")
+        add_dependencies(${stage}_tests dynalist)
+      endif()
+      gtest_discover_tests(${stage}_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60)
     endif()
-    gtest_discover_tests(${stage}_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60)
-  endif()
-endfunction()
-dynalist_tests(core)
-dynalist_tests(deck)
-dynalist_tests(model)
-dynalist_tests(solve)
-dynalist_tests(request)
-dynalist_tests(datafile)
-dynalist_tests(report)
-dynalist_tests(plot)
-dynalist_tests(deckgen)
-dynalist_tests(compare)
-dynalist_tests(cli)
+  endfunction()
+  dynalist_tests(core)
+  dynalist_tests(deck)
+  dynalist_tests(model)
+  dynalist_tests(solve)
+  dynalist_tests(request)
+  dynalist_tests(datafile)
+  dynalist_tests(report)
+  dynalist_tests(plot)
+  dynalist_tests(deckgen)
+  dynalist_tests(compare)
+  dynalist_tests(cli)
 
-# Whole-deck golden regressions and the bad-deck walk run the real executable.
-file(GLOB_RECURSE regression_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/regression/*.cpp)
-if(regression_srcs)
-  add_executable(regression_tests ${regression_srcs})
-  target_include_directories(regression_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
-  target_link_libraries(regression_tests PRIVATE dynalist_cli dynalist_test_support GTest::gtest_main)
-  target_compile_definitions(regression_tests PRIVATE
-    DYNALIST_SOURCE_DIR="${CMAKE_SOURCE_DIR}" DYNALIST_BINARY="$<TARGET_FILE:dynalist>")
-  add_dependencies(regression_tests dynalist)
-  gtest_discover_tests(regression_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60)
+  # Whole-deck golden regressions and the bad-deck walk run the real executable.
+  file(GLOB_RECURSE regression_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/regression/*.cpp)
+  if(regression_srcs)
+    add_executable(regression_tests ${regression_srcs})
+    target_include_directories(regression_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+    target_link_libraries(regression_tests PRIVATE dynalist_cli dynalist_test_support GTest::gtest_main)
+    target_compile_definitions(regression_tests PRIVATE
+      DYNALIST_SOURCE_DIR="${CMAKE_SOURCE_DIR}" DYNALIST_BINARY="$<TARGET_FILE:dynalist>")
+    add_dependencies(regression_tests dynalist)
+    gtest_discover_tests(regression_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60)
+  endif()
+
+  # `cmake --install` into a staging folder (DESTDIR), then the installed program on a sample deck.
+  add_test(NAME install.staged_program_runs_sample1
+    COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+      -DSTAGE=${CMAKE_BINARY_DIR}/install-test -DPREFIX=${CMAKE_INSTALL_PREFIX}
+      -DBINDIR=${CMAKE_INSTALL_BINDIR} -DMANDIR=${CMAKE_INSTALL_MANDIR} -DDOCDIR=${CMAKE_INSTALL_DOCDIR}
+      -DBUILT=$<TARGET_FILE:dynalist> -P ${CMAKE_SOURCE_DIR}/tests/install/install_test.cmake)
 endif()
 
 if(DYNALIST_BENCHMARKS)

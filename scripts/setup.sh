@@ -1,11 +1,28 @@
 #!/usr/bin/env bash
-# Installs what is missing (Debian 12 packages), then configures and builds into build/.
+# Installs what is missing (Debian 12 packages), then configures and builds.
 # Usage: scripts/setup.sh [extra cmake -D options]
+#   everything (the test command): every target into ${DYNALIST_BUILD_DIR:-build}, RelWithDebInfo;
+#   scripts/setup.sh --main-job: only the packages and the `dynalist` target the main job runs,
+#     a Release build (no debug information) with precompiled headers in
+#     ${DYNALIST_MAIN_BUILD_DIR:-build-main}.
+# Prints what each step took (packages, configure, compile) on standard error.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
+main_job=0
+if [ "${1:-}" = --main-job ]; then
+  main_job=1
+  shift
+fi
+
+now() { date +%s.%N; }
+took() { awk -v a="$1" -v b="$(now)" 'BEGIN { printf "%.1f s", b - a }'; }
+
+# What the program needs to build and run; the tests and benchmarks need two more.
 packages=(build-essential cmake pkg-config libeigen3-dev libsuitesparse-dev libcairo2-dev
-          nlohmann-json3-dev libgtest-dev libbenchmark-dev libopenblas-dev liblapacke-dev)
+          nlohmann-json3-dev libopenblas-dev liblapacke-dev)
+((main_job)) || packages+=(libgtest-dev libbenchmark-dev)
+t=$(now)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -17,7 +34,22 @@ if ((${#missing[@]})); then
   $sudo_cmd apt-get update -qq
   DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
+echo "setup: packages $(took "$t")" >&2
 
-build_dir=${DYNALIST_BUILD_DIR:-build}
-cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=${DYNALIST_BUILD_TYPE:-RelWithDebInfo} "$@" >/dev/null
-cmake --build "$build_dir" -j"$(nproc)"
+if ((main_job)); then
+  build_dir=${DYNALIST_MAIN_BUILD_DIR:-build-main}
+  # -O2 as in the test build (GCC 12's -O3 adds compile time and false -Wrestrict warnings).
+  config=(-DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=-O2 -DNDEBUG" -DDYNALIST_PCH=ON
+          -DDYNALIST_TESTS=OFF -DDYNALIST_BENCHMARKS=OFF)
+  targets=(--target dynalist)
+else
+  build_dir=${DYNALIST_BUILD_DIR:-build}
+  config=(-DCMAKE_BUILD_TYPE=${DYNALIST_BUILD_TYPE:-RelWithDebInfo})
+  targets=()
+fi
+t=$(now)
+cmake -S . -B "$build_dir" "${config[@]}" "$@" >/dev/null
+echo "setup: configure $(took "$t")" >&2
+t=$(now)
+cmake --build "$build_dir" -j"$(nproc)" "${targets[@]}"
+echo "setup: compile $(took "$t")" >&2
