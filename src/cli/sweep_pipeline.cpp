@@ -13,22 +13,6 @@
 namespace dynalist::cli {
 namespace {
 
-model::ComponentModel build_component(const deck::Case& c, Diagnostics& diags) {
-  const deck::GroupValues& compo = *c.group;
-  const deck::GroupValues* update = c.update ? &*c.update : nullptr;
-  const long igen = compo.integer("IGEN");
-  if (igen == 0) return model::build_direct(compo, update, diags);
-  if (igen == 1) {
-    if (!c.comgen) throw InputError(compo.loc_of("IGEN"), "IGEN=1 but no COMGEN cards follow COMPO");
-    return model::build_comgen(compo, *c.comgen, update, diags).model;
-  }
-  if (igen == 2 || igen == 3) {
-    if (!c.train) throw InputError(compo.loc_of("IGEN"), "IGEN=" + std::to_string(igen) + " but no TRAIN cards follow COMPO");
-    return model::build_train(compo, *c.train, diags);
-  }
-  throw InputError(compo.loc_of("IGEN"), "IGEN must be 0, 1, 2 or 3, not " + std::to_string(igen));
-}
-
 // Runs the cases up to the last Segment 3 case and synthesises it (no system eigenproblem).
 DeckSystem assemble(const std::vector<deck::Case>& cases, Diagnostics& diags) {
   int last3 = -1;
@@ -45,7 +29,7 @@ DeckSystem assemble(const std::vector<deck::Case>& cases, Diagnostics& diags) {
     if (c.ntype == 1) {
       if (c.start.integer("NEWTAP") == 0) cdf.clear();
       solve::ComponentData data;
-      data.model = build_component(c, diags);
+      data.model = model::build_component(c, diags).model;
       for (const auto& existing : cdf)
         if (model::same_name(existing.model.name, data.model.name))
           throw InputError(c.group->loc_of("COMNAM"),

@@ -8,6 +8,7 @@
 
 #include "dynalist/core/error.hpp"
 #include "dynalist/core/limits.hpp"
+#include "dynalist/deck/deck.hpp"
 #include "dynalist/deck/fixed_inputs.hpp"
 #include "dynalist/deck/group_values.hpp"
 #include "dynalist/model/component.hpp"
@@ -21,7 +22,7 @@ namespace dynalist::model {
 ComponentModel build_direct(const deck::GroupValues& compo, const deck::GroupValues* update, Diagnostics& diags,
                             const SizeLimits& limits = {});
 
-// The component eigenproblem's first-order matrix is E = diag(I, M_ff) (formulation.md), solved by a
+// The component eigenproblem's first-order matrix is E = diag(I, M_ff) (docs/theory.md), solved by a
 // full-pivot LU that treats a pivot as zero below 2 NFREE eps times the largest one (Eigen's rank
 // rule). A free mass term >= 1 / (2 NFREE eps) therefore makes the unit block look singular, and a
 // decoupled diagonal term <= 2 NFREE eps x max(1, largest term) looks like zero: E is then reported
@@ -56,7 +57,17 @@ ComgenResult build_comgen(const deck::GroupValues& compo, const deck::ComgenInpu
 // IGEN=2 (8-DOF truck) / IGEN=3 (14-DOF car); PHI = identity. Ordering in docs/train-models.md.
 ComponentModel build_train(const deck::GroupValues& compo, const deck::TrainInput& cards, Diagnostics& diags);
 
-// Wheelset element (formulation.md): adds creep damping and asymmetric creep stiffness to the
+// A Segment 1 case (NTYPE=1) -> its component: build_direct (IGEN=0, NU/NCON/NFREE held to
+// limits), build_comgen (1) or build_train (2, 3), then the mass-scale check for generated
+// matrices (an InputError at the COMPO group). The deck reader has checked IGEN and read the
+// COMGEN or TRAIN cards it asks for. Used by Segment 1 and by the speed sweep alike.
+struct CaseComponent {
+  ComponentModel model;
+  std::optional<ComgenResult> comgen;  // IGEN=1: what COMGEN derived, for its printout
+};
+CaseComponent build_component(const deck::Case& c, Diagnostics& diags, const SizeLimits& limits = {});
+
+// Wheelset element (docs/theory.md): adds creep damping and asymmetric creep stiffness to the
 // 2x2 (y, theta-z) block at one node. Shared by COMGEN and TRAIN.
 struct WheelsetTerms {
   double c_yy = 0, c_psipsi = 0, k_ypsi = 0, k_psiy = 0;

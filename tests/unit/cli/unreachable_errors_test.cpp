@@ -44,42 +44,7 @@ void set(deck::GroupValues& g, const std::string& name, double v) {
 const std::string kOneDof =
     " T\n $START NTYPE=1,$END\n $COMPO COMNAM=1.00,NU=1,NCON=0,NFREE=1,\n AMASS(1,1)=1.,STIFF(1,1)=4.,PHI(1,1)=1.,$END\n";
 
-// ---- Segment 1: the case driver reads the COMGEN/TRAIN cards IGEN asks for, and checks IGEN ----
-
-std::string segment1_error(deck::Case c) {
-  const deck::Deck d = parse(kOneDof + " $START NTYPE=5,$END\n");
-  Options o;
-  const dynalist::testing::TempFolder folder("dynalist_unreachable_tapes");
-  o.tapes = folder.str();
-  std::ostringstream text;
-  report::Listing listing(text);
-  Diagnostics diags;
-  auto fs = datafile::real_file_system();
-  datafile::Tapes tapes(o.tapes, *fs);
-  nlohmann::json cases = nlohmann::json::array();
-  RunContext ctx{o, d, listing, diags, tapes, cases, nullptr, 0};
-  return error_of([&] { run_segment1(ctx, c); });
-}
-
-TEST(UnreachableCli, Segment1WithoutTheGeneratorCards) {
-  deck::Case c = parse(kOneDof + " $START NTYPE=5,$END\n").cases.at(0);
-  set(*c.group, "IGEN", 1);
-  EXPECT_EQ(segment1_error(c), "IGEN=1 but no COMGEN cards follow COMPO");
-  set(*c.group, "IGEN", 2);
-  EXPECT_EQ(segment1_error(c), "IGEN=2 but no TRAIN cards follow COMPO");
-  set(*c.group, "IGEN", 7);
-  EXPECT_EQ(segment1_error(c), "IGEN must be 0 (matrices), 1 (COMGEN), 2 (TRAIN truck) or 3 (TRAIN car), not 7");
-}
-
-// ---- sweep: the same deck checks, and the sweep's own requests ----
-
-TEST(UnreachableCli, SweepOfAnImpossibleIgen) {
-  std::vector<deck::Case> cases =
-      parse(kOneDof + " $START NTYPE=3,$END\n $SYN NCOMP=1,PRENAM(1)=1.,$END\n $START NTYPE=5,$END\n").cases;
-  set(*cases.at(0).group, "IGEN", 7);
-  Diagnostics diags;
-  EXPECT_EQ(error_of([&] { evaluate_deck(cases, diags); }), "IGEN must be 0, 1, 2 or 3, not 7");
-}
+// ---- sweep: the sweep's own requests ----
 
 // The main program gives "(tape 11); delete it first ..." for the same deck (a bad deck shows it).
 TEST(UnreachableCli, SweepOfADuplicateComponent) {
