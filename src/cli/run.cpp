@@ -31,9 +31,9 @@ nlohmann::json diagnostics_json(const Diagnostics& diags) {
 
 int run(int argc, char** argv, std::ostream& out, std::ostream& err) {
   std::vector<std::string> args(argv + 1, argv + argc);
-  if (!args.empty() && args.front() == "sweep")  // issue 10: `dynalist sweep ...` (src/cli/sweep_command.cpp)
+  if (!args.empty() && args.front() == "sweep")  // `dynalist sweep ...` (src/cli/sweep_command.cpp)
     return run_sweep_command(std::vector<std::string>(args.begin() + 1, args.end()), out, err);
-  if (!args.empty() && args.front() == "train-deck")  // issue 9: N-car train decks (src/cli/train_deck_command.cpp)
+  if (!args.empty() && args.front() == "train-deck")  // N-car train decks (src/cli/train_deck_command.cpp)
     return run_train_deck_command(std::vector<std::string>(args.begin() + 1, args.end()), out, err);
   if (!args.empty() && args.front() == "compare")  // listings number by number (src/cli/compare_command.cpp)
     return run_compare_command(std::vector<std::string>(args.begin() + 1, args.end()), out, err);

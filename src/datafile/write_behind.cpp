@@ -1,5 +1,5 @@
-// Tape writes in the background: the run goes on while the temporary file is fsynced and renamed.
-// Sample Problem 1 spends about 4 ms of its ~20 ms waiting on those fsyncs (docs/performance.md).
+// Tape writes in the background: the run goes on while the temporary file is fsynced and renamed
+// (the fsyncs are a large share of a short run's time; docs/performance.md has the measurements).
 #include <condition_variable>
 #include <deque>
 #include <exception>

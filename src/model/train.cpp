@@ -44,7 +44,7 @@ void add_truck(const deck::TrainInput& in, const WheelsetTerms& w, const Row& at
                 in.wheelset_lateral_stiffness.value, in.wheelset_lateral_damping.value);
     add_element(damp, stiff, unit(n, frame_psi) - unit(n, wpsi[s]), in.wheelset_yaw_stiffness.value,
                 in.wheelset_yaw_damping.value);
-    // Creep forces at the wheelset (formulation.md).
+    // Creep forces at the wheelset (docs/theory.md).
     damp(wy[s], wy[s]) += w.c_yy;
     damp(wpsi[s], wpsi[s]) += w.c_psipsi;
     stiff(wy[s], wpsi[s]) += w.k_ypsi;

@@ -1,4 +1,4 @@
-// The lateral wheelset element of formulation.md (creep forces, no gravitational stiffness).
+// The lateral wheelset element of docs/theory.md (creep forces, no gravitational stiffness).
 #include <string>
 
 #include "dynalist/model/builders.hpp"

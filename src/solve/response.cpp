@@ -1,7 +1,7 @@
 // Segment 4: frequency, PSD, sine and periodic response at the LOOK
 // coordinates, by modal superposition (with the static correction for truncated
 // mode sets) or by the direct sparse solve of the assembled system
-// (formulation.md, "M.D.F. contents and Segment 4").
+// (docs/theory.md, "M.D.F. contents and Segment 4").
 #include "dynalist/solve/response.hpp"
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// Segment 3 assembly (formulation.md): per component z = [p_c ; p_c' ; eta], projected with
+// Segment 3 assembly (docs/theory.md): per component z = [p_c ; p_c' ; eta], projected with
 // L = blockdiag(I, X_r); constraints G u = 0 eliminate the KDEP coordinates (z = B w) and
 // W^T removes the constraint forces, W^T S = 0. With no modes this is Direct Sub-Systems.
 #include <Eigen/LU>

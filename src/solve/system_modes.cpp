@@ -1,5 +1,5 @@
 // System modes of the synthesised model and the M.D.F. contents
-// (formulation.md, Segment 3/4): P row k = chi_k^T (force_to_state) / a_k with
+// (docs/theory.md, Segment 3/4): P row k = chi_k^T (force_to_state) / a_k with
 // a_k = chi_k^T E psi_k.
 #include <cmath>
 #include <vector>

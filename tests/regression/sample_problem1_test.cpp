@@ -1,5 +1,4 @@
-// Sample Problem 1 end to end against Appendix C of the manual, as de-noised in
-// shared/notes/appendix-c.md: component matrices, the system eigenvalue table, eigenvalue 31,
+// Sample Problem 1 end to end against Appendix C of the manual: component matrices, the system eigenvalue table, eigenvalue 31,
 // eigenvector 1's scaling, the trace, the wheelset forces, the frequency response at u10 and the
 // periodic input summary. Numbers are compared at the precision the 1976 printout gives them.
 #include <gtest/gtest.h>

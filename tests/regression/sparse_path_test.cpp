@@ -151,7 +151,7 @@ TEST(SparsePath, FiveCarTrainAgreesWithTheDenseModalPath) {
 TEST(SparsePath, TenCarTrainAgreesWithTheDenseModalPath) {
   TempFolder work("sparse_train10m");
   const TrainRuns r = run_train(10, "", work);
-  // The issue asks 1e-6; 1e-8 also catches a cluster that leaves its neighbourhood out (4e-8).
+  // 1e-6 would do for the response curves; 1e-8 also catches a cluster that leaves its neighbourhood out (4e-8).
   expect_same_curves(r, 1e-8, deckgen::TrainDeckOptions{}.nfreq);
   ASSERT_TRUE(r.dense3);
   const auto& blocks = (*r.dense3)["near_defective_blocks"];

@@ -1,7 +1,6 @@
 // The -o listing file. Written through a 256 KiB buffer into the file in place and cut to its
-// length when closed, instead of truncating it on open: on ext4, truncating the last run's
-// listing took about 1 ms of Sample Problem 1's 17 ms. Pipes and devices (-o /dev/stdout) work
-// as before.
+// length when closed, instead of truncating it on open (truncating the last run's listing is slow
+// on ext4; docs/performance.md). Pipes and devices (-o /dev/stdout) work as before.
 #pragma once
 #include <streambuf>
 #include <string>

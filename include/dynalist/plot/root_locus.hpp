@@ -1,4 +1,4 @@
-// Plots of a speed sweep (issue 10): root locus (Re vs Im, points coloured by velocity, colour
+// Plots of a speed sweep (`dynalist sweep`): root locus (Re vs Im, points coloured by velocity, colour
 // bar, imaginary axis marked) and damping ratio vs speed, one page each, into a PlotSink.
 #pragma once
 #include <optional>

@@ -1,4 +1,4 @@
-// Segment 1: complex modes of one component, free partition only (formulation.md).
+// Segment 1: complex modes of one component, free partition only (docs/theory.md).
 #pragma once
 #include <string>
 #include <vector>

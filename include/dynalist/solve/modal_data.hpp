@@ -1,5 +1,5 @@
 // What the modal data file (M.D.F., TAPE12) holds: all Segment 4 needs
-// (formulation.md, manual Figure 3), for a single component (Segment 1) or a
+// (docs/theory.md, manual Figure 3), for a single component (Segment 1) or a
 // synthesised system (Segment 3).
 #pragma once
 #include <string>

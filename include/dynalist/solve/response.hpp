@@ -1,5 +1,5 @@
 // Segment 4: response of the system on the M.D.F. to forces applied at u-coordinates
-// (Appendix A, formulation.md).
+// (Appendix A, docs/theory.md).
 #pragma once
 #include <optional>
 #include <string>

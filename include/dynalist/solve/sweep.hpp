@@ -1,4 +1,4 @@
-// Speed sweep of a system's modes (issue 10): the modes at each velocity, tracked across the
+// Speed sweep of a system's modes (`dynalist sweep`): the modes at each velocity, tracked across the
 // sweep by eigenvector correlation (MAC on the u-vectors, Hungarian assignment) so crossing
 // modes keep their identity, and the critical (hunting) speed refined by bisection.
 // Pure numerics: the caller supplies how to solve the system at a velocity.

@@ -1,4 +1,4 @@
-// Segment 2 (editing the C.D.F.) and Segment 3 (synthesis), formulation.md.
+// Segment 2 (editing the C.D.F.) and Segment 3 (synthesis), docs/theory.md.
 #pragma once
 #include <string>
 #include <vector>

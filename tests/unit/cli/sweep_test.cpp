@@ -65,7 +65,7 @@ std::string wheelset_deck(const Wheelset& w, double velocity = 100) {
   return d.str();
 }
 
-// Hurwitz determinant of det(M s^2 + C s + K) for the wheelset of formulation.md:
+// Hurwitz determinant of det(M s^2 + C s + K) for the wheelset of docs/theory.md:
 // C = diag(2f/V, 2f L0^2/V), K = [[ky, -2f], [2 f lambda L0 / r0, kpsi]].
 double hurwitz(const Wheelset& w, double v) {
   const double a = 2 * w.f / v, b = 2 * w.f * w.l0 * w.l0 / v;

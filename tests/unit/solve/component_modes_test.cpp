@@ -114,7 +114,7 @@ TEST(ComponentModes, TwoDofSymmetricMatchesCharacteristicRoots) {
 
 TEST(ComponentModes, NonSymmetricWheelsetLikeMatchesExplicitQuartic) {
   // Lateral y and yaw psi of a wheelset on a spring: creep damping, asymmetric creep stiffness
-  // (formulation.md): C = diag(2f/V, 2 f L0^2/V), K = [[ky, -2f], [2 f lam L0/r0, kpsi]].
+  // (docs/theory.md): C = diag(2f/V, 2 f L0^2/V), K = [[ky, -2f], [2 f lam L0/r0, kpsi]].
   const double f = 3e6, V = 450, L0 = 2.5, lam = 0.025, r0 = 4.0 / 3.0;
   Mat m(2, 2), c(2, 2), k(2, 2);
   m << 60, 0, 0, 290;
