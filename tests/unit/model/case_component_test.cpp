@@ -16,7 +16,7 @@ deck::Case first_case(const std::string& text) {
 
 const std::string kTwoDof =
     " T\n $START NTYPE=1,$END\n $COMPO COMNAM=1.00,NU=2,NCON=0,NFREE=2,\n"
-    " AMASS(1,1)=2.,AMASS(2,2)=3.,STIFF(1,1)=4.,STIFF(2,2)=5.,PHI(1,1)=1.,PHI(2,2)=1.,$END\n $START NTYPE=5,$END\n";
+    " AMASS(1,1)=2.,AMASS(2,2)=3.,STIFF(1,1)=4.,STIFF(2,2)=5.,\n PHI(1,1)=1.,PHI(2,2)=1.,$END\n $START NTYPE=5,$END\n";
 
 TEST(BuildComponent, MatricesAreTheDirectBuildersForIgen0) {
   const deck::Case c = first_case(kTwoDof);
