@@ -97,7 +97,7 @@ void solve_real_whole(benchmark::State& state, solve::EigenBackend backend) {
   std::string ran;
   for (auto _ : state) {
     const solve::EigenResult r = solve::solve_real(p.e, p.f, "bench", o);
-    ran = r.backend;
+    ran = solve::backend_name(r.used);
     benchmark::DoNotOptimize(r.modes.left.data());
   }
   state.SetLabel(ran);
@@ -151,7 +151,7 @@ void solve_complex_whole(benchmark::State& state, solve::EigenBackend backend) {
   std::string ran;
   for (auto _ : state) {
     const solve::EigenResult r = solve::solve_complex(p.e, p.f, "bench", o);
-    ran = r.backend;
+    ran = solve::backend_name(r.used);
     benchmark::DoNotOptimize(r.modes.left.data());
   }
   state.SetLabel(ran);
@@ -182,8 +182,8 @@ struct Register {
     const bool large = large_env && std::string(large_env) == "1";
     benchmark::AddCustomContext("openblas_core", openblas_get_corename());
     benchmark::AddCustomContext("openblas_threads", std::to_string(openblas_get_num_threads()));
-    benchmark::AddCustomContext("dynalist_lapack_crossover_real", std::to_string(solve::kLapackCrossoverReal));
-    benchmark::AddCustomContext("dynalist_lapack_crossover_complex", std::to_string(solve::kLapackCrossoverComplex));
+    benchmark::AddCustomContext("dynalist_lapack_crossover_real", std::to_string(solve::kLapackFromReal));
+    benchmark::AddCustomContext("dynalist_lapack_crossover_complex", std::to_string(solve::kLapackFromComplex));
     using B = solve::EigenBackend;
     for (int masses : {16, 50, 100, 200, 400, 800, 1600}) {
       const bool eigen_ok = large || masses < 800;

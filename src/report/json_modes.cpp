@@ -25,7 +25,6 @@ nlohmann::json modes_json(const solve::EigenResult& eigen, const CMat& u_vectors
   j["trace"] = pair(eigen.trace);
   j["diagonalizes"] = eigen.diagonalizes;
   j["off_diagonal"] = number(eigen.off_diagonal);
-  j["off_diagonal_exact"] = eigen.off_diagonal_exact;
   j["condition"] = number(eigen.condition);
   nlohmann::json u = nlohmann::json::array(), p = nlohmann::json::array(), modes = nlohmann::json::array();
   for (Eigen::Index k = 0; k < values.size() && k < u_vectors.cols(); ++k) {

@@ -1,167 +1,188 @@
-// Complex modes of E x' = F x: the dispatch between the two paths of eigen_paths.cpp (Eigen's
-// Hessenberg-QR below the crossover state dimension, LAPACK from it on; docs/performance.md has
-// the measurements behind kLapackCrossover*), and the pieces both share: mode ordering, exact
-// conjugate pairs, the orthogonality measure, unit-max scaling.
+// Complex modes of E x' = F x: the backend choice, the Eigen backend (Eigen's Hessenberg-QR of
+// D = E^-1 F, left vectors from the rows of psi^-1; only Eigen's own kernels, so small systems give
+// the same bits on every machine), and mode ordering and scaling.
 #include "dynalist/solve/eigen.hpp"
 
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+#include <Eigen/QR>
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <type_traits>
 
 #include "dynalist/core/error.hpp"
-#include "dynalist/core/format.hpp"
 #include "eigen_internal.hpp"
 
 namespace dynalist::solve {
-namespace detail {
-
-// In place, cycle by cycle (each column moved once through one spare column): no second pair of
-// n x n complex matrices, whose allocation and first touch cost more than the moves at n = 100.
-void apply_order(ModalBasis& modes, const std::vector<int>& order) {
-  const Eigen::Index m = modes.eigenvalues.size();
-  const bool with_right = modes.right.cols() == m, with_left = modes.left.cols() == m;
-  std::vector<char> placed(static_cast<std::size_t>(m), 0);
-  CVec spare_right(with_right ? modes.right.rows() : 0), spare_left(with_left ? modes.left.rows() : 0);
-  for (Eigen::Index start = 0; start < m; ++start) {
-    if (placed[static_cast<std::size_t>(start)] || order[static_cast<std::size_t>(start)] == start) continue;
-    const cplx spare_value = modes.eigenvalues(start);
-    if (with_right) spare_right = modes.right.col(start);
-    if (with_left) spare_left = modes.left.col(start);
-    Eigen::Index k = start;
-    for (;;) {  // position k takes old entry order[k]; the cycle closes when that is start
-      placed[static_cast<std::size_t>(k)] = 1;
-      const Eigen::Index from = order[static_cast<std::size_t>(k)];
-      if (from == start) {
-        modes.eigenvalues(k) = spare_value;
-        if (with_right) modes.right.col(k) = spare_right;
-        if (with_left) modes.left.col(k) = spare_left;
-        break;
-      }
-      modes.eigenvalues(k) = modes.eigenvalues(from);
-      if (with_right) modes.right.col(k) = modes.right.col(from);
-      if (with_left) modes.left.col(k) = modes.left.col(from);
-      k = from;
-    }
-  }
-}
-
-void order_real_modes(ModalBasis& modes) {
-  const Eigen::Index m = modes.eigenvalues.size();
-  const CVec& lam = modes.eigenvalues;
-  std::vector<Eigen::Index> first;  // first raw index of each unit (a real value or a pair)
-  std::vector<char> is_pair;
-  for (Eigen::Index k = 0; k < m; ++k) {
-    const bool pair = lam(k).imag() != 0 && k + 1 < m && lam(k + 1) == std::conj(lam(k));
-    first.push_back(k);
-    is_pair.push_back(pair ? 1 : 0);
-    if (pair) ++k;
-  }
-  // Key of a unit: its negative-imaginary member.
-  CVec key(static_cast<Eigen::Index>(first.size()));
-  for (std::size_t u = 0; u < first.size(); ++u) {
-    const cplx v = lam(first[u]);
-    key(static_cast<Eigen::Index>(u)) = is_pair[u] ? cplx(v.real(), -std::abs(v.imag())) : v;
-  }
-  std::vector<int> raw;  // raw index placed k-th
-  for (int u : mode_order(key)) {
-    const Eigen::Index f = first[static_cast<std::size_t>(u)];
-    if (!is_pair[static_cast<std::size_t>(u)]) {
-      raw.push_back(static_cast<int>(f));
-    } else if (lam(f).imag() < 0) {
-      raw.push_back(static_cast<int>(f));
-      raw.push_back(static_cast<int>(f + 1));
-    } else {
-      raw.push_back(static_cast<int>(f + 1));
-      raw.push_back(static_cast<int>(f));
-    }
-  }
-  apply_order(modes, raw);
-}
-
-std::vector<bool> make_exact_pairs(ModalBasis& modes) {
-  const Eigen::Index m = modes.eigenvalues.size();
-  const bool with_left = modes.left.cols() == m;
-  std::vector<bool> pair_second(static_cast<std::size_t>(m), false);
-  for (Eigen::Index k = 0; k + 1 < m; ++k) {
-    cplx a = modes.eigenvalues(k), b = modes.eigenvalues(k + 1);
-    if (a.imag() < 0 && std::abs(b - std::conj(a)) <= 1e-12 * std::abs(a)) {
-      modes.eigenvalues(k + 1) = std::conj(a);
-      modes.right.col(k + 1) = modes.right.col(k).conjugate();
-      if (with_left) modes.left.col(k + 1) = modes.left.col(k).conjugate();
-      pair_second[static_cast<std::size_t>(k + 1)] = true;
-      ++k;
-    }
-  }
-  return pair_second;
-}
-
-double off_diagonal_measure(const CMat& X, const CVec& eigenvalues, double tolerance) {
-  // n^2 magnitudes: sqrt(re^2 + im^2) instead of std::abs (hypot, several times slower; it was 10 ms
-  // of the LAPACK path at n = 400). Entries beyond 1e154 would overflow to infinity, which only
-  // makes an absurd matrix fail the check.
-  const Eigen::Index m = eigenvalues.size();
-  const Vec magnitude = eigenvalues.cwiseAbs();
-  const double max_lambda = m > 0 ? magnitude.maxCoeff() : 0.0;
-  const double floor = tolerance * max_lambda;
-  double worst = 0;
-  for (Eigen::Index j = 0; j < m; ++j)
-    for (Eigen::Index i = 0; i < m; ++i) {
-      if (i == j) continue;
-      const double a = std::sqrt(std::norm(X(i, j)));
-      if (a == 0) continue;
-      const double scale = std::max({magnitude(i), magnitude(j), floor});
-      worst = std::max(worst, scale > 0 ? a / scale : std::numeric_limits<double>::infinity());
-    }
-  return worst;
-}
-
-void add_condition_warning(EigenResult& r, const EigenOptions& options) {
-  if (r.condition > options.condition_warning)
-    r.warnings.push_back("the eigenvector matrix is ill-conditioned (condition estimate " +
-                         format_double("%.3e", r.condition) +
-                         "): the modes are nearly dependent, and modal superposition may lose "
-                         "digits; "
-                         "--response-method direct or --system-method sparse solve without "
-                         "them");
-}
-
-}  // namespace detail
-
 namespace {
 
-constexpr double kTieTolerance = 1e-10;  // |lambda| equal within this relative size: same magnitude
-constexpr double kPairTolerance = 1e-8;  // lambda_b = conj(lambda_a) within this: one conjugate pair
+constexpr double kEpsilon = std::numeric_limits<double>::epsilon();
+
+// E = blockdiag(I, M) with M factored by FullPivLU (all of E when it has no identity block).
+template <class Scalar>
+class EigenPencil final : public detail::PencilOps {
+ public:
+  using MatS = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
+
+  EigenPencil(const MatS& e, const MatS& f, const std::string& subject) : f_(f), h_(detail::leading_identity(e)) {
+    const Eigen::Index n = e.rows(), b = n - h_;
+    lu_.compute(e.bottomRightCorner(b, b));
+    // FullPivLU's rank rule on the whole E, whose pivots are M's and the identity's 1s: regular
+    // when every pivot exceeds n eps times the largest (model::mass_scale_problem predicts it from
+    // the deck).
+    const double cut = kEpsilon * static_cast<double>(n) * std::max(h_ > 0 ? 1.0 : 0.0, lu_.maxPivot());
+    if (lu_.nonzeroPivots() != b || !(lu_.matrixLU().diagonal().cwiseAbs().array() > cut).all() || (h_ > 0 && !(1.0 > cut)))
+      throw NumericalError(subject, "the E matrix of the eigenproblem is singular");
+  }
+
+  MatS dynamic_matrix(const std::string& subject) const {
+    MatS d = f_;
+    d.bottomRows(d.rows() - h_) = lu_.solve(f_.bottomRows(d.rows() - h_));
+    if (!d.allFinite()) throw NumericalError(subject, "the dynamic matrix E^-1 F is not finite");
+    return d;
+  }
+
+  void solve_transposed(CMat& x) const override {
+    auto rows = x.bottomRows(x.rows() - h_);
+    if constexpr (std::is_same_v<Scalar, double>)
+      rows = detail::through_real_parts(rows, [&](const Mat& parts) { return Mat(lu_.transpose().solve(parts)); });
+    else
+      rows = lu_.transpose().solve(rows).eval();
+  }
+
+  CMat check_product(const CMat& chi, const CMat& psi) const override {
+    if constexpr (std::is_same_v<Scalar, double>) {
+      // (Ar + i Ai)^T (Br + i Bi) as one real product [Ar Ai]^T [Br Bi]: Eigen's real kernels are
+      // about twice as fast as its complex ones.
+      const Eigen::Index p = chi.cols(), q = psi.cols();
+      Mat a(chi.rows(), 2 * p);
+      a << chi.real(), chi.imag();
+      const Mat fb = f_ * (Mat(psi.rows(), 2 * q) << psi.real(), psi.imag()).finished();
+      const Mat blocks = a.transpose() * fb;  // [Ar'Br Ar'Bi; Ai'Br Ai'Bi] with B = F psi
+      CMat out(p, q);
+      out.real() = blocks.topLeftCorner(p, q) - blocks.bottomRightCorner(p, q);
+      out.imag() = blocks.topRightCorner(p, q) + blocks.bottomLeftCorner(p, q);
+      return out;
+    } else {
+      return chi.transpose() * (f_ * psi);
+    }
+  }
+
+ private:
+  const MatS& f_;
+  Eigen::Index h_;
+  Eigen::FullPivLU<MatS> lu_;
+};
+
+// V^-1, or V's pseudo-inverse when V is singular to working precision (a defective D): the inverse
+// is then not finite or its exact cond_1 exceeds 1 / (n eps).
+template <class M>
+M inverse_or_pseudo_inverse(const M& v) {
+  M inverse = Eigen::PartialPivLU<M>(v).inverse();
+  const auto one_norm = [](const M& a) { return a.cwiseAbs().colwise().sum().maxCoeff(); };
+  if (inverse.allFinite() && one_norm(v) * one_norm(inverse) * static_cast<double>(v.rows()) * kEpsilon < 1.0)
+    return inverse;
+  return Eigen::CompleteOrthogonalDecomposition<M>(v).pseudoInverse();
+}
+
+template <class Solver, class MatS>
+void decompose(Solver& es, const MatS& d, const std::string& subject) {
+  es.compute(d, true);
+  if (es.info() != Eigen::Success)
+    throw NumericalError(subject, "the QR algorithm did not converge for the dynamic matrix");
+}
+
+EigenResult solve_real_eigen(const Mat& E, const Mat& F, const std::string& subject) {
+  detail::check_pencil(E, F, subject);
+  const EigenPencil<double> pencil(E, F, subject);
+  const Mat D = pencil.dynamic_matrix(subject);
+  Eigen::EigenSolver<Mat> es;
+  decompose(es, D, subject);
+  // The rows w of V^-1 (V the real pseudo-eigenvectors, dgeev's layout) are left vectors in the
+  // same layout: row j of Psi^-1 is (w_a - i w_b) / 2, so y_j = (w_a + i w_b)^T.
+  const Mat v_inverse = inverse_or_pseudo_inverse(es.pseudoEigenvectors());
+  CMat left = detail::unpack_real_vectors(es.eigenvalues().imag(), v_inverse.transpose());
+  return detail::finish_basis(pencil, es.eigenvalues(), es.eigenvectors(), std::move(left), cplx(D.trace(), 0), true,
+                              EigenBackend::eigen);
+}
+
+EigenResult solve_complex_eigen(const CMat& E, const CMat& F, const std::string& subject) {
+  detail::check_pencil(E, F, subject);
+  const EigenPencil<cplx> pencil(E, F, subject);
+  const CMat D = pencil.dynamic_matrix(subject);
+  Eigen::ComplexEigenSolver<CMat> es;
+  decompose(es, D, subject);
+  CMat left = inverse_or_pseudo_inverse(es.eigenvectors()).adjoint();  // y_k = (row k of Psi^-1)^H
+  return detail::finish_basis(pencil, es.eigenvalues(), es.eigenvectors(), std::move(left), D.trace(), false,
+                              EigenBackend::eigen);
+}
+
+// The one place the backend is decided. Eigen is the faster below the crossovers (measured in
+// docs/performance.md; its complex QR is the slower from n = 16 on) and the sample listings were
+// blessed on it. One rule more for automatic: the Eigen backend's left vectors are the rows of
+// psi^-1, which carry cond(psi) eps into every mode's force projection; LAPACK computes them on
+// their own. A near-defective result (cond(psi) above 1e6, or a basis that does not diagonalize)
+// is therefore redone by LAPACK, as the near-defective blocks of the modal response need.
+template <class MatS, class EigenSolve, class LapackSolve>
+EigenResult dispatch(const MatS& E, const MatS& F, const std::string& subject, EigenBackend requested,
+                     EigenSolve eigen_solve, LapackSolve lapack_solve) {
+  constexpr bool real_system = std::is_same_v<typename MatS::Scalar, double>;
+  const EigenBackend start = choose_backend(E.rows(), real_system, requested);
+  EigenResult r = start == EigenBackend::lapack ? lapack_solve(E, F, subject) : eigen_solve(E, F, subject);
+  if (requested == EigenBackend::automatic && start == EigenBackend::eigen && (r.condition > 1e6 || !r.diagonalizes))
+    r = lapack_solve(E, F, subject);
+  r.requested = requested;
+  return r;
+}
 
 }  // namespace
 
+const char* backend_name(EigenBackend backend) {
+  switch (backend) {
+    case EigenBackend::automatic: return "automatic";
+    case EigenBackend::eigen: return "eigen";
+    case EigenBackend::lapack: return "lapack";
+  }
+  return "?";
+}
+
+EigenBackend choose_backend(Eigen::Index n, bool real_system, EigenBackend requested) {
+  if (requested != EigenBackend::automatic) return requested;
+  return n >= (real_system ? kLapackFromReal : kLapackFromComplex) ? EigenBackend::lapack : EigenBackend::eigen;
+}
+
+EigenResult solve_real(const Mat& E, const Mat& F, const std::string& subject, const EigenOptions& options) {
+  return dispatch(E, F, subject, options.backend, solve_real_eigen, detail::solve_real_lapack);
+}
+
+EigenResult solve_complex(const CMat& E, const CMat& F, const std::string& subject, const EigenOptions& options) {
+  return dispatch(E, F, subject, options.backend, solve_complex_eigen, detail::solve_complex_lapack);
+}
+
 std::vector<int> mode_order(const CVec& eigenvalues) {
+  constexpr double kTieTolerance = 1e-10;  // |lambda| equal within this relative size: same magnitude
+  constexpr double kPairTolerance = 1e-8;  // lambda_b = conj(lambda_a) within this: one conjugate pair
   const int m = static_cast<int>(eigenvalues.size());
   std::vector<int> idx(static_cast<std::size_t>(m));
   std::iota(idx.begin(), idx.end(), 0);
-  std::vector<double> mag(static_cast<std::size_t>(m));
-  for (int k = 0; k < m; ++k) mag[static_cast<std::size_t>(k)] = std::abs(eigenvalues(k));
-  std::stable_sort(idx.begin(), idx.end(), [&](int a, int b) { return mag[a] < mag[b]; });
+  const Vec mag = eigenvalues.cwiseAbs();
+  std::stable_sort(idx.begin(), idx.end(), [&](int a, int b) { return mag(a) < mag(b); });
   // Runs of magnitudes equal within rounding sort by imaginary, then real part.
-  std::size_t start = 0;
-  while (start < idx.size()) {
-    std::size_t end = start + 1;
-    double base = mag[static_cast<std::size_t>(idx[start])];
-    while (end < idx.size() && mag[static_cast<std::size_t>(idx[end])] - base <=
-                                   kTieTolerance * std::max(base, mag[static_cast<std::size_t>(idx[end])]))
+  for (std::size_t start = 0, end = 0; start < idx.size(); start = end) {
+    const double base = mag(idx[start]);
+    for (end = start + 1; end < idx.size() && mag(idx[end]) - base <= kTieTolerance * std::max(base, mag(idx[end]));)
       ++end;
     std::stable_sort(idx.begin() + static_cast<long>(start), idx.begin() + static_cast<long>(end), [&](int a, int b) {
-      cplx la = eigenvalues(a), lb = eigenvalues(b);
-      if (la.imag() != lb.imag()) return la.imag() < lb.imag();
-      return la.real() < lb.real();
+      const cplx la = eigenvalues(a), lb = eigenvalues(b);
+      return la.imag() != lb.imag() ? la.imag() < lb.imag() : la.real() < lb.real();
     });
-    start = end;
   }
-  // A conjugate pair of a complex (synthesised) D may differ in |lambda| by
-  // more than the tie tolerance; keep its negative-imaginary member first all
-  // the same.
+  // A conjugate pair of a complex (synthesised) D may differ in |lambda| by more than the tie
+  // tolerance; its negative-imaginary member goes first all the same.
   for (std::size_t k = 0; k + 1 < idx.size(); ++k) {
-    cplx a = eigenvalues(idx[k]), b = eigenvalues(idx[k + 1]);
+    const cplx a = eigenvalues(idx[k]), b = eigenvalues(idx[k + 1]);
     if (a.imag() > 0 && b.imag() < 0 && std::abs(a - std::conj(b)) <= kPairTolerance * std::abs(a)) {
       std::swap(idx[k], idx[k + 1]);
       ++k;
@@ -170,69 +191,42 @@ std::vector<int> mode_order(const CVec& eigenvalues) {
   return idx;
 }
 
-void order_modes(ModalBasis& modes) { detail::apply_order(modes, mode_order(modes.eigenvalues)); }
-
-EigenBackend choose_backend(Eigen::Index n, bool real_system, const EigenOptions& options) {
-  if (options.backend != EigenBackend::automatic) return options.backend;
-  const int crossover = real_system ? options.lapack_crossover_real : options.lapack_crossover_complex;
-  return n >= crossover ? EigenBackend::lapack : EigenBackend::eigen;
-}
-
-namespace {
-// The Eigen path's left vectors are the rows of psi^-1: with psi ill-conditioned every mode's
-// force projection carries cond(psi) * eps errors, not only the nearly dependent modes'. LAPACK
-// computes the left vectors on their own, so an automatic solve redoes such a system there, and
-// one whose basis fails its check (a defective D split by rounding can show a modest cond(psi)).
-bool wants_lapack_left_vectors(const EigenResult& r, const EigenOptions& options) {
-  return options.backend == EigenBackend::automatic &&
-         (r.condition > options.lapack_above_condition || !r.diagonalizes);
-}
-}  // namespace
-
-EigenResult solve_real(const Mat& E, const Mat& F, const std::string& subject, const EigenOptions& options) {
-  if (choose_backend(E.rows(), true, options) == EigenBackend::lapack)
-    return detail::solve_real_lapack(E, F, subject, options);
-  EigenResult r = detail::solve_real_hqr(E, F, subject, options);
-  return wants_lapack_left_vectors(r, options) ? detail::solve_real_lapack(E, F, subject, options) : r;
-}
-
-EigenResult solve_complex(const CMat& E, const CMat& F, const std::string& subject, const EigenOptions& options) {
-  if (choose_backend(E.rows(), false, options) == EigenBackend::lapack)
-    return detail::solve_complex_lapack(E, F, subject, options);
-  EigenResult r = detail::solve_complex_hqr(E, F, subject, options);
-  return wants_lapack_left_vectors(r, options) ? detail::solve_complex_lapack(E, F, subject, options) : r;
+void order_modes(ModalBasis& modes) {
+  const std::vector<int> order = mode_order(modes.eigenvalues);
+  const auto permuted = [&](const CMat& a) {
+    if (a.cols() != static_cast<Eigen::Index>(order.size())) return a;
+    CMat out(a.rows(), a.cols());
+    for (Eigen::Index k = 0; k < a.cols(); ++k) out.col(k) = a.col(order[static_cast<std::size_t>(k)]);
+    return out;
+  };
+  CVec values(modes.eigenvalues.size());
+  for (Eigen::Index k = 0; k < values.size(); ++k) values(k) = modes.eigenvalues(order[static_cast<std::size_t>(k)]);
+  modes = {std::move(values), permuted(modes.right), permuted(modes.left)};
 }
 
 int largest_index(const CVec& v) {
-  int best = -1;
-  double best_mag = -1;
-  for (Eigen::Index i = 0; i < v.size(); ++i) {
-    double a = std::abs(v(i));
-    if (a > best_mag) {
-      best_mag = a;
-      best = static_cast<int>(i);
-    }
-  }
-  return best;
+  if (v.size() == 0) return -1;
+  Eigen::Index best = 0;
+  v.cwiseAbs().maxCoeff(&best);  // the first on ties
+  return static_cast<int>(best);
 }
 
 cplx scale_to_unit_max(CVec& v) {
-  int k = largest_index(v);
+  const int k = largest_index(v);
   if (k < 0 || v(k) == cplx(0, 0)) return {1, 0};
-  cplx factor = cplx(1, 0) / v(k);
+  const cplx factor = cplx(1, 0) / v(k);
   v *= factor;
   v(k) = cplx(1, 0);  // exactly, not 1 + rounding
   return factor;
 }
 
 std::vector<int> principal_indices(const CVec& v, int count) {
-  // Picked one at a time like the 1976 scan: amplitudes equal within rounding
-  // (u14 = u16 tied by a constraint) go to the higher coordinate number first,
-  // as Appendix C lists "10, 16, 14".
+  // Picked one at a time like the 1976 scan: amplitudes equal within rounding (u14 = u16 tied by a
+  // constraint) go to the higher coordinate number first, as Appendix C lists "10, 16, 14".
   constexpr double kAmplitudeTie = 1e-9;
   std::vector<int> out;
   std::vector<bool> taken(static_cast<std::size_t>(v.size()), false);
-  const Vec magnitude = v.cwiseAbs();  // once: the scan below is O(count n)
+  const Vec magnitude = v.cwiseAbs();
   const int wanted = count < 0 ? static_cast<int>(v.size()) : std::min(count, static_cast<int>(v.size()));
   for (int r = 0; r < wanted; ++r) {
     double top = -1;

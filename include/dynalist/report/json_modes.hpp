@@ -7,8 +7,8 @@
 
 namespace dynalist::report {
 
-// {"eigenvalues": [[re, im], ...], "trace": [re, im], "diagonalizes": bool, "off_diagonal": x,
-//  "off_diagonal_exact": bool, "condition": x, "u_eigenvectors": [[[re, im], ...] per mode] (largest u-component 1 +
+// {"eigenvalues": [[re, im], ...], "trace": [re, im], "diagonalizes": bool, "off_diagonal": x (the
+//  exact measure of chi^T E D psi), "condition": x, "u_eigenvectors": [[[re, im], ...] per mode] (largest u-component 1 +
 //  0i), "modes": [{"number", "eigenvalue", "magnitude", "frequency_hz", "damping_ratio",
 //             "principal_u" (1-based)}], and "p_eigenvectors" when p_vectors is given.
 nlohmann::json modes_json(const solve::EigenResult& eigen, const CMat& u_vectors, const CMat* p_vectors = nullptr);

@@ -1,6 +1,7 @@
-// Complex modes of a first-order system  E x' = F x  (formulation.md): dynamic matrix
-// D = E^-1 F, right vectors psi, left vectors chi scaled so chi^T E psi = I, ordered by
-// increasing |lambda| with the negative-imaginary member of a pair first.
+// Complex modes of a first-order system  E x' = F x  (docs/theory.md "The dense eigen solve"):
+// dynamic matrix D = E^-1 F, right vectors psi, left vectors chi scaled so chi^T E psi = I, ordered
+// by increasing |lambda| with the negative-imaginary member of a pair first, and the 1976 program's
+// orthogonality check chi^T E D psi.
 #pragma once
 #include <string>
 #include <vector>
@@ -9,47 +10,13 @@
 
 namespace dynalist::solve {
 
-// Which dense eigen solver runs. automatic: Eigen below the crossover state dimension (it is the
-// faster one there, and the Appendix C listings were blessed with it), LAPACK (OpenBLAS
-// dgeev/zgeev) from the crossover up.
+// Which dense eigen solver runs: Eigen's Hessenberg-QR (only Eigen's own kernels, the same bits on
+// every machine) or LAPACK dgeev/zgeev through OpenBLAS. automatic: choose_backend decides.
 enum class EigenBackend { automatic, eigen, lapack };
-
-// Crossover state dimension n (= 2N): automatic solves of this size and up take the LAPACK path.
-// Measured with one OpenBLAS thread on damped chains, whole solve_real/solve_complex calls
-// (docs/performance.md, session 5):
-// - real (dynalist_bench, min of 5): Eigen path 0.19 / 4.6 / 29 ms, LAPACK path 0.20 / 4.8 / 21 ms
-//   at n = 32 / 100 / 200;
-// - complex (a timing loop, min of 1000 or more): Eigen 7 / 25 / 120 / 340 / 730 us, LAPACK
-//   12 / 30 / 119 / 306 / 582 us at n = 4 / 8 / 16 / 24 / 32 (Eigen's complex QR is the slower
-//   from n = 16 on).
-// Below the crossover only Eigen's kernels run, and the results are the same bits on every
-// machine; above it OpenBLAS picks its kernels by the CPU at run time. The five sample listings
-// are the same bytes under six OpenBLAS kernels (Prescott to SkylakeX, Zen) with the complex
-// systems (SP3, n = 24) on either path. The real ones stay on Eigen: SP1's truck modes (n = 32)
-// are equal to 6 digits, and OpenBLAS kernels moved small entries of their eigenvectors by 2%.
-inline constexpr int kLapackCrossoverReal = 128;
-inline constexpr int kLapackCrossoverComplex = 16;
-
-// How finish_basis judges chi^T E D psi. probe: three random probes bound the off-diagonal measure
-// in O(n^2) (eigen_basis.cpp, docs/theory.md); only a basis they cannot pass gets the exact
-// O(n^3) product, which is then the verdict and the printed matrix. exact: always the product.
-enum class OrthogonalityCheck { probe, exact };
+const char* backend_name(EigenBackend backend);  // "automatic", "eigen", "lapack"
 
 struct EigenOptions {
-  double orthogonality_tolerance = 1e-8;  // relative off-diagonal size of chi^T E D psi (see off_diagonal)
-  double condition_warning = 1e10;        // warn when the eigenvector matrix is worse than this
   EigenBackend backend = EigenBackend::automatic;
-  int lapack_crossover_real = kLapackCrossoverReal;        // automatic: LAPACK when n >= this (real D)
-  int lapack_crossover_complex = kLapackCrossoverComplex;  // the same for a complex D
-  // automatic: an Eigen-path result whose eigenvector matrix is worse conditioned than this, or
-  // whose basis fails its check, is redone by LAPACK, whose left vectors do not come from
-  // inverting psi (their errors would be cond(psi) * eps in every mode; near-defective blocks need
-  // the other modes' to be accurate).
-  double lapack_above_condition = 1e6;
-  // Eigen path only: total QR iterations allowed (EigenSolver/ComplexEigenSolver::setMaxIterations);
-  // 0 = Eigen's default (40 per row for the real, 30 per row for the complex Schur form).
-  int max_iterations = 0;
-  OrthogonalityCheck orthogonality_check = OrthogonalityCheck::probe;
 };
 
 struct ModalBasis {
@@ -61,20 +28,26 @@ struct ModalBasis {
 struct EigenResult {
   ModalBasis modes;
   cplx trace{0, 0};           // trace of D (must equal the sum of eigenvalues)
-  bool diagonalizes = false;  // chi^T E D psi is diagonal within tolerance
-  // max over i != j of |X_ij| / max(|lambda_i|, |lambda_j|, tolerance * max|lambda|), X = chi^T E D psi;
-  // when off_diagonal_exact is false, the probes' estimate of a bound on it (||A||_F, eigen_probe.cpp),
-  // at most a tenth of the tolerance.
+  bool diagonalizes = false;  // chi^T E D psi is diagonal within kOrthogonalityTolerance
+  // max over i != j of |X_ij| / max(|lambda_i|, |lambda_j|, tolerance * max|lambda|), X = chi^T E D psi.
   double off_diagonal = 0;
-  bool off_diagonal_exact = true;
-  CMat diagonalized;                  // chi^T E D psi when computed exactly (always when it does not diagonalize)
-  double condition = 1;               // condition estimate of the right eigenvector matrix
-  std::vector<std::string> warnings;  // e.g. an ill-conditioned eigenvector matrix (for Diagnostics)
-  std::string backend;                // which solver ran: "eigen" or "lapack"
+  CMat diagonalized;                  // X, the matrix the listing prints when it does not diagonalize
+  double condition = 1;               // cond_1 of the right eigenvector matrix psi
+  std::vector<std::string> warnings;  // an ill-conditioned eigenvector matrix (for Diagnostics)
+  EigenBackend requested = EigenBackend::automatic;  // the backend the options asked for
+  EigenBackend used = EigenBackend::eigen;           // the backend whose result this is
 };
 
-// The backend `automatic` picks for a state dimension n (never returns automatic).
-EigenBackend choose_backend(Eigen::Index n, bool real_system, const EigenOptions& options);
+inline constexpr double kOrthogonalityTolerance = 1e-8;  // the off_diagonal limit of diagonalizes
+inline constexpr double kConditionWarning = 1e10;        // cond(psi) above this: a warning
+
+// The backend an automatic solve starts on for a state dimension n: Eigen below kLapackFrom
+// (real or complex D), LAPACK from there (never returns automatic). A requested backend is kept.
+// solve_real / solve_complex also redo an automatic Eigen result by LAPACK when its basis is
+// near-defective (see there).
+inline constexpr int kLapackFromReal = 128;
+inline constexpr int kLapackFromComplex = 16;
+EigenBackend choose_backend(Eigen::Index n, bool real_system, EigenBackend requested);
 
 // Both throw NumericalError(subject, ...) on a singular E or a solver that does not converge.
 EigenResult solve_real(const Mat& E, const Mat& F, const std::string& subject, const EigenOptions& options = {});

@@ -57,16 +57,11 @@ void expect_invariants(const EigenResult& r, const CMat& E, const CMat& F) {
   for (Eigen::Index k = 1; k < m; ++k)
     EXPECT_LE(std::abs(r.modes.eigenvalues(k - 1)), std::abs(r.modes.eigenvalues(k)) * (1 + 1e-10));
   EXPECT_TRUE(r.diagonalizes) << "off-diagonal " << r.off_diagonal;
-  // chi^T F psi is diagonal Lambda. The check matrix is kept when computed exactly (it is printed
-  // then); a basis the probes passed has none, and its estimate is within their margin.
+  // chi^T F psi is diagonal Lambda, and the result holds that product (formed here independently).
   const CMat check = r.modes.left.transpose() * F * r.modes.right;
   EXPECT_LT((check.diagonal() - r.modes.eigenvalues).norm(), 1e-9 * (1 + r.modes.eigenvalues.norm()));
-  if (r.off_diagonal_exact) {
-    EXPECT_LT((r.diagonalized - check).norm(), 1e-9 * (1 + check.norm()));
-  } else {
-    EXPECT_EQ(r.diagonalized.size(), 0);
-    EXPECT_LE(r.off_diagonal, 1e-9);
-  }
+  EXPECT_LT((r.diagonalized - check).norm(), 1e-9 * (1 + check.norm()));
+  EXPECT_LE(r.off_diagonal, solve::kOrthogonalityTolerance);
 }
 
 void expect_same_values(const EigenResult& a, const EigenResult& b) {
@@ -88,8 +83,8 @@ TEST_P(RealBackends, LapackAndEigenAgreeOnRandomPencils) {
   const Mat F = random_real(n, 23u + unsigned(n)) * 5.0;
   const EigenResult e = solve::solve_real(E, F, "test", with(EigenBackend::eigen));
   const EigenResult l = solve::solve_real(E, F, "test", with(EigenBackend::lapack));
-  EXPECT_EQ(e.backend, "eigen");
-  EXPECT_EQ(l.backend, "lapack");
+  EXPECT_EQ(e.used, EigenBackend::eigen);
+  EXPECT_EQ(l.used, EigenBackend::lapack);
   expect_invariants(e, E.cast<cplx>(), F.cast<cplx>());
   expect_invariants(l, E.cast<cplx>(), F.cast<cplx>());
   expect_same_values(e, l);
@@ -117,8 +112,8 @@ TEST_P(ComplexBackends, LapackAndEigenAgreeOnRandomPencils) {
   const CMat F = random_complex(n, 47u + unsigned(n)) * 5.0;
   const EigenResult e = solve::solve_complex(E, F, "test", with(EigenBackend::eigen));
   const EigenResult l = solve::solve_complex(E, F, "test", with(EigenBackend::lapack));
-  EXPECT_EQ(e.backend, "eigen");
-  EXPECT_EQ(l.backend, "lapack");
+  EXPECT_EQ(e.used, EigenBackend::eigen);
+  EXPECT_EQ(l.used, EigenBackend::lapack);
   expect_invariants(e, E, F);
   expect_invariants(l, E, F);
   expect_same_values(e, l);
@@ -129,46 +124,27 @@ TEST_P(ComplexBackends, LapackAndEigenAgreeOnRandomPencils) {
 INSTANTIATE_TEST_SUITE_P(Sizes, RealBackends, ::testing::Values(1, 2, 7, 40, 121, 260));
 INSTANTIATE_TEST_SUITE_P(Sizes, ComplexBackends, ::testing::Values(1, 3, 8, 40, 130));
 
-TEST(EigenDispatch, AutomaticSwitchesToLapackAtTheCrossover) {
+TEST(EigenDispatch, AutomaticSwitchesToLapackAtTheCrossoverAndRecordsBoth) {
   const EigenOptions automatic;
-  for (int n : {automatic.lapack_crossover_real - 1, automatic.lapack_crossover_real}) {
+  for (int n : {solve::kLapackFromReal - 1, solve::kLapackFromReal}) {
     const Mat E = regular_e(random_real(n, 5));
     const Mat F = random_real(n, 6);
     const EigenResult r = solve::solve_real(E, F, "test", automatic);
-    EXPECT_EQ(r.backend, n >= solve::kLapackCrossoverReal ? "lapack" : "eigen") << n;
+    EXPECT_EQ(r.requested, EigenBackend::automatic);
+    EXPECT_EQ(r.used, n >= solve::kLapackFromReal ? EigenBackend::lapack : EigenBackend::eigen) << n;
   }
-  for (int n : {automatic.lapack_crossover_complex - 1, automatic.lapack_crossover_complex}) {
+  for (int n : {solve::kLapackFromComplex - 1, solve::kLapackFromComplex}) {
     const CMat E = regular_e(random_complex(n, 7));
     const CMat F = random_complex(n, 8);
     const EigenResult r = solve::solve_complex(E, F, "test", automatic);
-    EXPECT_EQ(r.backend, n >= solve::kLapackCrossoverComplex ? "lapack" : "eigen") << n;
+    EXPECT_EQ(r.used, n >= solve::kLapackFromComplex ? EigenBackend::lapack : EigenBackend::eigen) << n;
   }
-  EXPECT_EQ(solve::choose_backend(10, true, with(EigenBackend::lapack)), EigenBackend::lapack);
-  EXPECT_EQ(solve::choose_backend(100000, false, with(EigenBackend::eigen)), EigenBackend::eigen);
-}
-
-TEST(EigenDispatch, ForcedNonConvergenceThrowsNamingTheSubject) {
-  EigenOptions o = with(EigenBackend::eigen);
-  o.max_iterations = 1;  // one QR sweep in all cannot deflate a 30 x 30 random matrix
-  const Mat F = random_real(30, 3);
-  const Mat E = Mat::Identity(30, 30);
-  try {
-    solve::solve_real(E, F, "component 4.00", o);
-    FAIL() << "no NumericalError";
-  } catch (const NumericalError& e) {
-    EXPECT_EQ(e.subject(), "component 4.00");
-    EXPECT_NE(std::string(e.what()).find("did not converge"), std::string::npos) << e.what();
-  }
-  try {
-    solve::solve_complex(E.cast<cplx>(), random_complex(30, 4), "system", o);
-    FAIL() << "no NumericalError";
-  } catch (const NumericalError& e) {
-    EXPECT_EQ(e.subject(), "system");
-    EXPECT_NE(std::string(e.what()).find("did not converge"), std::string::npos) << e.what();
-  }
-  // The same matrices converge with the default iteration limit.
-  o.max_iterations = 0;
-  EXPECT_NO_THROW(solve::solve_real(E, F, "component 4.00", o));
+  const EigenResult forced = solve::solve_real(Mat::Identity(4, 4), random_real(4, 9), "test", with(EigenBackend::lapack));
+  EXPECT_EQ(forced.requested, EigenBackend::lapack);
+  EXPECT_EQ(forced.used, EigenBackend::lapack);
+  EXPECT_EQ(solve::choose_backend(10, true, EigenBackend::lapack), EigenBackend::lapack);
+  EXPECT_EQ(solve::choose_backend(100000, false, EigenBackend::eigen), EigenBackend::eigen);
+  EXPECT_STREQ(solve::backend_name(forced.used), "lapack");
 }
 
 TEST(EigenLapack, SingularEIsReported) {
@@ -196,8 +172,8 @@ TEST(EigenLapack, DefectiveMatrixDoesNotDiagonalizeOnEitherPath) {
   F(3, 1) = -4;  // v2' = -4 p2
   for (EigenBackend b : {EigenBackend::eigen, EigenBackend::lapack}) {
     const EigenResult r = solve::solve_real(E, F, "t", with(b));
-    EXPECT_FALSE(r.diagonalizes) << r.backend;
-    EXPECT_FALSE(r.warnings.empty()) << r.backend;  // ill-conditioned eigenvector matrix
+    EXPECT_FALSE(r.diagonalizes) << solve::backend_name(r.used);
+    EXPECT_FALSE(r.warnings.empty()) << solve::backend_name(r.used);  // ill-conditioned eigenvector matrix
   }
 }
 
@@ -210,10 +186,11 @@ TEST(EigenDispatch, AutomaticRedoesAFailedEigenBasisByLapack) {
   F.topRightCorner(2, 2).setIdentity();
   F.bottomLeftCorner(2, 2) << -1e-12, 1e-12, 1e-12, -1e-12;
   const EigenResult forced = solve::solve_real(E, F, "t", with(EigenBackend::eigen));
-  EXPECT_EQ(forced.backend, "eigen");
+  EXPECT_EQ(forced.used, EigenBackend::eigen);
   EXPECT_FALSE(forced.diagonalizes);
   const EigenResult automatic = solve::solve_real(E, F, "t", EigenOptions{});
-  EXPECT_EQ(automatic.backend, "lapack");
+  EXPECT_EQ(automatic.used, EigenBackend::lapack);
+  EXPECT_EQ(automatic.requested, EigenBackend::automatic);
   EXPECT_FALSE(automatic.diagonalizes);
   EXPECT_GT(automatic.condition, 1e10);
   ASSERT_FALSE(automatic.warnings.empty());
@@ -267,34 +244,3 @@ TEST(EigenLapack, BlockIdentityEAndExactConditionNumber) {
   EXPECT_GT(block.condition, 1.0);
 }
 
-// A diagonal mass (lumped masses, E = blockdiag(I, diag m)) is divided by, not factored: D is F's
-// rows divided by the masses bit for bit, so the solve equals that of E = I with that D, on both
-// paths (an LU's reciprocal-multiply would differ in last bits, and QR would follow).
-TEST(EigenPencil, ADiagonalMassDividesRowsExactly) {
-  const Eigen::Index n = 5;
-  const Mat k = random_real(n, 41) + 6.0 * Mat::Identity(n, n), c = 0.1 * random_real(n, 42);
-  Vec m(n);
-  m << 3.7, 0.3, 1.9, 7.1, 0.77;
-  Mat E = Mat::Identity(2 * n, 2 * n), F = Mat::Zero(2 * n, 2 * n);
-  E.bottomRightCorner(n, n) = m.asDiagonal();
-  F.topRightCorner(n, n).setIdentity();
-  F.bottomLeftCorner(n, n) = -k;
-  F.bottomRightCorner(n, n) = -c;
-  Mat D = F;
-  for (Eigen::Index i = 0; i < n; ++i) D.row(n + i) /= m(i);
-  for (EigenBackend b : {EigenBackend::eigen, EigenBackend::lapack}) {
-    const EigenResult pencil = solve::solve_real(E, F, "t", with(b));
-    const EigenResult direct = solve::solve_real(Mat::Identity(2 * n, 2 * n), D, "t", with(b));
-    EXPECT_EQ(pencil.modes.eigenvalues, direct.modes.eigenvalues) << pencil.backend;
-    EXPECT_EQ(pencil.modes.right, direct.modes.right) << pencil.backend;
-    expect_invariants(pencil, E.cast<cplx>(), F.cast<cplx>());
-    CMat ce = E.cast<cplx>(), cf = F.cast<cplx>(), cd = D.cast<cplx>();
-    cf.bottomLeftCorner(n, n) *= cplx(1, 0.05);
-    cd.bottomLeftCorner(n, n) = cf.bottomLeftCorner(n, n);
-    for (Eigen::Index i = 0; i < n; ++i) cd.row(n + i) = cf.row(n + i) / m(i);
-    const EigenResult cpencil = solve::solve_complex(ce, cf, "t", with(b));
-    const EigenResult cdirect = solve::solve_complex(CMat::Identity(2 * n, 2 * n), cd, "t", with(b));
-    EXPECT_EQ(cpencil.modes.eigenvalues, cdirect.modes.eigenvalues) << cpencil.backend;
-    expect_invariants(cpencil, ce, cf);
-  }
-}

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include "dynalist/core/error.hpp"
 #include "dynalist/solve/eigen.hpp"
@@ -12,7 +13,7 @@ using solve::EigenResult;
 
 namespace {
 
-// One-DOF oscillator m p'' + c p' + k p = 0 in the first-order form of formulation.md.
+// One-DOF oscillator m p'' + c p' + k p = 0 in the first-order form of docs/theory.md.
 EigenResult oscillator(double m, double c, double k) {
   Mat E(2, 2), F(2, 2);
   E << 1, 0, 0, m;
@@ -69,6 +70,44 @@ TEST(SolveReal, DampedOscillatorMatchesClosedForm) {
   // The pair's vectors are exact conjugates.
   EXPECT_EQ(r.modes.right.col(1), r.modes.right.col(0).conjugate());
   EXPECT_EQ(r.modes.left.col(1), r.modes.left.col(0).conjugate());
+}
+
+// Two unit masses in a chain (ground - k - m1 - k - m2) with stiffness-proportional damping
+// C = a K: omega^2 = k (3 -+ sqrt 5) / 2 and lambda^2 + a omega^2 lambda + omega^2 = 0 per mode,
+// on both backends, real and complex, with chi^T E psi = I and the exact check diagonal.
+TEST(SolveReal, TwoDofChainMatchesClosedFormOnBothBackends) {
+  const double k = 5.0, a = 0.02;
+  Mat K(2, 2);
+  K << 2 * k, -k, -k, k;
+  Mat E = Mat::Identity(4, 4), F = Mat::Zero(4, 4);
+  F.topRightCorner(2, 2).setIdentity();
+  F.bottomLeftCorner(2, 2) = -K;
+  F.bottomRightCorner(2, 2) = -a * K;
+  std::vector<cplx> expected;
+  for (double w2 : {k * (3 - std::sqrt(5.0)) / 2, k * (3 + std::sqrt(5.0)) / 2}) {
+    const double re = -a * w2 / 2, im = std::sqrt(w2 - re * re);
+    expected.push_back({re, -im});  // negative-imaginary member first, the slower mode first
+    expected.push_back({re, im});
+  }
+  for (solve::EigenBackend b : {solve::EigenBackend::eigen, solve::EigenBackend::lapack}) {
+    SCOPED_TRACE(solve::backend_name(b));
+    solve::EigenOptions o;
+    o.backend = b;
+    const EigenResult real = solve::solve_real(E, F, "test", o);
+    const EigenResult complex = solve::solve_complex(E.cast<cplx>(), F.cast<cplx>(), "test", o);
+    for (const EigenResult* r : {&real, &complex}) {
+      EXPECT_EQ(r->used, b);
+      ASSERT_EQ(r->modes.eigenvalues.size(), 4);
+      for (Eigen::Index j = 0; j < 4; ++j)
+        EXPECT_NEAR(std::abs(r->modes.eigenvalues(j) - expected[static_cast<std::size_t>(j)]), 0.0, 1e-13) << j;
+      EXPECT_NEAR(r->trace.real(), -a * K.trace(), 1e-14);
+      expect_invariants(*r, E.cast<cplx>(), F.cast<cplx>());
+      EXPECT_TRUE(r->diagonalizes);
+      EXPECT_LT(r->off_diagonal, 1e-13);
+      ASSERT_EQ(r->diagonalized.rows(), 4);
+      EXPECT_LT((r->diagonalized.diagonal() - r->modes.eigenvalues).norm(), 1e-13);
+    }
+  }
 }
 
 TEST(SolveReal, OverdampedOscillatorHasTwoRealRootsBySize) {

@@ -159,13 +159,13 @@ TEST(ModalBlocks, BlockedModalResponseEqualsTheResolventWhereThePlainSumDoesNot)
       EigenOptions o;
       o.backend = backend;
       const EigenResult r = solve_complex(sys.e, sys.f, "test", o);
-      EXPECT_EQ(r.backend, "lapack");
+      EXPECT_EQ(r.used, EigenBackend::lapack);
       std::vector<std::string> warnings;
       const double plain = modal_error(sys, modal_data(sys, r, false, warnings));
       const double blocked = modal_error(sys, modal_data(sys, r, true, warnings));
       EXPECT_TRUE(warnings.empty()) << d;
       EXPECT_GT(plain, 1e-9) << d;  // the cancellation the blocks remove
-      EXPECT_LT(blocked, 1e-12) << d << " (plain sum: " << plain << ") " << r.backend;
+      EXPECT_LT(blocked, 1e-12) << d << " (plain sum: " << plain << ") " << backend_name(r.used);
     }
   }
 }
@@ -173,7 +173,7 @@ TEST(ModalBlocks, BlockedModalResponseEqualsTheResolventWhereThePlainSumDoesNot)
 TEST(ModalBlocks, RealSystemKeepsEachClusterWithItsMirrorInOneRealBlock) {
   const RealNearDefective sys(1e-14);
   const EigenResult r = solve_real(sys.e.real(), sys.f.real(), "test");
-  EXPECT_EQ(r.backend, "lapack");  // cond(psi) above 1e6: the Eigen path's left vectors would not do
+  EXPECT_EQ(r.used, EigenBackend::lapack);  // cond(psi) above 1e6: the Eigen path's left vectors would not do
   std::vector<std::string> warnings;
   const ModalData md = modal_data(sys, r, true, warnings);
   EXPECT_TRUE(warnings.empty()) << warnings.front();
