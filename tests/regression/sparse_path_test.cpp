@@ -138,7 +138,7 @@ TEST(SparsePath, ThreeCarTrainAgreesWithTheDenseModalPath) {
 
 // Five cars: their 20 wheelsets repeat one mode to 1e-14, which once joined members of different
 // conjugate pairs (condition 1e19, curves off by 1e-5 of their peak); pairs are now ordered as
-// units (solve::detail::order_real_modes) and LAPACK's left vectors biorthogonalised per cluster.
+// units (src/solve/eigen_basis.cpp) and LAPACK's left vectors biorthogonalised per cluster.
 TEST(SparsePath, FiveCarTrainAgreesWithTheDenseModalPath) {
   TempFolder work("sparse_train5m");
   expect_same_curves(run_train(5, "", work), 1e-6, deckgen::TrainDeckOptions{}.nfreq);
