@@ -29,6 +29,8 @@ find_path(KLU_INCLUDE_DIR klu.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(LAPACKE_LIBRARY lapacke REQUIRED)
 find_library(OPENBLAS_LIBRARY openblas REQUIRED)
 find_path(LAPACKE_INCLUDE_DIR lapacke.h PATH_SUFFIXES openblas REQUIRED)
+# ARPACK-NG (implicitly restarted Arnoldi) for the least-damped modes of the sparse path.
+find_library(ARPACK_LIBRARY arpack REQUIRED)
 
 # Common compile settings for every target of the project.
 add_library(dynalist_options INTERFACE)
@@ -65,7 +67,7 @@ dynalist_stage(model DEPS dynalist_core dynalist_deck)
 dynalist_stage(solve DEPS dynalist_core dynalist_model)
 target_include_directories(dynalist_solve PRIVATE ${KLU_INCLUDE_DIR} ${LAPACKE_INCLUDE_DIR})
 target_link_libraries(dynalist_solve PRIVATE ${KLU_LIBRARY} ${BTF_LIBRARY} ${AMD_LIBRARY} ${COLAMD_LIBRARY} ${SSCONFIG_LIBRARY}
-  ${LAPACKE_LIBRARY} ${OPENBLAS_LIBRARY})
+  ${LAPACKE_LIBRARY} ${ARPACK_LIBRARY} ${OPENBLAS_LIBRARY})
 dynalist_stage(datafile DEPS dynalist_core dynalist_model dynalist_solve Threads::Threads)
 # Deck-to-request translation: namelist values -> solver inputs, errors at the card.
 dynalist_stage(request DEPS dynalist_core dynalist_deck dynalist_model dynalist_solve)

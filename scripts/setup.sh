@@ -5,7 +5,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(build-essential cmake pkg-config libeigen3-dev libsuitesparse-dev libcairo2-dev
-          nlohmann-json3-dev libgtest-dev libbenchmark-dev libopenblas-dev liblapacke-dev)
+          nlohmann-json3-dev libgtest-dev libbenchmark-dev libopenblas-dev liblapacke-dev
+          libarpack2-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

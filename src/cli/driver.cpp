@@ -1,6 +1,7 @@
 #include "dynalist/cli/driver.hpp"
 
 #include "dynalist/cli/size_guards.hpp"
+#include "dynalist/cli/stage_times.hpp"
 #include "dynalist/cli/strict_limits.hpp"
 #include "dynalist/report/fortran_format.hpp"
 
@@ -28,10 +29,18 @@ void run_cases(RunContext& ctx) {
     check_size_limits(c, ctx.options.limits);
     if (ctx.options.strict_limits) check_legacy_limits(c);
     switch (c.ntype) {
-      case 1: run_segment1(ctx, c); break;
+      case 1: {
+        const StageTimes::Scope t(stage_times(), "Segment 1");
+        run_segment1(ctx, c);
+        break;
+      }
       case 2: run_segment2(ctx, c); break;
       case 3: run_segment3(ctx, c); break;
-      case 4: run_segment4(ctx, c); break;
+      case 4: {
+        const StageTimes::Scope t(stage_times(), "Segment 4");
+        run_segment4(ctx, c);
+        break;
+      }
       default: return;  // NTYPE=5: normal termination
     }
   }

@@ -3,11 +3,13 @@
 #include <filesystem>
 #include <memory>
 #include <new>
+#include <optional>
 #include <sstream>
 
 #include "dynalist/cli/compare_command.hpp"
 #include "dynalist/cli/driver.hpp"
 #include "dynalist/cli/listing_file.hpp"
+#include "dynalist/cli/stage_times.hpp"
 #include "dynalist/cli/options.hpp"
 #include "dynalist/cli/sweep.hpp"
 #include "dynalist/cli/text_file.hpp"
@@ -68,7 +70,10 @@ int run(int argc, char** argv, std::ostream& out, std::ostream& err) {
   try {
     deck::ReadOptions read_options;
     read_options.limits = options.limits;
+    stage_times().clear();
+    std::optional<StageTimes::Scope> parse_time(std::in_place, stage_times(), "parse");
     deck::Deck deck = deck::read_deck(options.deck, diags, read_options);
+    parse_time.reset();
     results["title"] = deck.title;
     print_diagnostics(diags, err, printed);
 
@@ -87,7 +92,10 @@ int run(int argc, char** argv, std::ostream& out, std::ostream& err) {
     tapes.lock();
 
     RunContext ctx{options, deck, listing, diags, tapes, cases, nullptr, 0};
-    if (!options.no_echo) echo_cards(deck, listing);
+    if (!options.no_echo) {
+      const StageTimes::Scope t(stage_times(), "listing");
+      echo_cards(deck, listing);
+    }
     run_cases(ctx);
     if (ctx.plots) {
       ctx.plots->close();
@@ -122,6 +130,7 @@ int run(int argc, char** argv, std::ostream& out, std::ostream& err) {
     also(ExitStatus::numerical_failure,
          options.deck + ": error: out of memory (the model is too large for this machine)");
   }
+  std::optional<StageTimes::Scope> close_time(std::in_place, stage_times(), "listing");
   listing_stream->flush();
   if (listing_file) {
     try {
@@ -130,10 +139,12 @@ int run(int argc, char** argv, std::ostream& out, std::ostream& err) {
       also(ExitStatus::datafile_error, e.formatted());
     }
   }
+  close_time.reset();
   print_diagnostics(diags, err, printed);
   if (!error_text.empty()) err << error_text << '\n';
 
   if (!options.json.empty()) {
+    const StageTimes::Scope t(stage_times(), "JSON");
     results["cases"] = cases;
     results["diagnostics"] = diagnostics_json(diags);
     results["status"] = static_cast<int>(status);
@@ -145,6 +156,7 @@ int run(int argc, char** argv, std::ostream& out, std::ostream& err) {
       if (status == ExitStatus::ok) status = ExitStatus::datafile_error;
     }
   }
+  if (stage_times_wanted()) err << stage_times().report();
   return static_cast<int>(status);
 }
 

@@ -1,6 +1,9 @@
 // Segment 3 (NTYPE=3): synthesise the C.D.F. components into a system and find its modes, or
 // (--system-method sparse) keep the assembled sparse system and its few least-damped modes.
+#include <optional>
+
 #include "dynalist/cli/driver.hpp"
+#include "dynalist/cli/stage_times.hpp"
 #include "dynalist/cli/strict_limits.hpp"
 #include "dynalist/request/syn_request.hpp"
 #include "dynalist/report/json_system.hpp"
@@ -89,21 +92,29 @@ void run_segment3(RunContext& ctx, const deck::Case& c) {
     run_sparse(ctx, c, syn, cdf);
     return;
   }
+  std::optional<StageTimes::Scope> time(std::in_place, stage_times(), "synthesis");
   solve::SystemModel system = solve::synthesize(cdf.components, syn.input);
   if (ctx.options.strict_limits) check_legacy_system_size(system.np, system.nu, system.ncolt, c.group->loc());
 
-  solve::SystemModes modes = solve::solve_system(system);
+  // solve_system in its two stages, timed apart.
+  time.emplace(stage_times(), "eigen");
+  solve::SystemModes modes = solve::system_modes(system);
+  time.emplace(stage_times(), "blocks");
+  modes.modal = solve::system_modal_data(system, modes, modes.eigen.warnings);
   for (const auto& w : modes.eigen.warnings) ctx.diags.warn("system", w);
   modes.modal.title = ctx.deck.title;
   modes.modal.component_names = syn.names;
+  time.emplace(stage_times(), "M.D.F.");
   ctx.tapes.write_mdf(modes.modal);
 
+  time.emplace(stage_times(), "listing");
   const report::SystemSummary summary = summary_of(syn, system.nu);
   ctx.listing.blank();
   ctx.listing.line(" " + ctx.deck.title);
   report::print_segment3(ctx.listing, summary, Mat(solve::constraint_matrix(syn.input, system.nu)), modes,
                          print_flags(c.start));
 
+  time.emplace(stage_times(), "JSON");
   nlohmann::json j = {{"case", ctx.case_number}, {"ntype", 3}, {"mdf_tape", 12}};
   j.update(report::system_json(summary, modes));
   ctx.json_cases.push_back(std::move(j));

@@ -114,7 +114,7 @@ std::string synthesis(const TrainDeckOptions& o) {
     if (i % 4 == 0) g_cards.new_card();
     g_cards.item(g_items[i]);
   }
-  return " $START NTYPE=3,$END\n" + g_cards.text();
+  return (o.vectors ? " $START NTYPE=3,$END\n" : " $START NTYPE=3,INOVEC=1,$END\n") + g_cards.text();
 }
 
 std::string response(const TrainDeckOptions& o) {

@@ -1,4 +1,4 @@
-// Least-damped modes of (lambda^2 M + lambda C + K) q = 0 by shift-invert Krylov-Schur.
+// Least-damped modes of (lambda^2 M + lambda C + K) q = 0 by shift-invert Arnoldi (ARPACK-NG).
 //
 // Linearisation, used only implicitly: z = [q ; lambda q], A z = lambda B z with
 // A = [[0, I], [-K, -C]], B = blockdiag(I, M). The shift-invert operator S = (A - sigma B)^-1 B
@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <limits>
 
 #include "dynalist/core/error.hpp"
@@ -86,10 +87,12 @@ struct ShiftResult {
   int applications = 0;
   std::vector<cplx> values;
   std::vector<CVec> vectors;
-  double radius = 0;
+  double radius = 0;     // every eigenvalue within it of the shift is among `values`
+  bool complete = true;  // all per_shift values converged
+  int restarts = 0;
 };
 
-ShiftResult solve_at_shift(const Pencil& p, ComplexSparseLu& lu, cplx sigma, int per_shift,
+ShiftResult solve_at_shift(const Pencil& p, ComplexSparseLu& lu, cplx sigma, int per_shift, int basis,
                            const LeastDampedOptions& options, const std::string& subject) {
   lu.factor(p.at(sigma));
   const Eigen::Index n = p.n;
@@ -106,13 +109,15 @@ ShiftResult solve_at_shift(const Pencil& p, ComplexSparseLu& lu, cplx sigma, int
   op(start_vector(2 * n, 0x2545F4914F6CDD1DULL), start);
   detail::KrylovOptions ko;
   ko.wanted = per_shift;
-  ko.basis = std::max(2 * per_shift + 1, per_shift + 20);
+  ko.basis = basis;
   ko.tolerance = std::max(options.tolerance, 1e-15);
   ko.max_restarts = options.max_iterations;
-  const detail::KrylovResult kr = detail::krylov_schur(op, start, ko, subject);
+  const detail::KrylovResult kr = detail::arnoldi_largest(op, start, ko, subject);
 
   ShiftResult out;
   out.applications = kr.operator_applications + 1;
+  out.restarts = kr.restarts;
+  out.complete = kr.converged >= std::min<Eigen::Index>(per_shift, 2 * n - 1);
   for (Eigen::Index i = 0; i < kr.values.size(); ++i) {
     const cplx lambda = sigma + cplx(1, 0) / kr.values(i);
     // z = [q ; lambda q]: least-squares q from both halves.
@@ -122,6 +127,8 @@ ShiftResult solve_at_shift(const Pencil& p, ComplexSparseLu& lu, cplx sigma, int
     out.vectors.push_back(std::move(q));
     out.radius = std::max(out.radius, std::abs(lambda - sigma));
   }
+  // Values that converged out of order say nothing about what lies nearer: no disc.
+  if (!out.complete) out.radius = 0;
   return out;
 }
 
@@ -165,6 +172,12 @@ double depth(const std::vector<Mode>& ordered, int count) {
     if (taken >= count) return -m.value.real();
   }
   return std::numeric_limits<double>::infinity();
+}
+
+std::string format_hz(double omega) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.4g", omega / kTwoPi);
+  return b;
 }
 
 struct Disc {
@@ -228,13 +241,32 @@ LeastDampedModes least_damped_modes(const SpMat& mass, const SpMat& damping, con
   ComplexSparseLu lu(subject);
   std::vector<Mode> modes;
   std::vector<Disc> discs;
-  auto run = [&](double omega) {
-    ShiftResult r;
+  // The Krylov basis: room for the wanted values and as many again; a shift whose values do
+  // not all converge (a cluster larger than the basis) is solved once more with a basis three
+  // times as large before its converged values are taken alone.
+  const int basis = static_cast<int>(std::min<Eigen::Index>(std::max(2 * per_shift + 1, per_shift + 20), 2 * n));
+  const int wide_basis = static_cast<int>(std::min<Eigen::Index>(3 * basis, 2 * n));
+  int incomplete = 0;
+  std::string incomplete_reason;
+  auto at = [&](double omega, int ncv) {
     try {
-      r = solve_at_shift(p, lu, cplx(0, omega), per_shift, options, subject);
+      return solve_at_shift(p, lu, cplx(0, omega), per_shift, ncv, options, subject);
     } catch (const NumericalError&) {  // the shift hit an eigenvalue: move it slightly, once
       omega = omega * (1 + 1e-6) + 1e-9;
-      r = solve_at_shift(p, lu, cplx(0, omega), per_shift, options, subject);
+      return solve_at_shift(p, lu, cplx(0, omega), per_shift, ncv, options, subject);
+    }
+  };
+  auto run = [&](double omega) {
+    ShiftResult r = at(omega, basis);
+    if (!r.complete && wide_basis > basis) {
+      out.operator_applications += r.applications;
+      r = at(omega, wide_basis);
+    }
+    if (!r.complete) {
+      ++incomplete;
+      incomplete_reason = "at " + format_hz(omega) + " Hz " + std::to_string(r.values.size()) + " of " +
+                          std::to_string(per_shift) + " values converged in " + std::to_string(options.max_iterations) +
+                          " restarts (a cluster of nearly equal eigenvalues)";
     }
     for (std::size_t i = 0; i < r.values.size(); ++i) merge(modes, r.values[i], std::move(r.vectors[i]));
     discs.push_back({omega, r.radius});
@@ -290,9 +322,13 @@ LeastDampedModes least_damped_modes(const SpMat& mass, const SpMat& damping, con
   if (loose > 0)
     out.warnings.push_back(std::to_string(loose) + " least-damped mode(s) have a relative residual above " +
                            std::to_string(options.tolerance));
+  if (incomplete > 0)
+    out.warnings.push_back("the Krylov iteration did not converge at " + std::to_string(incomplete) +
+                           " shift(s), the converged modes are kept: " + incomplete_reason);
   if (k < options.count)
     out.warnings.push_back("only " + std::to_string(k) + " of the " + std::to_string(options.count) +
-                           " requested least-damped modes were found");
+                           " requested least-damped modes were found" +
+                           (incomplete > 0 ? " (the Krylov iteration did not converge at every shift)" : ""));
   return out;
 }
 

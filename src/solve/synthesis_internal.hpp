@@ -19,6 +19,13 @@ SpMat system_phi_sparse(const std::vector<ComponentData>& cdf, const SynthesisIn
 // (G PHI) restricted to the KDEP columns, in KDEP order (NROWG x NROWG), compressed.
 SpMat dependent_block(const SpMat& gphi, const std::vector<int>& kdep);
 
+// How synthesize forms E_s, F_s, to_u and force_to_state: dense products of the stacked
+// matrices, or block-wise (sparse) products; automatic takes dense below kBlockwiseFrom stacked
+// z-coordinates. Both give the same numbers to rounding, not bit for bit.
+enum class Products { automatic, dense, blockwise };
+inline constexpr int kBlockwiseFrom = 200;
+SystemModel synthesize_with(const std::vector<ComponentData>& cdf, const SynthesisInput& in, Products products);
+
 // assemble_sparse without repeating check_synthesis (the caller has checked).
 ModalData assemble_checked(const std::vector<ComponentData>& cdf, const SynthesisInput& in);
 

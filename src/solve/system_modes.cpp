@@ -7,17 +7,27 @@
 #include "dynalist/core/error.hpp"
 #include "dynalist/solve/modal_blocks.hpp"
 #include "dynalist/solve/synthesis.hpp"
+#include "synthesis_internal.hpp"
 
 namespace dynalist::solve {
 
 namespace {
 
+// Large systems apply E, to_u and force_to_state as sparse matrices (their non-zeros are a
+// few per row); small ones keep the dense products, whose summation order the sample listings'
+// last digits depend on.
+bool sparse_products(Eigen::Index n) { return n >= detail::kBlockwiseFrom; }
+
 // Divides row k by chi_k^T E psi_k (1 when the basis is already normalised;
 // guards rounding).
 CMat modal_projection(const ModalBasis& basis, const CMat& e, const CMat& force_to_state, const std::string& subject) {
-  CMat p = basis.left.transpose() * force_to_state;
+  const bool sparse = sparse_products(e.rows());
+  CMat p = sparse ? CMat(basis.left.transpose() * CSpMat(force_to_state.sparseView()))
+                  : CMat(basis.left.transpose() * force_to_state);
+  const CMat e_psi = sparse ? CMat(CSpMat(e.sparseView()) * basis.right) : CMat();
   for (Eigen::Index k = 0; k < p.rows(); ++k) {
-    const cplx a = basis.left.col(k).transpose() * e * basis.right.col(k);
+    const cplx a = sparse ? cplx(basis.left.col(k).transpose() * e_psi.col(k))
+                          : cplx(basis.left.col(k).transpose() * e * basis.right.col(k));
     if (!(std::abs(a) > 0.0) || !std::isfinite(std::abs(a)))
       throw NumericalError(subject, "mode " + std::to_string(k + 1) + " has a zero left-right normalisation");
     p.row(k) /= a;
@@ -69,7 +79,8 @@ SystemModes system_modes(const SystemModel& system, const EigenOptions& options)
   out.eigen = system.real ? solve_real(system.E.real(), system.F.real(), "system", options)
                           : solve_complex(system.E, system.F, "system", options);
   keep_pairs_adjacent(out.eigen);
-  out.u_vectors = system.to_u * out.eigen.modes.right;
+  out.u_vectors = sparse_products(system.ncolt) ? CMat(CSpMat(system.to_u.sparseView()) * out.eigen.modes.right)
+                                                : CMat(system.to_u * out.eigen.modes.right);
   return out;
 }
 

@@ -7,6 +7,7 @@
 #include <complex>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 
 #include <unistd.h>
@@ -68,7 +69,7 @@ std::vector<cplx> eigenvalues(const nlohmann::json& segment3) {
 
 TEST(TrainDeckOptions, ParsesEveryOption) {
   auto p = parse_train_deck_options({"--cars", "7", "--coupler-stiffness", "2.5e5", "--coupler-damping", "0",
-                                     "--car-length", "120", "--nfreq", "40", "--no-periodic", "--plots", "-o", "t.dat"});
+                                     "--car-length", "120", "--nfreq", "40", "--no-periodic", "--plots", "--vectors", "-o", "t.dat"});
   ASSERT_EQ(p.error, "");
   EXPECT_EQ(p.options.cars, 7);
   EXPECT_EQ(p.options.coupler_stiffness, 2.5e5);
@@ -77,6 +78,8 @@ TEST(TrainDeckOptions, ParsesEveryOption) {
   EXPECT_EQ(p.options.nfreq, 40);
   EXPECT_FALSE(p.options.periodic);
   EXPECT_TRUE(p.options.plots);
+  EXPECT_TRUE(p.options.vectors);
+  EXPECT_FALSE(parse_train_deck_options({"--cars", "2"}).options.vectors);
   EXPECT_EQ(p.output, "t.dat");
   EXPECT_TRUE(parse_train_deck_options({"--help"}).help);
   const auto eq = parse_train_deck_options({"--cars=4", "--nfreq=1e2", "--output=t.dat"});
@@ -140,6 +143,40 @@ TEST(TrainDeckRun, OneCarHasSampleProblem1sEigenvalues) {
   ASSERT_EQ(actual.size(), expected.size());
   for (std::size_t i = 0; i < expected.size(); ++i)
     EXPECT_LE(std::abs(actual[i] - expected[i]), 1e-9 * std::abs(expected[i])) << "mode " << i + 1;
+}
+
+std::string listing_of(const TempFolder& dir, const std::string& stem) {
+  std::ifstream in(dir / (stem + ".lst"));
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+long count_of(const std::string& text, const std::string& what) {
+  long n = 0;
+  for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+// The system eigenvector printout only with --vectors; with it, the listing has Sample Problem
+// 1's printout, without it the eigenvalue table alone.
+TEST(TrainDeckRun, SystemEigenvectorsArePrintedOnlyWithVectors) {
+  TempFolder dir;
+  const DeckRun sp1 = run_deck(fs::path(DYNALIST_SOURCE_DIR) / "decks/sample1.dat", dir, "sp1");
+  ASSERT_EQ(sp1.status, 0) << sp1.output;
+  const DeckRun tables = run_deck(generate(dir, "tables", "--cars 1"), dir, "tables");
+  ASSERT_EQ(tables.status, 0) << tables.output;
+  const DeckRun vectors = run_deck(generate(dir, "vectors", "--cars 1 --vectors"), dir, "vectors");
+  ASSERT_EQ(vectors.status, 0) << vectors.output;
+  const std::string printout = "*** SYSTEM EIGENVECTORS ***", table = "*** SYSTEM EIGENVALUES ***";
+  const std::string l_sp1 = listing_of(dir, "sp1"), l_tables = listing_of(dir, "tables"),
+                    l_vectors = listing_of(dir, "vectors");
+  ASSERT_EQ(count_of(l_sp1, printout), 1);
+  EXPECT_EQ(count_of(l_vectors, printout), 1);
+  EXPECT_EQ(count_of(l_tables, printout), 0);
+  EXPECT_EQ(count_of(l_vectors, "U-SYSTEM (PHYSICAL) EIGENVECTORS"), count_of(l_sp1, "U-SYSTEM (PHYSICAL) EIGENVECTORS"));
+  EXPECT_EQ(count_of(l_tables, "U-SYSTEM (PHYSICAL) EIGENVECTORS"), 0);
+  EXPECT_EQ(count_of(l_tables, table), 1);
+  EXPECT_EQ(count_of(l_vectors, table), 1);
+  EXPECT_LT(l_tables.size(), l_vectors.size());
 }
 
 TEST(TrainDeckRun, ThreeCarsRunCleanWithTheStatedSizes) {

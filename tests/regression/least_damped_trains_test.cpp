@@ -1,0 +1,78 @@
+// The sparse path's least-damped (rightmost) modes of N-car trains against the dense path's
+// eigenvalues of the same deck, through the real executable: over a grid of train lengths and
+// coupler stiffnesses (weak couplers give clusters of nearly equal eigenvalues, one per car),
+// the 10 rightmost dense eigenvalues are exactly the ones found, each to 1e-8 relative, with no
+// warning; and the same on a 25-car train with soft couplers.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <complex>
+#include <fstream>
+#include <vector>
+
+#include "dynalist/deckgen/train_deck.hpp"
+#include "run_support.hpp"
+
+namespace dynalist::testing {
+namespace {
+
+using cd = std::complex<double>;
+
+const nlohmann::json& segment3(const nlohmann::json& run) {
+  for (const auto& c : run.at("cases"))
+    if (c.at("ntype") == 3) return c;
+  throw std::runtime_error("no Segment 3 case");
+}
+
+// Eigenvalues by decreasing real part, then increasing imaginary part.
+std::vector<cd> rightmost_first(std::vector<cd> v) {
+  std::stable_sort(v.begin(), v.end(), [](cd a, cd b) { return a.real() != b.real() ? a.real() > b.real() : a.imag() < b.imag(); });
+  return v;
+}
+
+void expect_rightmost_found(int cars, double coupler) {
+  const std::string what = std::to_string(cars) + " cars, coupler " + std::to_string(coupler);
+  TempFolder work("least_damped_train");
+  deckgen::TrainDeckOptions o;
+  o.cars = cars;
+  o.coupler_stiffness = coupler;
+  o.nfreq = 1;
+  o.periodic = false;
+  const auto deck = work.path() / "train.dat";
+  { std::ofstream(deck) << deckgen::train_deck(o); }
+  const auto dense_dir = work.path() / "dense", sparse_dir = work.path() / "sparse";
+  std::filesystem::create_directories(dense_dir);
+  std::filesystem::create_directories(sparse_dir);
+  const DeckRun dense = run_deck(deck.string(), dense_dir, dense_dir, "--no-plots");
+  const DeckRun sparse = run_deck(deck.string(), sparse_dir, sparse_dir, "--no-plots --system-method sparse --least-damped 10");
+  ASSERT_EQ(dense.status, 0) << what << dense.output;
+  ASSERT_EQ(sparse.status, 0) << what << sparse.output;
+  EXPECT_EQ(sparse.output.find("warning"), std::string::npos) << what << sparse.output;
+
+  std::vector<cd> all, found;
+  for (const auto& e : segment3(dense.json).at("eigenvalues")) all.emplace_back(e.at(0).get<double>(), e.at(1).get<double>());
+  for (const auto& m : segment3(sparse.json).at("least_damped")) {
+    found.emplace_back(m.at("eigenvalue").at(0).get<double>(), m.at("eigenvalue").at(1).get<double>());
+    EXPECT_LT(m.at("residual").get<double>(), 1e-10) << what;
+  }
+  ASSERT_GE(found.size(), 10u) << what;
+  all = rightmost_first(all);
+  found = rightmost_first(found);
+  for (std::size_t k = 0; k < found.size(); ++k) {
+    double nearest = 1e300;
+    for (const cd& d : all) nearest = std::min(nearest, std::abs(d - found[k]));
+    EXPECT_LE(nearest, 1e-8 * std::abs(found[k])) << what << ": mode " << k + 1 << " " << found[k];
+    // The k-th rightmost: its real part is the dense k-th largest.
+    EXPECT_LE(std::abs(found[k].real() - all[k].real()), 1e-8 * std::abs(all[k])) << what << ": mode " << k + 1;
+  }
+}
+
+TEST(LeastDampedTrains, FindTheRightmostModesOverLengthsAndCouplers) {
+  for (int cars : {1, 3, 8})
+    for (double coupler : {1e4, 1e5, 1e6, 1e7}) expect_rightmost_found(cars, coupler);
+}
+
+TEST(LeastDampedTrains, TwentyFiveCarsWithSoftCouplersAgreeWithTheDenseSolution) { expect_rightmost_found(25, 1e5); }
+
+}  // namespace
+}  // namespace dynalist::testing

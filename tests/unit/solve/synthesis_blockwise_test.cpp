@@ -1,0 +1,85 @@
+// The block-wise (sparse) synthesis products against the dense ones on the same input: real
+// (no component modes), complex (every truck mode kept) and truncated systems, one train of
+// Sample Problem 1 cars and a chain of them, and the independent truth that the block-wise
+// system's eigenvalues are the directly assembled system's.
+#include <gtest/gtest.h>
+
+#include "../../../src/solve/synthesis_internal.hpp"
+#include "dynalist/solve/synthesis.hpp"
+#include "sp1_models.hpp"
+
+namespace dynalist::solve {
+namespace {
+
+using namespace sp1;
+using detail::Products;
+
+double relative_difference(const CMat& a, const CMat& b) {
+  const double scale = std::max(a.cwiseAbs().maxCoeff(), 1e-300);
+  return (a - b).cwiseAbs().maxCoeff() / scale;
+}
+
+// `copies` Sample Problem 1 vehicles side by side (components and G repeated block-diagonally).
+SynthesisInput repeated(const SynthesisInput& one, int copies, int nu_per_copy, int np_per_copy) {
+  SynthesisInput in;
+  in.g = Mat::Zero(one.g.rows() * copies, one.g.cols() * copies);
+  for (int c = 0; c < copies; ++c) {
+    for (int ci : one.components) in.components.push_back(ci);
+    in.g.block(c * one.g.rows(), c * nu_per_copy, one.g.rows(), one.g.cols()) = one.g;
+    for (int p : one.kdep) in.kdep.push_back(p + c * np_per_copy);
+  }
+  return in;
+}
+
+void expect_same_system(const std::vector<ComponentData>& cdf, const SynthesisInput& in, const char* what) {
+  const SystemModel dense = detail::synthesize_with(cdf, in, Products::dense);
+  const SystemModel blockwise = detail::synthesize_with(cdf, in, Products::blockwise);
+  ASSERT_EQ(blockwise.ncolt, dense.ncolt) << what;
+  EXPECT_EQ(blockwise.real, dense.real) << what;
+  EXPECT_LT(relative_difference(dense.E, blockwise.E), 1e-13) << what;
+  EXPECT_LT(relative_difference(dense.F, blockwise.F), 1e-13) << what;
+  EXPECT_LT(relative_difference(dense.to_u, blockwise.to_u), 1e-13) << what;
+  EXPECT_LT(relative_difference(dense.force_to_state, blockwise.force_to_state), 1e-13) << what;
+  if (blockwise.real) {
+    EXPECT_EQ(blockwise.E.imag().cwiseAbs().maxCoeff(), 0.0) << what;
+    EXPECT_EQ(blockwise.F.imag().cwiseAbs().maxCoeff(), 0.0) << what;
+  }
+}
+
+TEST(SynthesisBlockwise, MatchesTheDenseProducts) {
+  const SynthesisInput in = sp1_syn();
+  expect_same_system({without_modes(carbody()), without_modes(truck(8))}, in, "real");
+  expect_same_system({without_modes(carbody()), with_all_modes(truck(2))}, in, "complex");
+  std::vector<ComponentData> truncated = {without_modes(carbody()), with_all_modes(truck(2))};
+  ASSERT_TRUE(keep_modes(truncated, {{}, {1, 2, 3, 4, 5, 6, 7, 8}}).empty());
+  expect_same_system(truncated, in, "truncated");
+  expect_same_system({without_modes(carbody()), with_all_modes(truck(2))}, repeated(in, 3, 23, 20), "three vehicles");
+}
+
+TEST(SynthesisBlockwise, EigenvaluesAreTheDirectlyAssembledOnes) {
+  const SynthesisInput in = repeated(sp1_syn(), 2, 23, 20);
+  const CVec exact =
+      solve_system(detail::synthesize_with({without_modes(carbody()), without_modes(truck(8))}, in, Products::dense))
+          .eigen.modes.eigenvalues;
+  for (const auto& cdf : {std::vector<ComponentData>{without_modes(carbody()), without_modes(truck(8))},
+                          std::vector<ComponentData>{without_modes(carbody()), with_all_modes(truck(2))}}) {
+    const SystemModel sys = detail::synthesize_with(cdf, in, Products::blockwise);
+    const CVec lam = solve_system(sys).eigen.modes.eigenvalues;
+    ASSERT_EQ(lam.size(), exact.size());
+    for (Eigen::Index k = 0; k < lam.size(); ++k)  // each exact eigenvalue is found (pairs may swap)
+      EXPECT_LT((lam.array() - exact(k)).abs().minCoeff(), 1e-8 * std::abs(exact(k))) << "mode " << k + 1;
+  }
+}
+
+TEST(SynthesisBlockwise, AutomaticChoiceFollowsTheSize) {
+  const std::vector<ComponentData> cdf = {without_modes(carbody()), without_modes(truck(8))};
+  const SynthesisInput small = sp1_syn();
+  const SystemModel s = synthesize(cdf, small);
+  EXPECT_EQ(s.E, detail::synthesize_with(cdf, small, Products::dense).E);
+  const int copies = detail::kBlockwiseFrom / 40 + 1;  // 40 stacked z-coordinates per vehicle
+  const SynthesisInput large = repeated(small, copies, 23, 20);
+  EXPECT_EQ(synthesize(cdf, large).E, detail::synthesize_with(cdf, large, Products::blockwise).E);
+}
+
+}  // namespace
+}  // namespace dynalist::solve
