@@ -1,42 +1,29 @@
 #include "dynalist/cli/listing_file.hpp"
 
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
-#include <cerrno>
-#include <cstring>
-
 #include "dynalist/core/error.hpp"
 
 namespace dynalist::cli {
 
-ListingFile::ListingFile(const std::string& path) : path_(path), buffer_(256 * 1024) {
-  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC, 0666);
-  if (fd_ < 0) throw DataFileError(path, "cannot open the listing file for writing");
-  struct stat st {};
-  regular_ = ::fstat(fd_, &st) == 0 && S_ISREG(st.st_mode);
+ListingFile::ListingFile(const std::string& path) : out_(path), buffer_(64 * 1024) {
   setp(buffer_.data(), buffer_.data() + buffer_.size());
 }
 
-ListingFile::~ListingFile() { finish(); }
+ListingFile::ListingFile(core::OutputFile::Descriptor d) : out_(std::move(d)), buffer_(64 * 1024) {
+  setp(buffer_.data(), buffer_.data() + buffer_.size());
+}
+
+ListingFile::~ListingFile() = default;
 
 bool ListingFile::drain() {
-  const char* p = pbase();
-  std::size_t left = static_cast<std::size_t>(pptr() - pbase());
+  const std::size_t n = static_cast<std::size_t>(pptr() - pbase());
   setp(buffer_.data(), buffer_.data() + buffer_.size());
-  while (left > 0 && error_ == 0) {
-    const ssize_t put = ::write(fd_, p, left);
-    if (put < 0) {
-      if (errno == EINTR) continue;
-      error_ = errno;
-      break;
-    }
-    p += put;
-    left -= static_cast<std::size_t>(put);
-    written_ += put;
+  if (!error_.empty()) return false;
+  try {
+    out_.write(buffer_.data(), n);
+  } catch (const DataFileError& e) {
+    error_ = e.what();
   }
-  return error_ == 0;
+  return error_.empty();
 }
 
 ListingFile::int_type ListingFile::overflow(int_type c) {
@@ -48,20 +35,34 @@ ListingFile::int_type ListingFile::overflow(int_type c) {
   return traits_type::not_eof(c);
 }
 
-int ListingFile::sync() { return drain() ? 0 : -1; }
-
-int ListingFile::finish() {
-  if (fd_ < 0) return error_;
-  drain();
-  // The old listing's tail, past what this run wrote, goes (a pipe or device has none).
-  if (error_ == 0 && regular_ && ::ftruncate(fd_, written_) != 0) error_ = errno;
-  if (::close(fd_) != 0 && error_ == 0) error_ = errno;
-  fd_ = -1;
-  return error_;
+std::streamsize ListingFile::xsputn(const char* s, std::streamsize n) {
+  if (n > epptr() - pptr()) {  // a long piece goes straight to the file's own buffer
+    if (!drain()) return 0;
+    try {
+      out_.write(s, static_cast<std::size_t>(n));
+    } catch (const DataFileError& e) {
+      error_ = e.what();
+      return 0;
+    }
+    return n;
+  }
+  traits_type::copy(pptr(), s, static_cast<std::size_t>(n));
+  pbump(static_cast<int>(n));
+  return n;
 }
 
+int ListingFile::sync() { return drain() ? 0 : -1; }
+
 void ListingFile::close() {
-  if (finish() != 0) throw DataFileError(path_, std::string("cannot write the listing: ") + std::strerror(error_));
+  drain();
+  if (error_.empty()) {
+    try {
+      out_.commit();
+    } catch (const DataFileError& e) {
+      error_ = e.what();
+    }
+  }
+  if (!error_.empty()) throw DataFileError(out_.path(), error_);
 }
 
 }  // namespace dynalist::cli

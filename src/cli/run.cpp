@@ -1,5 +1,9 @@
 #include "dynalist/cli/run.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <filesystem>
 #include <memory>
 #include <new>
@@ -77,14 +81,15 @@ int run(int argc, char** argv, std::ostream& out, std::ostream& err) {
       return 0;
     }
 
+    // The lock first: a run refused by it has not touched the listing.
+    datafile::Tapes tapes(options.tapes, *fs);
+    tapes.lock();
     if (!options.output.empty()) {
       listing_file = std::make_unique<ListingFile>(options.output);
       listing_file_stream = std::make_unique<std::ostream>(listing_file.get());
       listing_stream = listing_file_stream.get();
     }
     report::Listing listing(*listing_stream);
-    datafile::Tapes tapes(options.tapes, *fs);
-    tapes.lock();
 
     RunContext ctx{options, deck, listing, diags, tapes, cases, nullptr, 0};
     if (!options.no_echo) echo_cards(deck, listing);
@@ -139,13 +144,35 @@ int run(int argc, char** argv, std::ostream& out, std::ostream& err) {
     results["status"] = static_cast<int>(status);
     if (!error_text.empty()) results["error"] = error_text;
     try {
-      write_text_atomic(options.json, results.dump(2) + "\n");
+      write_text_atomic(options.json, results.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
     } catch (const DataFileError& e) {
       err << e.formatted() << '\n';
       if (status == ExitStatus::ok) status = ExitStatus::datafile_error;
     }
   }
   return static_cast<int>(status);
+}
+
+}  // namespace dynalist::cli
+
+namespace dynalist::cli {
+
+void guard_standard_descriptors() {
+  for (int fd = 0; fd <= 2; ++fd) {
+    if (::fcntl(fd, F_GETFD) != -1 || errno != EBADF) continue;
+    const int placeholder = ::open("/dev/null", O_RDONLY);  // the lowest free descriptor: fd itself
+    if (placeholder >= 0 && placeholder != fd) ::close(placeholder);
+  }
+}
+
+int finish_standard_output(int status, ListingFile& out, std::ostream& err) {
+  try {
+    out.close();
+  } catch (const DataFileError& e) {
+    err << e.formatted() << '\n';
+    if (status == 0) status = static_cast<int>(ExitStatus::datafile_error);
+  }
+  return status;
 }
 
 }  // namespace dynalist::cli

@@ -159,7 +159,7 @@ int run_sweep_command(const std::vector<std::string>& args, std::ostream& out, s
       nlohmann::json j = {{"program", "dynalist"}, {"command", "sweep"}, {"deck", o.deck}, {"title", deck.title},
                           {"from", o.from}, {"to", o.to}, {"steps", o.steps}, {"tolerance", o.tolerance},
                           {"critical", jc}, {"sensitivities", js}, {"modes", rows}, {"plots", files}};
-      write_text_atomic(o.json, j.dump(2) + "\n");
+      write_text_atomic(o.json, j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
     }
   } catch (const InputError& e) {
     err << e.formatted() << '\n';

@@ -10,6 +10,7 @@
 
 #include "canvas.hpp"
 #include "dynalist/core/error.hpp"
+#include "dynalist/core/output_file.hpp"
 #include "dynalist/plot/plots.hpp"
 
 namespace dynalist::plot {
@@ -25,12 +26,14 @@ bool ends_with(const std::string& s, const std::string& tail) {
   return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
 }
 
+// The PDF streams into a core::OutputFile: the previous PDF is replaced only when the new one is
+// complete (close()); a run that fails or is killed leaves it as it was.
 class PdfSink final : public PlotSink {
  public:
-  explicit PdfSink(const std::string& path) : PlotSink(path) {
+  explicit PdfSink(const std::string& path) : PlotSink(path), out_(std::make_unique<core::OutputFile>(path)) {
     // The first page's size is set again per page; 11 x 14.2 in until then.
-    surface_ = cairo_pdf_surface_create(path.c_str(), page_width_in(11.0) * kPdfPointsPerInch,
-                                        11.0 * kPdfPointsPerInch);
+    surface_ = cairo_pdf_surface_create_for_stream(&PdfSink::write_bytes, this, page_width_in(11.0) * kPdfPointsPerInch,
+                                                   11.0 * kPdfPointsPerInch);
     const cairo_status_t st = cairo_surface_status(surface_);
     if (st != CAIRO_STATUS_SUCCESS) {
       cairo_surface_destroy(surface_);
@@ -43,13 +46,23 @@ class PdfSink final : public PlotSink {
     cairo_pdf_surface_set_metadata(surface_, CAIRO_PDF_METADATA_CREATE_DATE, kFixedCreationDate);
   }
   ~PdfSink() override {
-    if (!closed_) {
-      try { close(); } catch (...) {}  // a destructor must not throw; close() reports errors
-    }
+    // Not closed (the run stopped): the surface is dropped and the temporary with it.
+    out_.reset();
     if (surface_) cairo_surface_destroy(surface_);
   }
 
  private:
+  static cairo_status_t write_bytes(void* closure, const unsigned char* data, unsigned int length) {
+    auto* self = static_cast<PdfSink*>(closure);
+    if (!self->out_ || !self->write_error_.empty()) return CAIRO_STATUS_WRITE_ERROR;
+    try {
+      self->out_->write(data, length);
+    } catch (const DataFileError& e) {
+      self->write_error_ = e.what();
+      return CAIRO_STATUS_WRITE_ERROR;
+    }
+    return CAIRO_STATUS_SUCCESS;
+  }
   void draw_page(const std::string& /*stem*/, double w, double h,
                  const std::function<void(Canvas&)>& draw) override {
     cairo_pdf_surface_set_size(surface_, w * kPdfPointsPerInch, h * kPdfPointsPerInch);
@@ -65,6 +78,7 @@ class PdfSink final : public PlotSink {
     cairo_show_page(cr);
     const cairo_status_t st = cairo_status(cr);
     cairo_destroy(cr);
+    if (!write_error_.empty()) throw DataFileError(path_, write_error_);
     if (st != CAIRO_STATUS_SUCCESS) throw DataFileError(path_, "cannot draw plot: " + cairo_reason(st));
     if (files_.empty()) files_.push_back(path_);
   }
@@ -73,10 +87,13 @@ class PdfSink final : public PlotSink {
     const cairo_status_t st = cairo_surface_status(surface_);
     cairo_surface_destroy(surface_);
     surface_ = nullptr;
-    std::error_code ec;
-    if (plots_ == 0) fs::remove(path_, ec);  // no plot was requested: leave no empty PDF behind
+    if (!write_error_.empty()) throw DataFileError(path_, write_error_);
     if (st != CAIRO_STATUS_SUCCESS) throw DataFileError(path_, "cannot write plots: " + cairo_reason(st));
+    if (plots_ > 0) out_->commit();  // no plot was requested: no empty PDF, the previous one stays
+    out_.reset();
   }
+  std::unique_ptr<core::OutputFile> out_;
+  std::string write_error_;  // the first failed write's message (cairo only sees a status)
   cairo_surface_t* surface_ = nullptr;
 };
 
@@ -102,6 +119,11 @@ cairo_surface_t* draw_image(double w, double h, const std::function<void(Canvas&
   return surface;
 }
 
+cairo_status_t append_bytes(void* closure, const unsigned char* data, unsigned int length) {
+  static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
+  return CAIRO_STATUS_SUCCESS;
+}
+
 class PngSink final : public PlotSink {
  public:
   explicit PngSink(const std::string& dir) : PlotSink(dir) {}
@@ -112,9 +134,11 @@ class PngSink final : public PlotSink {
     const std::string file = (fs::path(path_) / (stem + ".png")).string();
     cairo_status_t st = CAIRO_STATUS_SUCCESS;
     cairo_surface_t* surface = draw_image(w, h, draw, st);
-    if (st == CAIRO_STATUS_SUCCESS) st = cairo_surface_write_to_png(surface, file.c_str());
+    std::string png;
+    if (st == CAIRO_STATUS_SUCCESS) st = cairo_surface_write_to_png_stream(surface, &append_bytes, &png);
     cairo_surface_destroy(surface);
     if (st != CAIRO_STATUS_SUCCESS) throw DataFileError(file, "cannot write plot: " + cairo_reason(st));
+    core::write_output_file(file, png);  // whole or not at all
     files_.push_back(file);
   }
   void finish() override {}

@@ -1,39 +1,40 @@
-// The -o listing file. Written through a 256 KiB buffer into the file in place and cut to its
-// length when closed, instead of truncating it on open: on ext4, truncating the last run's
-// listing took about 1 ms of Sample Problem 1's 17 ms. Pipes and devices (-o /dev/stdout) work
-// as before.
+// The -o listing file, written through core::OutputFile: the new listing goes to a temporary
+// beside the old one and replaces it only when close() succeeds, so a run that cannot write its
+// listing (full disk, killed) leaves the previous listing as it was. Devices, pipes and
+// terminals (-o /dev/stdout) are written directly.
 #pragma once
+#include <memory>
 #include <streambuf>
 #include <string>
 #include <vector>
+
+#include "dynalist/core/output_file.hpp"
 
 namespace dynalist::cli {
 
 class ListingFile final : public std::streambuf {
  public:
-  // Throws DataFileError(path, "cannot open the listing file for writing").
+  // Throws DataFileError(path, "cannot write (create ...): <reason>").
   explicit ListingFile(const std::string& path);
-  ~ListingFile() override;  // closes without reporting; call close() to hear of errors
+  explicit ListingFile(core::OutputFile::Descriptor d);  // standard output
+  ~ListingFile() override;  // without close(): the previous listing stays
   ListingFile(const ListingFile&) = delete;
   ListingFile& operator=(const ListingFile&) = delete;
 
-  // Writes what is buffered, cuts a regular file to the length written, closes. Throws
-  // DataFileError(path, "cannot write the listing: <reason>") if any write failed.
+  // Writes what is buffered and puts the listing in place. Throws the DataFileError of the
+  // first failed write (path and reason).
   void close();
 
  protected:
   int_type overflow(int_type c) override;
   int sync() override;
+  std::streamsize xsputn(const char* s, std::streamsize n) override;
 
  private:
-  bool drain();  // the buffer to the file; false (and error_ set) on a failed write
-  int finish();  // drain, cut, close once; the errno of the first failure, or 0
+  bool drain();  // the buffer to the file; false once a write has failed
 
-  std::string path_;
-  int fd_ = -1;
-  bool regular_ = false;
-  long long written_ = 0;
-  int error_ = 0;  // errno of the first failed write
+  core::OutputFile out_;
+  std::string error_;  // the first failed write's message
   std::vector<char> buffer_;
 };
 

@@ -1,4 +1,4 @@
-// Results files (JSON, CSV) are written whole or not at all: a temporary file, then a rename.
+// Results files (JSON, CSV) are written whole or not at all, through core::OutputFile.
 #pragma once
 #include <string>
 

@@ -11,7 +11,7 @@ class FileSystem {
   virtual ~FileSystem() = default;
   virtual bool exists(const std::string& path) = 0;
   virtual std::vector<unsigned char> read(const std::string& path) = 0;  // throws DataFileError
-  // Atomic replace: write path + ".tmp", flush, rename. Throws DataFileError; the old file survives.
+  // Atomic replace: a temporary beside path, flushed, renamed. Throws DataFileError; the old file survives.
   virtual void write_atomic(const std::string& path, const std::vector<unsigned char>& bytes) = 0;
   // Make a folder (and its parents) if missing. Throws DataFileError(path, reason).
   // Not pure so existing test doubles keep compiling; the default uses the real file system.
@@ -22,9 +22,10 @@ class FileSystem {
   virtual void flush() {}
 };
 
-// The operating system's files. write_atomic writes path + ".tmp" in the same folder,
-// fsyncs it, renames it over path and fsyncs the folder; on failure the temporary file
-// is removed and the previous file is untouched.
+// The operating system's files. write_atomic is core::write_output_file (a temporary created
+// exclusively beside the tape, fsynced, renamed over it, the folder fsynced); on failure the
+// temporary is removed and the previous file is untouched. read() opens with O_NONBLOCK and
+// refuses anything but a regular file.
 std::unique_ptr<FileSystem> real_file_system();
 
 // `inner` with its write_atomic done by one background thread, in call order, so the run computes

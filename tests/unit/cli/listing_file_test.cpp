@@ -1,5 +1,5 @@
-// The -o listing file: written in place and cut to length, so an old, longer listing leaves no
-// tail; devices work; open and write failures name the file.
+// The -o listing file: replaces an old, longer listing whole; a listing never closed leaves the old
+// one; devices work; open and write failures name the file and the reason.
 #include "dynalist/cli/listing_file.hpp"
 
 #include <gtest/gtest.h>
@@ -33,6 +33,18 @@ TEST(ListingFile, ReplacesAnOldListingWithoutItsTail) {
   EXPECT_EQ(testing::read_file(path), "");
 }
 
+TEST(ListingFile, NotClosedLeavesTheOldListing) {
+  testing::TempFolder dir;
+  const std::string path = dir / "sp1.lst";
+  write_listing(path, "OLD\n");
+  {
+    ListingFile file(path);
+    std::ostream out(&file);
+    out << std::string(300000, 'n');
+  }
+  EXPECT_EQ(testing::read_file(path), "OLD\n");
+}
+
 TEST(ListingFile, WritesToADevice) { EXPECT_NO_THROW(write_listing("/dev/null", "ANY TEXT\n")); }
 
 TEST(ListingFile, FailuresNameTheFile) {
@@ -41,7 +53,7 @@ TEST(ListingFile, FailuresNameTheFile) {
     FAIL();
   } catch (const DataFileError& e) {
     EXPECT_EQ(e.file(), "/dev/null/sp1.lst");
-    EXPECT_STREQ(e.what(), "cannot open the listing file for writing");
+    EXPECT_STREQ(e.what(), "cannot write (create /dev/null/sp1.lst.tmp): Not a directory");
   }
   if (!std::filesystem::exists("/dev/full")) GTEST_SKIP() << "no /dev/full";
   try {
@@ -49,7 +61,7 @@ TEST(ListingFile, FailuresNameTheFile) {
     FAIL();
   } catch (const DataFileError& e) {
     EXPECT_EQ(e.file(), "/dev/full");
-    EXPECT_NE(std::string(e.what()).find("cannot write the listing: "), std::string::npos) << e.what();
+    EXPECT_STREQ(e.what(), "cannot write (write /dev/full): No space left on device");
   }
 }
 

@@ -1,6 +1,8 @@
 // The real writer: atomic replace, and on failure the previous file is untouched.
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
 #include <filesystem>
 
 #include "dynalist/core/error.hpp"
@@ -59,14 +61,28 @@ TEST(RealFileSystem, UnwritablePlacesThrowAndNameTheFile) {
   EXPECT_FALSE(std::filesystem::exists(dir / "no-such-folder"));
 }
 
-TEST(RealFileSystem, FailedCreateLeavesTheOldFile) {
+TEST(RealFileSystem, SomethingAtTheTemporarysNameIsLeftAlone) {
   TempFolder dir;
   auto fs = real_file_system();
   const std::string p = dir / "TAPE10";
   spit(p, Bytes{7, 7, 7});
-  std::filesystem::create_directory(p + ".tmp");  // the temporary cannot be opened for writing
-  EXPECT_THROW(fs->write_atomic(p, Bytes{1}), DataFileError);
-  EXPECT_EQ(slurp(p), (Bytes{7, 7, 7}));
+  std::filesystem::create_directory(p + ".tmp");  // not ours: another temporary name is taken
+  fs->write_atomic(p, Bytes{1});
+  EXPECT_EQ(slurp(p), (Bytes{1}));
+  EXPECT_TRUE(std::filesystem::is_directory(p + ".tmp"));
+}
+
+TEST(RealFileSystem, AFifoAsATapeIsRefusedAtOnce) {
+  TempFolder dir;
+  auto fs = real_file_system();
+  const std::string p = dir / "TAPE10";
+  ASSERT_EQ(::mkfifo(p.c_str(), 0600), 0);
+  try {
+    (void)fs->read(p);  // would wait for a writer without O_NONBLOCK
+    FAIL();
+  } catch (const DataFileError& e) {
+    EXPECT_STREQ(e.what(), "cannot read: not a regular file");
+  }
 }
 
 TEST(RealFileSystem, FailedRenameRemovesTheTemporary) {

@@ -1,0 +1,68 @@
+// Every output of a run (tapes, listing, JSON, CSV, PDF, PNG) is written through OutputFile, so
+// none is lost or overwritten through a planted link:
+// - a target that is a regular file or does not exist is written to a temporary created
+//   exclusively in the same folder (O_CREAT | O_EXCL | O_NOFOLLOW: a link, FIFO or anything else
+//   already at the temporary's name is never followed or opened; another name is taken), then
+//   fsynced, renamed over the target and the folder fsynced. Until commit() the previous version
+//   of the target is untouched; an OutputFile destroyed without commit() removes its temporary.
+// - a target that exists and is not a regular file (a terminal, a pipe, /dev/null, a character
+//   device) is written to directly and never replaced; a FIFO with no reader is an error, not a hang.
+// - a target that is a symbolic link to a regular file: the file it names is replaced (beside
+//   it), the link stays.
+// Every failure throws DataFileError(target, "cannot write (<step> <file>): <strerror>").
+#pragma once
+#include <cstddef>
+#include <functional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace dynalist::core {
+
+class OutputFile {
+ public:
+  // An open descriptor written directly (standard output); `name` is what messages call it.
+  struct Descriptor {
+    int fd;
+    std::string name;
+  };
+
+  explicit OutputFile(std::string path);  // creates the temporary (or opens the device); throws
+  explicit OutputFile(Descriptor d);      // commit() flushes and closes it
+  ~OutputFile();                          // without commit(): the temporary is removed
+  OutputFile(const OutputFile&) = delete;
+  OutputFile& operator=(const OutputFile&) = delete;
+
+  void write(const void* data, std::size_t size);  // buffered; throws on a failed write
+  void write(std::string_view text) { write(text.data(), text.size()); }
+  // Writes what is buffered; a regular target: fsync, rename over the target, fsync the folder.
+  // Throws; after a failure the temporary is gone and the previous target is untouched.
+  void commit();
+
+  const std::string& path() const { return path_; }
+  bool direct() const { return direct_; }  // written straight to a device, pipe or terminal
+
+ private:
+  void drain();
+  [[noreturn]] void fail(const char* step, std::string file, int err);
+
+  std::string path_;    // as given (messages name it)
+  std::string target_;  // the file renamed over (path_, or a link's regular file)
+  std::string temp_;    // empty when direct
+  int fd_ = -1;
+  bool direct_ = false;
+  bool committed_ = false;
+  std::vector<char> buffer_;
+  std::size_t used_ = 0;
+};
+
+// A whole file at once through OutputFile.
+void write_output_file(const std::string& path, std::string_view bytes);
+
+// Tests only: `fault(step, file)` is asked before each step ("create", "write", "fsync",
+// "close", "rename") and returns an errno to make that step fail (ENOSPC for a full disk), or 0.
+// An empty function removes the hook. Not for concurrent use with writes in flight.
+using OutputFault = std::function<int(std::string_view step, const std::string& file)>;
+void set_output_fault_for_testing(OutputFault fault);
+
+}  // namespace dynalist::core

@@ -1,0 +1,183 @@
+// POSIX implementation of the safe output writer (include/dynalist/core/output_file.hpp).
+#include "dynalist/core/output_file.hpp"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <climits>
+#include <cstdlib>
+#include <cstring>
+#include <utility>
+
+#include "dynalist/core/error.hpp"
+
+namespace dynalist::core {
+namespace {
+
+constexpr std::size_t kBufferBytes = 256 * 1024;
+constexpr int kTemporaryNameTries = 100;
+
+OutputFault& fault_hook() {
+  static OutputFault hook;
+  return hook;
+}
+
+// The errno a test asked this step to fail with, or 0.
+int injected(std::string_view step, const std::string& file) {
+  const OutputFault& hook = fault_hook();
+  return hook ? hook(step, file) : 0;
+}
+
+std::string parent_folder(const std::string& path) {
+  const auto slash = path.find_last_of('/');
+  if (slash == std::string::npos) return ".";
+  if (slash == 0) return "/";
+  return path.substr(0, slash);
+}
+
+// The regular file a symbolic link names, so that the file is replaced and the link kept.
+std::string resolved(const std::string& path) {
+  char buf[PATH_MAX];
+  return ::realpath(path.c_str(), buf) ? std::string(buf) : path;
+}
+
+}  // namespace
+
+OutputFile::OutputFile(std::string path) : path_(std::move(path)), target_(path_) {
+  if (path_.empty()) throw DataFileError(path_, "cannot write: no file named");
+  struct stat st {};
+  // Follows links: what a write would reach. A path that cannot be looked up is treated as
+  // missing; creating its temporary then fails with the reason.
+  const bool exists = ::stat(path_.c_str(), &st) == 0;
+  // A folder in the way is not written into: the rename over it fails with the system's reason.
+  if (exists && !S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode)) {
+    // A device, pipe, terminal or socket: written to as it is. O_NONBLOCK so that a FIFO nobody
+    // reads is an error (ENXIO) instead of a hang; blocking writes afterwards.
+    if (const int err = injected("create", path_)) fail("open", path_, err);
+    fd_ = ::open(path_.c_str(), O_WRONLY | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
+    if (fd_ < 0) {
+      const int err = errno;
+      if (err == ENXIO) throw DataFileError(path_, "cannot write: a FIFO with no reader");
+      fail("open", path_, err);
+    }
+    const int flags = ::fcntl(fd_, F_GETFL);
+    if (flags >= 0) ::fcntl(fd_, F_SETFL, flags & ~O_NONBLOCK);
+    direct_ = true;
+  } else {
+    struct stat lst {};
+    if (exists && ::lstat(path_.c_str(), &lst) == 0 && S_ISLNK(lst.st_mode)) target_ = resolved(path_);
+    // Whatever is already at a temporary's name (a crashed run's leftover, a planted link or
+    // FIFO) is left alone: the next name is tried. temp_ is set only once the file is ours.
+    for (int attempt = 0; attempt < kTemporaryNameTries && fd_ < 0; ++attempt) {
+      std::string name = target_ + ".tmp";
+      if (attempt > 0) name += "." + std::to_string(::getpid()) + "." + std::to_string(attempt);
+      if (const int err = injected("create", name)) fail("create", name, err);
+      fd_ = ::open(name.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
+      if (fd_ >= 0) temp_ = std::move(name);
+      else if (errno != EEXIST) fail("create", name, errno);
+    }
+    if (fd_ < 0) fail("create", target_ + ".tmp", EEXIST);
+    if (exists) (void)::fchmod(fd_, st.st_mode & 07777);  // the new version keeps the old one's mode
+  }
+  buffer_.resize(kBufferBytes);
+}
+
+OutputFile::OutputFile(Descriptor d)
+    : path_(std::move(d.name)), target_(path_), fd_(d.fd), direct_(true), buffer_(kBufferBytes) {}
+
+OutputFile::~OutputFile() {
+  if (fd_ >= 0) ::close(fd_);
+  if (!committed_ && !temp_.empty()) ::unlink(temp_.c_str());
+}
+
+void OutputFile::fail(const char* step, std::string file, int err) {  // by value: it may be temp_
+  if (fd_ >= 0) {
+    ::close(fd_);
+    fd_ = -1;
+  }
+  if (!temp_.empty()) {
+    ::unlink(temp_.c_str());
+    temp_.clear();
+  }
+  throw DataFileError(path_, std::string("cannot write (") + step + " " + file + "): " + std::strerror(err));
+}
+
+void OutputFile::drain() {
+  const char* p = buffer_.data();
+  std::size_t left = used_;
+  used_ = 0;
+  const std::string& file = direct_ ? path_ : temp_;
+  if (left > 0)
+    if (const int err = injected("write", file)) fail("write", file, err);
+  while (left > 0) {
+    const ssize_t put = ::write(fd_, p, left);
+    if (put < 0) {
+      if (errno == EINTR) continue;
+      fail("write", file, errno);
+    }
+    p += put;
+    left -= static_cast<std::size_t>(put);
+  }
+}
+
+void OutputFile::write(const void* data, std::size_t size) {
+  if (fd_ < 0) throw DataFileError(path_, "cannot write: the file is already closed");
+  const char* p = static_cast<const char*>(data);
+  while (size > 0) {
+    const std::size_t take = std::min(size, buffer_.size() - used_);
+    std::memcpy(buffer_.data() + used_, p, take);
+    used_ += take;
+    p += take;
+    size -= take;
+    if (used_ == buffer_.size()) drain();
+  }
+}
+
+void OutputFile::commit() {
+  if (committed_) return;
+  if (fd_ < 0) throw DataFileError(path_, "cannot write: the file is already closed");
+  drain();
+  const std::string file = direct_ ? path_ : temp_;
+  if (!direct_) {
+    int err = injected("fsync", file);
+    if (err == 0 && ::fsync(fd_) != 0) err = errno;
+    if (err != 0) fail("fsync", file, err);
+  }
+  int err = injected("close", file);
+  const int rc = ::close(fd_);  // close() reports delayed write errors (NFS, some devices)
+  fd_ = -1;
+  if (err == 0 && rc != 0) err = errno;
+  if (err != 0) fail("close", file, err);
+  if (direct_) {
+    committed_ = true;
+    return;
+  }
+  err = injected("rename", temp_);
+  if (err == 0 && ::rename(temp_.c_str(), target_.c_str()) != 0) err = errno;
+  if (err != 0) fail("rename", temp_, err);
+  committed_ = true;
+  temp_.clear();
+  // Make the rename itself durable. Some file systems cannot fsync a folder; that is not an error.
+  const std::string folder = parent_folder(target_);
+  const int dir = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dir >= 0) {
+    const bool failed = ::fsync(dir) != 0 && errno != EINVAL && errno != ENOTSUP;
+    const int fsync_err = errno;
+    ::close(dir);
+    if (failed)
+      throw DataFileError(path_, "written, but cannot fsync the folder " + folder + ": " + std::strerror(fsync_err));
+  }
+}
+
+void write_output_file(const std::string& path, std::string_view bytes) {
+  OutputFile out(path);
+  out.write(bytes);
+  out.commit();
+}
+
+void set_output_fault_for_testing(OutputFault fault) { fault_hook() = std::move(fault); }
+
+}  // namespace dynalist::core

@@ -1,0 +1,186 @@
+// The safe output writer: a regular or missing target is replaced through an exclusive temporary;
+// links and FIFOs planted at the temporary's name are never followed or opened; devices and pipes
+// are written directly and never replaced; a failed write leaves the previous version.
+#include "dynalist/core/output_file.hpp"
+
+#include <gtest/gtest.h>
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "dynalist/core/error.hpp"
+#include "support/temp_folder.hpp"
+
+namespace dynalist::core {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::TempFolder;
+
+std::string slurp(const fs::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+void spit(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
+
+// Only the temporaries a test planted remain beside `target`.
+int count_entries(const fs::path& folder) {
+  int n = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(folder)) ++n;
+  return n;
+}
+
+// Removes the fault hook when a test ends, however it ends.
+struct FaultGuard {
+  explicit FaultGuard(OutputFault f) { set_output_fault_for_testing(std::move(f)); }
+  ~FaultGuard() { set_output_fault_for_testing({}); }
+};
+
+TEST(OutputFile, WritesReplacesKeepsTheModeAndLeavesNoTemporary) {
+  TempFolder dir;
+  const fs::path p = dir / "out.json";
+  write_output_file(p, "first\n");
+  ASSERT_EQ(::chmod(p.c_str(), 0640), 0);
+  write_output_file(p, "second\n");
+  EXPECT_EQ(slurp(p), "second\n");
+  EXPECT_EQ(fs::status(p).permissions() & fs::perms::all,
+            fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
+  EXPECT_EQ(count_entries(dir.path()), 1);
+}
+
+TEST(OutputFile, WithoutCommitThePreviousVersionStays) {
+  TempFolder dir;
+  const fs::path p = dir / "sp1.lst";
+  spit(p, "GOOD LISTING\n");
+  {
+    OutputFile out(p);
+    out.write(std::string(600000, 'x'));  // past the buffer: bytes reached the temporary
+  }
+  EXPECT_EQ(slurp(p), "GOOD LISTING\n");
+  EXPECT_EQ(count_entries(dir.path()), 1);
+}
+
+TEST(OutputFile, ASymlinkPlantedAtTheTemporaryIsNotFollowed) {
+  TempFolder dir;
+  const fs::path victim = dir / "victim";
+  spit(victim, "PRECIOUS\n");
+  const fs::path p = dir / "TAPE12";
+  fs::create_symlink(victim, p.string() + ".tmp");
+  write_output_file(p, "M.D.F.");
+  EXPECT_EQ(slurp(victim), "PRECIOUS\n");
+  EXPECT_TRUE(fs::is_symlink(p.string() + ".tmp"));
+  EXPECT_FALSE(fs::is_symlink(p));
+  EXPECT_EQ(slurp(p), "M.D.F.");
+  EXPECT_EQ(count_entries(dir.path()), 3);  // victim, the planted link, TAPE12
+}
+
+TEST(OutputFile, AFifoPlantedAtTheTemporaryIsNotOpened) {
+  TempFolder dir;
+  const fs::path p = dir / "out.json";
+  ASSERT_EQ(::mkfifo((p.string() + ".tmp").c_str(), 0600), 0);
+  write_output_file(p, "{}\n");  // would block forever if the FIFO were opened
+  EXPECT_EQ(slurp(p), "{}\n");
+  EXPECT_TRUE(fs::is_fifo(p.string() + ".tmp"));
+}
+
+TEST(OutputFile, ALinkAtTheTargetKeepsTheLinkAndReplacesItsFile) {
+  TempFolder dir;
+  fs::create_directory(dir / "real");
+  spit(dir / "real/sp1.lst", "OLD\n");
+  fs::create_symlink(dir / "real/sp1.lst", dir / "sp1.lst");
+  write_output_file(dir / "sp1.lst", "NEW\n");
+  EXPECT_TRUE(fs::is_symlink(dir / "sp1.lst"));
+  EXPECT_EQ(slurp(dir / "real/sp1.lst"), "NEW\n");
+}
+
+TEST(OutputFile, ADeviceIsWrittenToAndNeverReplaced) {
+  TempFolder dir;
+  const fs::path null_copy = dir / "null";
+  const fs::path full_copy = dir / "full";
+  if (::mknod(null_copy.c_str(), S_IFCHR | 0666, makedev(1, 3)) != 0 ||
+      ::mknod(full_copy.c_str(), S_IFCHR | 0666, makedev(1, 7)) != 0)
+    GTEST_SKIP() << "mknod needs root: " << std::strerror(errno);
+  write_output_file(null_copy, "discarded\n");
+  EXPECT_TRUE(fs::is_character_file(null_copy));
+  try {
+    write_output_file(full_copy, "no room\n");
+    FAIL();
+  } catch (const DataFileError& e) {
+    EXPECT_EQ(e.file(), full_copy.string());
+    EXPECT_NE(std::string(e.what()).find("No space left on device"), std::string::npos) << e.what();
+  }
+  EXPECT_TRUE(fs::is_character_file(full_copy));
+  EXPECT_EQ(count_entries(dir.path()), 2);
+}
+
+TEST(OutputFile, AFifoWithNoReaderIsAnErrorNotAHang) {
+  TempFolder dir;
+  const fs::path p = dir / "pipe";
+  ASSERT_EQ(::mkfifo(p.c_str(), 0600), 0);
+  try {
+    write_output_file(p, "x");
+    FAIL();
+  } catch (const DataFileError& e) {
+    EXPECT_STREQ(e.what(), "cannot write: a FIFO with no reader");
+  }
+  EXPECT_TRUE(fs::is_fifo(p));
+}
+
+TEST(OutputFile, EveryFailedStepLeavesThePreviousVersionAndNamesTheReason) {
+  TempFolder dir;
+  const fs::path p = dir / "plots.pdf";
+  for (const char* step : {"create", "write", "fsync", "close", "rename"}) {
+    spit(p, "%PDF good %%EOF");
+    FaultGuard guard([step](std::string_view s, const std::string&) { return s == step ? ENOSPC : 0; });
+    try {
+      write_output_file(p, "%PDF truncated");
+      FAIL() << step;
+    } catch (const DataFileError& e) {
+      EXPECT_EQ(e.file(), p.string());
+      const std::string expected = std::string("cannot write (") + step + " " + p.string() + ".tmp): No space left on device";
+      EXPECT_EQ(e.what(), expected);
+    }
+    EXPECT_EQ(slurp(p), "%PDF good %%EOF") << step;
+    EXPECT_EQ(count_entries(dir.path()), 1) << step;
+  }
+}
+
+TEST(OutputFile, UnwritablePlacesNameTheReason) {
+  try {
+    write_output_file("/dev/null/out.json", "{}");
+    FAIL();
+  } catch (const DataFileError& e) {
+    EXPECT_EQ(std::string(e.what()), "cannot write (create /dev/null/out.json.tmp): Not a directory");
+  }
+  TempFolder dir;
+  try {
+    write_output_file(dir / "missing/out.json", "{}");
+    FAIL();
+  } catch (const DataFileError& e) {
+    EXPECT_NE(std::string(e.what()).find("No such file or directory"), std::string::npos) << e.what();
+  }
+}
+
+TEST(OutputFile, ADescriptorIsWrittenDirectly) {
+  TempFolder dir;
+  const fs::path p = dir / "fd.txt";
+  const int fd = ::open(p.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+  ASSERT_GE(fd, 0);
+  OutputFile out(OutputFile::Descriptor{fd, "standard output"});
+  EXPECT_TRUE(out.direct());
+  out.write("LISTING\n");
+  out.commit();
+  EXPECT_EQ(slurp(p), "LISTING\n");
+}
+
+}  // namespace
+}  // namespace dynalist::core
