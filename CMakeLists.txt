@@ -93,13 +93,16 @@ target_link_libraries(dynalist_solve PRIVATE ${KLU_LIBRARY} ${BTF_LIBRARY} ${AMD
 dynalist_stage(datafile DEPS dynalist_core dynalist_model dynalist_solve Threads::Threads)
 # Deck-to-request translation: namelist values -> solver inputs, errors at the card.
 dynalist_stage(request DEPS dynalist_core dynalist_deck dynalist_model dynalist_solve)
+# Parameter studies: grids of deck parameters, one speed sweep per point, a folder of results.
+dynalist_stage(study DEPS dynalist_core dynalist_deck dynalist_solve dynalist_request dynalist_datafile
+  nlohmann_json::nlohmann_json)
 dynalist_stage(report DEPS dynalist_core dynalist_deck dynalist_model dynalist_solve nlohmann_json::nlohmann_json)
 dynalist_stage(plot DEPS dynalist_core dynalist_solve PkgConfig::CAIRO)
 # Deck generators (an N-car train built the way a user would): writes deck text only.
 dynalist_stage(deckgen DEPS dynalist_core)
 # Listing comparison (`dynalist compare`, the golden tests): text and numbers only.
 dynalist_stage(compare)
-dynalist_stage(cli DEPS dynalist_core dynalist_deck dynalist_model dynalist_solve dynalist_request dynalist_datafile dynalist_report dynalist_plot
+dynalist_stage(cli DEPS dynalist_core dynalist_deck dynalist_model dynalist_solve dynalist_request dynalist_study dynalist_datafile dynalist_report dynalist_plot
   dynalist_deckgen dynalist_compare)
 
 add_executable(dynalist app/main.cpp)
@@ -166,6 +169,7 @@ if(DYNALIST_TESTS)
   dynalist_tests(model)
   dynalist_tests(solve)
   dynalist_tests(request)
+  dynalist_tests(study)
   dynalist_tests(datafile)
   dynalist_tests(report)
   dynalist_tests(plot)
@@ -191,6 +195,12 @@ if(DYNALIST_TESTS)
       -DSTAGE=${CMAKE_BINARY_DIR}/install-test -DPREFIX=${CMAKE_INSTALL_PREFIX}
       -DBINDIR=${CMAKE_INSTALL_BINDIR} -DMANDIR=${CMAKE_INSTALL_MANDIR} -DDOCDIR=${CMAKE_INSTALL_DOCDIR}
       -DBUILT=$<TARGET_FILE:dynalist> -P ${CMAKE_SOURCE_DIR}/tests/install/install_test.cmake)
+
+  # `dynalist study --slurm` on a real one-node Slurm cluster the test starts and stops (needs root and
+  # the slurm-wlm and munge packages; skipped without them, failed under CI=true).
+  add_test(NAME study_slurm_matches_local
+    COMMAND bash ${CMAKE_SOURCE_DIR}/tests/slurm/study_slurm_test.sh $<TARGET_FILE:dynalist> ${CMAKE_SOURCE_DIR})
+  set_tests_properties(study_slurm_matches_local PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180 RESOURCE_LOCK slurm_cluster RUN_SERIAL TRUE)
 endif()
 
 if(DYNALIST_BENCHMARKS)

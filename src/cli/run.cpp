@@ -9,6 +9,7 @@
 #include "dynalist/cli/driver.hpp"
 #include "dynalist/cli/listing_file.hpp"
 #include "dynalist/cli/options.hpp"
+#include "dynalist/cli/study.hpp"
 #include "dynalist/cli/sweep.hpp"
 #include "dynalist/cli/text_file.hpp"
 #include "dynalist/cli/train_deck_command.hpp"
@@ -33,6 +34,8 @@ int run(int argc, char** argv, std::ostream& out, std::ostream& err) {
   std::vector<std::string> args(argv + 1, argv + argc);
   if (!args.empty() && args.front() == "sweep")  // issue 10: `dynalist sweep ...` (src/cli/sweep_command.cpp)
     return run_sweep_command(std::vector<std::string>(args.begin() + 1, args.end()), out, err);
+  if (!args.empty() && args.front() == "study")  // parameter studies (src/cli/study_command.cpp)
+    return run_study_command(std::vector<std::string>(args.begin() + 1, args.end()), out, err);
   if (!args.empty() && args.front() == "train-deck")  // issue 9: N-car train decks (src/cli/train_deck_command.cpp)
     return run_train_deck_command(std::vector<std::string>(args.begin() + 1, args.end()), out, err);
   if (!args.empty() && args.front() == "compare")  // listings number by number (src/cli/compare_command.cpp)

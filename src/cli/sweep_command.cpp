@@ -7,13 +7,28 @@
 
 #include <nlohmann/json.hpp>
 
-#include "option_table.hpp"
+#include "sweep_options.hpp"
 #include "dynalist/core/format.hpp"
 #include "dynalist/cli/sweep.hpp"
 #include "dynalist/cli/text_file.hpp"
 #include "dynalist/plot/root_locus.hpp"
 
 namespace dynalist::cli {
+namespace detail {
+
+std::vector<OptionSpec> sweep_range_options(double& from, double& to, double& tolerance, int& steps) {
+  return {number({"--from"}, from), number({"--to"}, to), number({"--tolerance"}, tolerance),
+          whole({"--steps"}, steps, 1, 1e6, "positive whole number")};
+}
+
+std::string check_sweep_range(double from, double to, double tolerance) {
+  if (!(tolerance > 0 && tolerance < 0.1)) return "--tolerance must be between 0 and 0.1";
+  if ((from != 0 || to != 0) && !(from > 0 && to > from)) return "the sweep needs 0 < --from < --to";
+  return "";
+}
+
+}  // namespace detail
+
 std::string sweep_usage() {
   return "usage: dynalist sweep [--from V0 --to V1 --steps N] [--tolerance T] [--threads N]\n"
          "                      [--json F] [--csv F] [--plots P] [--no-sensitivities] DECK\n"
@@ -26,13 +41,9 @@ ParsedSweep parse_sweep_options(const std::vector<std::string>& args) {
   ParsedSweep p;
   auto& o = p.options;
   using namespace detail;
-  const CommandSyntax syntax{
+  CommandSyntax syntax{
       {
           flag({"-h", "--help"}, p.help),
-          number({"--from"}, o.from),
-          number({"--to"}, o.to),
-          number({"--tolerance"}, o.tolerance),
-          whole({"--steps"}, o.steps, 1, 1e6, "positive whole number"),
           whole({"--threads"}, o.threads, 0, 1e6, "non-negative whole number"),
           text({"--json"}, o.json),
           text({"--csv"}, o.csv),
@@ -45,13 +56,11 @@ ParsedSweep parse_sweep_options(const std::vector<std::string>& args) {
         return std::string();
       },
       [](const std::string& a) { return "unknown sweep option " + a; }};
+  for (auto& spec : sweep_range_options(o.from, o.to, o.tolerance, o.steps)) syntax.options.push_back(std::move(spec));
   p.error = parse_command_line(args, syntax);
   if (!p.error.empty()) return p;
   if (p.help) return p;
-  if (o.deck.empty()) p.error = "no deck given";
-  else if (!(o.tolerance > 0 && o.tolerance < 0.1)) p.error = "--tolerance must be between 0 and 0.1";
-  else if ((o.from != 0 || o.to != 0) && !(o.from > 0 && o.to > o.from))
-    p.error = "the sweep needs 0 < --from < --to";
+  p.error = o.deck.empty() ? "no deck given" : check_sweep_range(o.from, o.to, o.tolerance);
   return p;
 }
 

@@ -1,0 +1,46 @@
+// A parameter study's plan: the deck (its text, so every worker solves the same deck), the grid of
+// varied parameters and the speed sweep run at each grid point. Written to DIR/plan.json so that
+// any scheduler can run `dynalist study --task I DIR` for a chunk of points.
+#pragma once
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace dynalist::study {
+
+// One axis of the grid: `count` values from lo to hi, both included, evenly or geometrically spaced.
+struct Axis {
+  std::string name;  // the parameter name exactly as given
+  double lo = 0, hi = 0;
+  int count = 1;
+  bool log = false;
+  std::vector<double> values() const;
+};
+
+// "NAME=LO:HI:N" or "NAME=LO:HI:N:log". Throws InputError at "--vary" when malformed.
+Axis parse_axis(const std::string& text);
+
+struct Plan {
+  std::string deck_name;  // as given on the command line (diagnostics cite it)
+  std::string deck_text;
+  std::vector<Axis> axes;
+  double from = 0, to = 0;  // the sweep's speed range, resolved
+  int steps = 50;
+  double tolerance = 1e-6;
+  bool sensitivities = true;
+  std::size_t chunk = 1;  // points per scheduler task
+
+  std::size_t points() const;  // the product of the axis counts
+  std::size_t tasks() const;   // ceil(points / chunk)
+  // The axis values of grid point `index`, the last axis fastest.
+  std::vector<double> values(std::size_t index) const;
+  // A hash of everything that decides the results (not the chunk): a point file written under
+  // another plan is not reused.
+  std::string fingerprint() const;
+};
+
+std::string plan_json(const Plan& plan);
+// Throws DataFileError(file, ...) when the text is not a plan.
+Plan read_plan_json(const std::string& text, const std::string& file);
+
+}  // namespace dynalist::study
