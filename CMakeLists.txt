@@ -46,6 +46,14 @@ if(DYNALIST_SANITIZE)
   target_compile_options(dynalist_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   target_link_options(dynalist_options INTERFACE -fsanitize=address,undefined)
 endif()
+# GCC's -Wmaybe-uninitialized is unreliable under -fsanitize: it reports false positives inside
+# libstdc++'s <regex> automaton, so the files that build regular expressions go without it there.
+if(DYNALIST_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(${CMAKE_SOURCE_DIR}/src/study/parameters.cpp
+    ${CMAKE_SOURCE_DIR}/tests/unit/compare/listing_compare_test.cpp
+    ${CMAKE_SOURCE_DIR}/tests/unit/deckgen/train_deck_test.cpp
+    PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+endif()
 # Eigen: never let it print or abort on its own; we check .info() ourselves.
 target_compile_definitions(dynalist_options INTERFACE EIGEN_NO_DEBUG_PRINT)
 
