@@ -11,6 +11,7 @@
 
 #include "dynalist/cli/progress_line.hpp"
 #include "dynalist/cli/study.hpp"
+#include "dynalist/cli/study_response.hpp"
 #include "dynalist/cli/sweep.hpp"
 #include "dynalist/cli/text_file.hpp"
 #include "dynalist/core/error.hpp"
@@ -49,6 +50,7 @@ study::PointEngine sweep_engine() {
       rows.push_back({s.parameter.name, s.parameter.value, s.derivative.real(), s.derivative.imag(), s.relative});
     return rows;
   };
+  e.response_rms = response_rms;
   return e;
 }
 
@@ -94,7 +96,8 @@ void assemble(const study::Study& s, std::ostream& out) {
   sink->close();
   std::vector<std::string> plots;
   for (const auto& f : sink->files()) plots.push_back(fs::path(f).filename().string());
-  write_text_atomic((dir / "results.json").string(), study::results_json(s.plan(), s.deck().title, points, plots));
+  const std::string rms_of = s.plan().look.empty() ? "" : study_rms_of(s.deck());
+  write_text_atomic((dir / "results.json").string(), study::results_json(s.plan(), s.deck().title, points, plots, rms_of));
   long critical = 0;
   for (const auto& r : points) critical += r.kind == "critical";
   out << " DYNALIST STUDY  " << s.deck().title << '\n'
@@ -187,9 +190,12 @@ int run_study(const StudyOptions& o, std::ostream& out, std::ostream& err) {
   plan.steps = o.steps;
   plan.tolerance = o.tolerance;
   plan.sensitivities = o.sensitivities;
+  plan.look = study::parse_look(o.look);
+  plan.at_speed = o.at_speed;
   plan.chunk = o.chunk > 0 ? static_cast<std::size_t>(o.chunk) : 1;
   const std::string dir = fs::absolute(o.out).lexically_normal().string();
   study::Study s(plan, dir);
+  if (!plan.look.empty()) check_study_response(s.deck(), plan.look, plan.at_speed);
 
   if (!o.slurm) {
     s.write_plan();
@@ -216,13 +222,16 @@ int run_study(const StudyOptions& o, std::ostream& out, std::ostream& err) {
 
 std::string study_usage() {
   return "usage: dynalist study --vary 'NAME=LO:HI:N[:log]' ... --out DIR [--from V0 --to V1 --steps N]\n"
-         "                      [--tolerance T] [--threads N] [--no-sensitivities] [--quiet] DECK\n"
+         "                      [--tolerance T] [--threads N] [--no-sensitivities] [--quiet]\n"
+         "                      [--look U[,U...] ... --at-speed V] DECK\n"
          "       dynalist study --slurm [--chunk K] [--wait] [--sbatch-args 'ARGS'] --vary ... --out DIR DECK\n"
          "       dynalist study --task I DIR        (one chunk of a planned study, for any scheduler)\n"
          "       dynalist study --assemble DIR      (results.csv, results.json and plots from DIR/points)\n"
          "       dynalist study --list-parameters DECK\n"
          "Runs the speed sweep of `dynalist sweep` at every point of the grid (the product of the\n"
-         "axes, last fastest) and writes the critical speeds to DIR/results.csv and DIR/results.json.\n";
+         "axes, last fastest) and writes the critical speeds to DIR/results.csv and DIR/results.json;\n"
+         "--look adds the response RMS of those system u-coordinates at speed V from the deck's\n"
+         "Segment 4 case (columns rms_uU).\n";
 }
 
 ParsedStudy parse_study_options(const std::vector<std::string>& args) {
@@ -248,6 +257,16 @@ ParsedStudy parse_study_options(const std::vector<std::string>& args) {
           text({"--sbatch-args"}, o.sbatch_args),
           whole({"--task"}, o.task, 0, 1e9, "non-negative whole number"),
           flag({"--assemble"}, o.assemble),
+          {{"--look"}, true, [&](const std::string&, const std::string& v) {
+             o.look.push_back(v);
+             return std::string();
+           }},
+          {{"--at-speed"}, true, [&](const std::string& name, const std::string& v) {
+             double speed = 0;
+             if (!parse_number(v, speed) || !(speed > 0)) return name + " needs a speed greater than 0, not '" + v + "'";
+             o.at_speed = speed;
+             return std::string();
+           }},
       },
       [&](const std::string& a) {
         positional.push_back(a);
@@ -267,6 +286,7 @@ ParsedStudy parse_study_options(const std::vector<std::string>& args) {
   else if (o.out.empty()) p.error = "give the study folder (--out DIR)";
   else if (!(p.error = check_sweep_range(o.from, o.to, o.tolerance)).empty()) return p;
   else if ((o.wait || o.chunk > 0 || !o.sbatch_args.empty()) && !o.slurm) p.error = "--wait, --chunk and --sbatch-args go with --slurm";
+  else if (o.look.empty() != (o.at_speed == 0)) p.error = "--look and --at-speed go together (the response RMS of LOOK coordinates at one speed)";
   return p;
 }
 

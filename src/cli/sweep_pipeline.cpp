@@ -11,10 +11,8 @@
 #include "dynalist/solve/sweep_sensitivity.hpp"
 
 namespace dynalist::cli {
-namespace {
 
-// Runs the cases up to the last Segment 3 case and synthesises it (no system eigenproblem).
-DeckSystem assemble(const std::vector<deck::Case>& cases, Diagnostics& diags) {
+DeckSystem synthesize_deck(const std::vector<deck::Case>& cases, Diagnostics& diags) {
   int last3 = -1;
   for (std::size_t i = 0; i < cases.size(); ++i) {
     if (cases[i].ntype == 5) break;
@@ -57,10 +55,8 @@ DeckSystem assemble(const std::vector<deck::Case>& cases, Diagnostics& diags) {
   return out;
 }
 
-}  // namespace
-
 DeckSystem evaluate_deck(const std::vector<deck::Case>& cases, Diagnostics& diags) {
-  DeckSystem d = assemble(cases, diags);
+  DeckSystem d = synthesize_deck(cases, diags);
   d.modes = solve::system_modes(d.system);  // no M.D.F. content: a sweep writes no tapes
   for (const auto& w : d.modes.eigen.warnings) diags.warn("system", w);
   return d;
@@ -94,7 +90,7 @@ std::vector<Sensitivity> sensitivities(const std::vector<deck::Case>& cases, dou
   // The system with the perturbed component matrices and the base component modes.
   auto frozen = [&](const std::vector<deck::Case>& perturbed) {
     Diagnostics q;
-    DeckSystem d = assemble(perturbed, q);
+    DeckSystem d = synthesize_deck(perturbed, q);
     std::vector<solve::ComponentData> cdf = base.cdf;
     for (std::size_t i = 0; i < cdf.size(); ++i) cdf[i].model = d.cdf.at(i).model;
     return solve::synthesize(cdf, base.syn);

@@ -1,6 +1,7 @@
 // The grid and the plan file of a study (plan.hpp).
 #include "dynalist/study/plan.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -32,7 +33,7 @@ std::vector<std::string> split(const std::string& s, char sep) {
   return parts;
 }
 
-nlohmann::json results_part(const Plan& p) {
+nlohmann::json sweep_part(const Plan& p) {
   nlohmann::json axes = nlohmann::json::array();
   for (const Axis& a : p.axes)
     axes.push_back({{"name", a.name}, {"lo", a.lo}, {"hi", a.hi}, {"count", a.count}, {"log", a.log}});
@@ -41,7 +42,17 @@ nlohmann::json results_part(const Plan& p) {
           {"sensitivities", p.sensitivities}};
 }
 
+nlohmann::json results_part(const Plan& p) {
+  nlohmann::json j = sweep_part(p);
+  if (!p.look.empty()) {
+    j["look"] = p.look;
+    j["at_speed"] = p.at_speed;
+  }
+  return j;
+}
+
 [[noreturn]] void axis_error(const std::string& message) { throw InputError(SourceLoc{"--vary", 0, 0}, message); }
+[[noreturn]] void look_error(const std::string& message) { throw InputError(SourceLoc{"--look", 0, 0}, message); }
 
 }  // namespace
 
@@ -73,6 +84,20 @@ Axis parse_axis(const std::string& text) {
   if (a.count == 1 && a.lo != a.hi) axis_error(a.name + ": one point needs LO = HI");
   if (a.log && !(a.lo * a.hi > 0)) axis_error(a.name + ": log spacing needs LO and HI of one sign, not 0");
   return a;
+}
+
+std::vector<int> parse_look(const std::vector<std::string>& given) {
+  std::vector<int> look;
+  for (const std::string& text : given)
+    for (const std::string& part : split(text, ',')) {
+      double u = 0;
+      if (!number(part, u) || u < 1 || u > 1e9 || u != std::floor(u))
+        look_error("'" + part + "' is not a system u-coordinate number (1, 2, ... as in SHAKE's LOOK)");
+      const int n = static_cast<int>(u);
+      if (std::find(look.begin(), look.end(), n) != look.end()) look_error("u" + std::to_string(n) + " is given twice");
+      look.push_back(n);
+    }
+  return look;
 }
 
 std::size_t Plan::points() const {
@@ -139,6 +164,10 @@ Plan read_plan_json(const std::string& text, const std::string& file) {
     p.steps = j.at("steps").get<int>();
     p.tolerance = j.at("tolerance").get<double>();
     p.sensitivities = j.at("sensitivities").get<bool>();
+    if (j.contains("look")) {
+      p.look = j.at("look").get<std::vector<int>>();
+      p.at_speed = j.at("at_speed").get<double>();
+    }
     p.chunk = j.at("chunk").get<std::size_t>();
     if (p.chunk < 1) throw DataFileError(file, "the chunk must be at least one point");
     if (j.at("fingerprint").get<std::string>() != p.fingerprint())

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
@@ -18,7 +19,7 @@ namespace {
 
 std::string g9(double v) { return format_double("%.9g", v); }
 
-nlohmann::json point_json(const PointResult& r, const std::string& fingerprint) {
+nlohmann::json point_json(const PointResult& r, const std::string& fingerprint, const std::vector<int>& look) {
   nlohmann::json sens = nlohmann::json::array();
   for (const auto& s : r.sensitivities)
     sens.push_back({{"parameter", s.parameter}, {"value", s.value}, {"d_re", s.d_re}, {"d_im", s.d_im},
@@ -35,11 +36,12 @@ nlohmann::json point_json(const PointResult& r, const std::string& fingerprint) 
     j["critical_speed"] = r.critical_speed;
     j["bracket"] = {r.bracket_lo, r.bracket_hi};
   }
+  for (std::size_t k = 0; k < look.size() && k < r.rms.size(); ++k) j[rms_column(look[k])] = r.rms[k];
   j["sensitivities"] = sens;
   return j;
 }
 
-PointResult point_from_json(const nlohmann::json& j) {
+PointResult point_from_json(const nlohmann::json& j, const std::vector<int>& look) {
   PointResult r;
   r.index = j.at("index").get<std::size_t>();
   r.values = j.at("values").get<std::vector<double>>();
@@ -56,6 +58,7 @@ PointResult point_from_json(const nlohmann::json& j) {
     r.bracket_lo = j.at("bracket").at(0).get<double>();
     r.bracket_hi = j.at("bracket").at(1).get<double>();
   }
+  for (int u : look) r.rms.push_back(j.at(rms_column(u)).get<double>());
   for (const auto& s : j.at("sensitivities"))
     r.sensitivities.push_back({s.at("parameter").get<std::string>(), s.at("value").get<double>(),
                                s.at("d_re").get<double>(), s.at("d_im").get<double>(), s.at("relative").get<double>()});
@@ -104,6 +107,11 @@ PointResult Study::solve(std::size_t index, const PointEngine& engine) const {
     r.bracket_lo = crit.bracket_lo;
     r.bracket_hi = crit.bracket_hi;
   }
+  if (!plan_.look.empty()) {
+    if (!engine.response_rms) throw std::logic_error("Study::solve: the plan asks for RMS and the engine has no response");
+    r.rms = engine.response_rms(cases, plan_.at_speed, plan_.look);
+    if (r.rms.size() != plan_.look.size()) throw std::logic_error("Study::solve: one RMS per look coordinate expected");
+  }
   return r;
 }
 
@@ -113,7 +121,7 @@ std::string Study::point_path(std::size_t index) const {
   return (std::filesystem::path(folder_) / "points" / name).string();
 }
 
-void Study::write_point(const PointResult& r) const { write_file(point_path(r.index), point_json(r, plan_.fingerprint()).dump(1) + "\n"); }
+void Study::write_point(const PointResult& r) const { write_file(point_path(r.index), point_json(r, plan_.fingerprint(), plan_.look).dump(1) + "\n"); }
 
 std::optional<PointResult> Study::read_point(std::size_t index) const {
   std::ifstream in(point_path(index), std::ios::binary);
@@ -123,7 +131,7 @@ std::optional<PointResult> Study::read_point(std::size_t index) const {
   try {
     const nlohmann::json j = nlohmann::json::parse(text.str());
     if (j.at("fingerprint").get<std::string>() != plan_.fingerprint()) return std::nullopt;
-    PointResult r = point_from_json(j);
+    PointResult r = point_from_json(j, plan_.look);
     if (r.index != index || r.values != plan_.values(index)) return std::nullopt;
     return r;
   } catch (const std::exception&) {
@@ -170,38 +178,49 @@ std::string csv_field(const std::string& s) {
   return q + "\"";
 }
 
+std::string rms_column(int u) { return "rms_u" + std::to_string(u); }
+
 std::string results_csv(const Plan& plan, const std::vector<PointResult>& points) {
   std::ostringstream o;
   for (const Axis& a : plan.axes) o << csv_field(a.name) << ',';
-  o << "critical_speed,kind,mode,frequency_hz,damping_ratio\n";
+  o << "critical_speed,kind,mode,frequency_hz,damping_ratio";
+  for (int u : plan.look) o << ',' << rms_column(u);
+  o << '\n';
   for (const PointResult& r : points) {
     for (double v : r.values) o << g9(v) << ',';
     o << (r.kind == "critical" ? g9(r.critical_speed) : "") << ',' << r.kind << ',';
-    if (r.kind == "stable") o << ",,\n";
-    else o << r.mode << ',' << g9(r.frequency_hz) << ',' << g9(r.damping_ratio) << '\n';
+    if (r.kind == "stable") o << ",,";
+    else o << r.mode << ',' << g9(r.frequency_hz) << ',' << g9(r.damping_ratio);
+    for (double v : r.rms) o << ',' << g9(v);
+    o << '\n';
   }
   return o.str();
 }
 
 std::string results_json(const Plan& plan, const std::string& title, const std::vector<PointResult>& points,
-                         const std::vector<std::string>& plots) {
+                         const std::vector<std::string>& plots, const std::string& rms_of) {
   nlohmann::json axes = nlohmann::json::array();
   for (const Axis& a : plan.axes)
     axes.push_back({{"name", a.name}, {"lo", a.lo}, {"hi", a.hi}, {"count", a.count},
                     {"spacing", a.log ? "log" : "linear"}, {"values", a.values()}});
   nlohmann::json rows = nlohmann::json::array();
   for (const PointResult& r : points) {
-    nlohmann::json row = point_json(r, "");
+    nlohmann::json row = point_json(r, "", plan.look);
     row.erase("fingerprint");
     nlohmann::json named = nlohmann::json::object();
     for (std::size_t k = 0; k < plan.axes.size(); ++k) named[plan.axes[k].name] = r.values[k];
     row["parameters"] = named;
     rows.push_back(std::move(row));
   }
-  const nlohmann::json j = {{"program", "dynalist"}, {"command", "study"},      {"deck", plan.deck_name},
-                            {"title", title},        {"axes", axes},            {"from", plan.from},
-                            {"to", plan.to},         {"steps", plan.steps},     {"tolerance", plan.tolerance},
-                            {"points", rows},        {"plots", plots}};
+  nlohmann::json j = {{"program", "dynalist"}, {"command", "study"},      {"deck", plan.deck_name},
+                      {"title", title},        {"axes", axes},            {"from", plan.from},
+                      {"to", plan.to},         {"steps", plan.steps},     {"tolerance", plan.tolerance},
+                      {"points", rows},        {"plots", plots}};
+  if (!plan.look.empty()) {
+    nlohmann::json columns = nlohmann::json::array();
+    for (int u : plan.look) columns.push_back(rms_column(u));
+    j["response"] = {{"look", plan.look}, {"at_speed", plan.at_speed}, {"rms_of", rms_of}, {"columns", columns}};
+  }
   return j.dump(2) + "\n";
 }
 

@@ -15,6 +15,9 @@ struct StudyOptions {
   double tolerance = 1e-6;
   int threads = 0;  // 0: every core (a --task: SLURM_CPUS_PER_TASK, else 1)
   bool sensitivities = true, quiet = false, list_parameters = false;
+  // The response RMS of these LOOK coordinates (each a number or a comma list) at at_speed.
+  std::vector<std::string> look;
+  double at_speed = 0;  // 0: not given
   // Slurm.
   bool slurm = false, wait = false;
   long chunk = 0;  // 0: about a minute of points per task

@@ -22,6 +22,8 @@ struct DeckSystem {
 };
 // Throws InputError when the deck has no Segment 3 case. Warnings go to diags.
 DeckSystem evaluate_deck(const std::vector<deck::Case>& cases, Diagnostics& diags);
+// The same without the system eigenproblem: `modes` stays empty.
+DeckSystem synthesize_deck(const std::vector<deck::Case>& cases, Diagnostics& diags);
 // The system modes at velocity v as a sweep sample (u-vectors unscaled, chi^T E psi = I).
 solve::SweepSample sweep_sample(const std::vector<deck::Case>& cases, double v);
 

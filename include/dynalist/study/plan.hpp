@@ -20,6 +20,11 @@ struct Axis {
 // "NAME=LO:HI:N" or "NAME=LO:HI:N:log". Throws InputError at "--vary" when malformed.
 Axis parse_axis(const std::string& text);
 
+// The --look values, each a system u-coordinate number (1-based, as in SHAKE's LOOK) or a comma
+// list of them ("10,11,20"), in the order given. Throws InputError at "--look" for a value that
+// is not a positive whole number or a coordinate given twice.
+std::vector<int> parse_look(const std::vector<std::string>& given);
+
 struct Plan {
   std::string deck_name;  // as given on the command line (diagnostics cite it)
   std::string deck_text;
@@ -28,6 +33,10 @@ struct Plan {
   int steps = 50;
   double tolerance = 1e-6;
   bool sensitivities = true;
+  // The response RMS of these system u-coordinates (1-based) at speed at_speed, from the deck's
+  // Segment 4 case; none: no RMS columns.
+  std::vector<int> look;
+  double at_speed = 0;
   std::size_t chunk = 1;  // points per scheduler task
 
   std::size_t points() const;  // the product of the axis counts
@@ -35,7 +44,8 @@ struct Plan {
   // The axis values of grid point `index`, the last axis fastest.
   std::vector<double> values(std::size_t index) const;
   // A hash of everything that decides the results (not the chunk): a point file written under
-  // another plan is not reused.
+  // another plan is not reused. look and at_speed enter only when look is given, so a plan
+  // without them hashes (and is written) as if those options did not exist.
   std::string fingerprint() const;
 };
 

@@ -31,6 +31,10 @@ struct PointEngine {
   std::function<solve::SweepSample(const std::vector<deck::Case>& cases, double v)> sample;
   // Sensitivities of system mode `column` at velocity v, largest first.
   std::function<std::vector<SensitivityRow>(const std::vector<deck::Case>& cases, double v, int column)> sensitivities;
+  // The response RMS of each of `look` (1-based system u-coordinates) at velocity v, from the
+  // deck's Segment 4 case (asked for only when the plan has look coordinates).
+  std::function<std::vector<double>(const std::vector<deck::Case>& cases, double v, const std::vector<int>& look)>
+      response_rms;
 };
 
 struct PointResult {
@@ -43,6 +47,7 @@ struct PointResult {
   std::complex<double> eigenvalue{0, 0};
   double frequency_hz = 0, damping_ratio = 0;
   std::vector<SensitivityRow> sensitivities;
+  std::vector<double> rms;  // one per plan look coordinate, at the plan's at_speed
 };
 
 class Study {
@@ -84,12 +89,17 @@ class Study {
   std::vector<std::vector<Parameter>> targets_;
 };
 
-// DIR/results.csv: the axis names, then critical_speed,kind,mode,frequency_hz,damping_ratio; one
-// row per point in grid order. Empty cells where a column has no value (no critical speed).
+// The results column of look coordinate u: "rms_u10".
+std::string rms_column(int u);
+
+// DIR/results.csv: the axis names, then critical_speed,kind,mode,frequency_hz,damping_ratio, then
+// one rms_uN column per look coordinate; one row per point in grid order. Empty cells where a
+// column has no value (no critical speed).
 std::string results_csv(const Plan& plan, const std::vector<PointResult>& points);
-// DIR/results.json: the plan, every row with its sensitivities, and the plot files.
+// DIR/results.json: the plan, every row with its sensitivities (and its rms_uN values), and the
+// plot files. `rms_of` says which RMS the look columns hold ("psd", "periodic"; "" without look).
 std::string results_json(const Plan& plan, const std::string& title, const std::vector<PointResult>& points,
-                         const std::vector<std::string>& plots);
+                         const std::vector<std::string>& plots, const std::string& rms_of = "");
 
 // A CSV field: quoted (quotes doubled) when it holds a comma, a quote or a line break.
 std::string csv_field(const std::string& s);

@@ -7,9 +7,13 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
+#include "dynalist/core/format.hpp"
 #include "support/golden.hpp"
 #include "support/temp_folder.hpp"
 
@@ -38,6 +42,29 @@ std::string edited_sample1(double cone, double stiffness) {
     } else if (line.rfind("    1    1    2    0    2", 0) == 0) {
       std::snprintf(field, sizeof field, "%15.3f", stiffness);
       line.replace(25, 15, field);
+    }
+    out += line + "\n";
+  }
+  return out;
+}
+
+// Sample Problem 1 with spring 1's stiffness and the velocity (columns 46-55) of every wheelset
+// card, the truck's COMGEN cards and the four after SHAKE, replaced; `random` swaps the periodic
+// input of its Segment 4 case for the random (PSD) input of Sample Problem 3.
+std::string sample1_at(double stiffness, double velocity, bool random) {
+  std::ifstream in(kSample1);
+  std::string line, out;
+  char field[32];
+  while (std::getline(in, line)) {
+    if (line.find("5.01.33333333") != std::string::npos) {
+      std::snprintf(field, sizeof field, "%10.3f", velocity);
+      line.replace(45, 10, field);
+    } else if (line.rfind("    1    1    2    0    2", 0) == 0) {
+      std::snprintf(field, sizeof field, "%15.3f", stiffness);
+      line.replace(25, 15, field);
+    } else if (random && line.find("NFOUR=25") != std::string::npos) {
+      std::getline(in, line);  // NTIME=3,WAVE(1)=...,$END: the end of the periodic input
+      line = " NPLOT(1)=1,1,1,OMIN=.1,OMAX=100.,NFREQ=150,\n NPSD=2,AMP(1)=9E-3,9E-9,CYCLS(1)=.1,100.,FLIM=10.,$END";
     }
     out += line + "\n";
   }
@@ -153,6 +180,140 @@ TEST(StudyCommand, UnknownNamesAndOptionsAreInputErrors) {
   EXPECT_NE(out.find("dynalist study: error: give at least one --vary 'NAME=LO:HI:N'"), std::string::npos) << out;
   out = run("study --wait --vary 'a=1:2:2' --out x " + kSample1, status);
   EXPECT_NE(out.find("dynalist study: error: --wait, --chunk and --sbatch-args go with --slurm"), std::string::npos) << out;
+}
+
+// `text` with its one occurrence of `from` replaced by `to`.
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  if (at == std::string::npos || text.find(from, at + 1) != std::string::npos) throw std::logic_error("not once: " + from);
+  return text.replace(at, from.size(), to);
+}
+
+// The response RMS by LOOK coordinate that a plain run of `deck` writes in its JSON (Segment 4).
+std::map<int, double> segment4_rms(const std::string& deck, bool random) {
+  int status = -1;
+  const std::string folder = deck + ".tapes";
+  fs::create_directories(folder);
+  const std::string out = run("--no-plots --tapes " + folder + " --json " + deck + ".json -o " + deck + ".lst " + deck, status);
+  EXPECT_EQ(status, 0) << out;
+  const nlohmann::json j = nlohmann::json::parse(dynalist::testing::read_file(deck + ".json"));
+  std::map<int, double> rms;
+  for (const auto& c : j["cases"])
+    if (c["ntype"] == 4)
+      for (const auto& r : random ? c["psd"] : c["periodic"]["response"]) rms[r["u"].get<int>()] = r["rms"].get<double>();
+  return rms;
+}
+
+std::vector<std::string> csv_cells(const std::string& row) {
+  std::vector<std::string> cells(1);
+  for (char c : row) {
+    if (c == ',') cells.emplace_back();
+    else cells.back() += c;
+  }
+  return cells;
+}
+
+// --look 20 --look 10,11 --at-speed 300 on Sample Problem 1 over the secondary lateral stiffness,
+// with its periodic input and with random input: each point's RMS is the one a plain run of the
+// deck with that stiffness and 300 punched into every wheelset card writes, the CSV columns
+// follow the --look order, and a rerun with another speed solves every point again (the plan's
+// fingerprint for the other options is StudyPlan.TheFingerprintFollowsLookAndSpeed).
+TEST(StudyCommand, ResponseRmsMatchesSegment4OfTheDeckEditedToThePointAndSpeed) {
+  for (const bool random : {false, true}) {
+    SCOPED_TRACE(random ? "random input (NPSD)" : "periodic input (NFOUR)");
+    dynalist::testing::TempFolder tmp("study-rms");
+    const std::string deck = (tmp / "sp1.dat").string(), dir = (tmp / "s").string();
+    std::ofstream(deck) << sample1_at(17500, 450, random);
+    const std::string args = "study --from 400 --to 800 --steps 4 --no-sensitivities --quiet "
+                             "--vary 'case 2 spring 1 stiffness=1e4:3e4:2' "
+                             "--look 20 --look 10,11 --at-speed 300 --out " + dir + " " + deck;
+    int status = -1;
+    std::string out = run(args, status);
+    ASSERT_EQ(status, 0) << out;
+    const std::string csv = dynalist::testing::read_file(dir + "/results.csv");
+    std::istringstream rows(csv);
+    std::string header, row;
+    std::getline(rows, header);
+    EXPECT_EQ(header, "case 2 spring 1 stiffness,critical_speed,kind,mode,frequency_hz,damping_ratio,rms_u20,rms_u10,rms_u11");
+    const nlohmann::json j = nlohmann::json::parse(dynalist::testing::read_file(dir + "/results.json"));
+    EXPECT_EQ(j["response"]["look"], (nlohmann::json{20, 10, 11}));
+    EXPECT_EQ(j["response"]["at_speed"], 300.0);
+    EXPECT_EQ(j["response"]["rms_of"], random ? "psd" : "periodic");
+    EXPECT_EQ(j["response"]["columns"], (nlohmann::json{"rms_u20", "rms_u10", "rms_u11"}));
+    ASSERT_EQ(j["points"].size(), 2u);
+    const double stiffness[] = {1e4, 3e4};
+    for (std::size_t k = 0; k < 2; ++k) {
+      SCOPED_TRACE("stiffness " + std::to_string(stiffness[k]));
+      const nlohmann::json& p = j["points"][k];
+      const std::string point_deck = (tmp / ("point" + std::to_string(k) + ".dat")).string();
+      std::ofstream(point_deck) << sample1_at(stiffness[k], 300, random);
+      const std::map<int, double> plain = segment4_rms(point_deck, random);
+      ASSERT_EQ(plain.size(), 3u);
+      ASSERT_TRUE(std::getline(rows, row));
+      const std::vector<std::string> cells = csv_cells(row);
+      ASSERT_EQ(cells.size(), 9u) << row;
+      const int look[] = {20, 10, 11};
+      for (std::size_t c = 0; c < 3; ++c) {
+        const std::string column = "rms_u" + std::to_string(look[c]);
+        const double got = p[column].get<double>(), expected = plain.at(look[c]);
+        EXPECT_NEAR(got, expected, 1e-12 * expected) << column;
+        EXPECT_EQ(cells[6 + c], dynalist::format_double("%.9g", got)) << column;
+      }
+      // The speed reaches the response: at the deck's own 450 the RMS differs.
+      if (k == 0 && !random) {
+        const std::string own = (tmp / "own.dat").string();
+        std::ofstream(own) << sample1_at(stiffness[k], 450, random);
+        const std::map<int, double> at450 = segment4_rms(own, random);
+        EXPECT_GT(std::abs(at450.at(10) / plain.at(10) - 1), 1e-3);
+      }
+    }
+    EXPECT_FALSE(std::getline(rows, row));
+    if (random) continue;
+    out = run(args, status);
+    EXPECT_NE(out.find(" 0 POINTS SOLVED, 2 FROM EARLIER RUNS"), std::string::npos) << out;
+    out = run(replaced(args, "--at-speed 300", "--at-speed 310"), status);
+    ASSERT_EQ(status, 0) << out;
+    EXPECT_NE(out.find(" 2 POINTS SOLVED, 0 FROM EARLIER RUNS"), std::string::npos) << out;
+  }
+}
+
+// Every --look mistake is an input error (exit 1) found before the study folder is made.
+TEST(StudyCommand, LookErrorsAreInputErrorsCheckedBeforeAnyWork) {
+  dynalist::testing::TempFolder tmp("study-look");
+  const std::string sp1 = dynalist::testing::read_file(kSample1);
+  const std::string periodic = "NFOUR=25,PERIOD=.2,\n NTIME=3,WAVE(1)=0.,.02,0.,TIME(1)=0.,.1,.2,$END";
+  std::string no_segment4 = sp1;
+  const auto segment4 = no_segment4.find(" $START NTYPE=4"), segment5 = no_segment4.find(" $START NTYPE=5");
+  no_segment4.erase(segment4, segment5 - segment4);
+  const std::map<std::string, std::string> decks = {
+      {"no4.dat", no_segment4},
+      {"no_rms.dat", replaced(sp1, periodic, "$END")},
+      {"phas1.dat", replaced(replaced(replaced(sp1, "NWHEEL=4,", "NWHEEL=3,"), "LOOK(1)=10,11,20,\n", "LOOK(1)=10,11,20,\n PHAS1(4)=.2,\n"),
+                             "   23       5.01.33333333      .025   3.0E+06   4.5E+02       91.\n", "")}};
+  for (const auto& [name, text] : decks) std::ofstream(tmp / name) << text;
+  const std::string grid = "study --vary 'case 2 spring 1 stiffness=1e4:3e4:2' --out " + (tmp / "s").string() + " ";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"--look 10 --at-speed 300 " + (tmp / "no4.dat").string(),
+       "no4.dat: error: --look needs a Segment 4 (NTYPE=4) case after the deck's last Segment 3 case; the deck has none"},
+      {"--look 10 --at-speed 300 " + (tmp / "no_rms.dat").string(),
+       "no_rms.dat:99:2: error: --look: this Segment 4 case computes no response RMS; it needs NPSD (random response) or NFOUR (periodic response)"},
+      {"--look 10 --at-speed 300 " + (tmp / "phas1.dat").string(),
+       "phas1.dat:100:11: error: --at-speed: PHAS1(4) is a time lag at the deck's own speed; give it on a wheelset card after SHAKE (velocity and distance, the other fields blank) so that it follows the speed"},
+      {"--look 10,24 --at-speed 300 " + kSample1, "--look: error: u24 is not a system u-coordinate: the system has u1 to u23"},
+      {"--look 10,x --at-speed 300 " + kSample1,
+       "--look: error: 'x' is not a system u-coordinate number (1, 2, ... as in SHAKE's LOOK)"},
+      {"--look 10 --look 11,10 --at-speed 300 " + kSample1, "--look: error: u10 is given twice"},
+      {"--look 10 " + kSample1, "dynalist study: error: --look and --at-speed go together"},
+      {"--at-speed 300 " + kSample1, "dynalist study: error: --look and --at-speed go together"},
+      {"--look 10 --at-speed 0 " + kSample1, "dynalist study: error: --at-speed needs a speed greater than 0, not '0'"},
+  };
+  for (const auto& [args, message] : cases) {
+    int status = -1;
+    const std::string out = run(grid + args, status);
+    EXPECT_EQ(status, 1) << args << "\n" << out;
+    EXPECT_NE(out.find(message), std::string::npos) << args << "\n" << out;
+    EXPECT_FALSE(fs::exists(tmp / "s")) << args;
+  }
 }
 
 }  // namespace

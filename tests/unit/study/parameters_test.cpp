@@ -141,13 +141,69 @@ TEST(StudyGrid, LastAxisFastestAndTheFingerprintFollowsTheResults) {
   EXPECT_NE(q.fingerprint(), f);
 }
 
-TEST(StudyPlan, TheFileReadsBackAndRejectsEdits) {
+TEST(StudyGrid, LookCoordinatesAreNumbersOrCommaListsInTheOrderGiven) {
+  EXPECT_EQ(parse_look({"20", "10,11"}), (std::vector<int>{20, 10, 11}));
+  EXPECT_EQ(parse_look({}), std::vector<int>{});
+  auto message = [](const std::vector<std::string>& given) {
+    try {
+      parse_look(given);
+    } catch (const InputError& e) {
+      return e.formatted();
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message({"10,x"}), "--look: error: 'x' is not a system u-coordinate number (1, 2, ... as in SHAKE's LOOK)");
+  EXPECT_EQ(message({"0"}), "--look: error: '0' is not a system u-coordinate number (1, 2, ... as in SHAKE's LOOK)");
+  EXPECT_EQ(message({"2.5"}), "--look: error: '2.5' is not a system u-coordinate number (1, 2, ... as in SHAKE's LOOK)");
+  EXPECT_EQ(message({"10,"}), "--look: error: '' is not a system u-coordinate number (1, 2, ... as in SHAKE's LOOK)");
+  EXPECT_EQ(message({"u10"}), "--look: error: 'u10' is not a system u-coordinate number (1, 2, ... as in SHAKE's LOOK)");
+  EXPECT_EQ(message({"10", "11,10"}), "--look: error: u10 is given twice");
+}
+
+// A plan of one axis over a deck that ends at once.
+Plan small_plan(const std::string& axis) {
   Plan p;
   p.deck_name = "d.dat";
   p.deck_text = "TITLE\n $START NTYPE=5,$END\n";
-  p.axes = {parse_axis("a=1:2:2:log")};
+  p.axes = {parse_axis(axis)};
   p.from = 100;
   p.to = 3000;
+  return p;
+}
+
+// A rerun with other RMS options must not reuse the points; a plan without them has no trace of
+// them in its file or fingerprint, so study folders made without them still resume.
+TEST(StudyPlan, TheFingerprintFollowsLookAndSpeed) {
+  const Plan p = small_plan("a=1:2:2");
+  const std::string bare = p.fingerprint();
+  EXPECT_EQ(plan_json(p).find("look"), std::string::npos);
+  Plan q = p;
+  q.look = {10};
+  q.at_speed = 300;
+  const std::string with = q.fingerprint();
+  EXPECT_NE(with, bare);
+  q.look = {10, 11};
+  const std::string two = q.fingerprint();
+  EXPECT_NE(two, with);
+  q.look = {11, 10};  // the column order is part of the results
+  EXPECT_NE(q.fingerprint(), two);
+  q.look = {10};
+  q.at_speed = 310;
+  EXPECT_NE(q.fingerprint(), with);
+  q.at_speed = 300;
+  EXPECT_EQ(q.fingerprint(), with);
+  // The plan file carries them and reads back to the same plan.
+  const Plan back = read_plan_json(plan_json(q), "plan.json");
+  EXPECT_EQ(back.look, q.look);
+  EXPECT_EQ(back.at_speed, 300);
+  EXPECT_EQ(back.fingerprint(), with);
+  std::string edited = plan_json(q);
+  edited.replace(edited.find("300.0"), 5, "310.0");
+  EXPECT_THROW(read_plan_json(edited, "plan.json"), DataFileError);
+}
+
+TEST(StudyPlan, TheFileReadsBackAndRejectsEdits) {
+  Plan p = small_plan("a=1:2:2:log");
   p.steps = 20;
   p.chunk = 3;
   const std::string text = plan_json(p);
