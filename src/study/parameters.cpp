@@ -23,9 +23,30 @@ double& wheelset_field(deck::WheelsetElement& w, int field) {
   }
 }
 
+// The wheelset cards after SHAKE: the same four fields (they make the force FORC0).
+double& wheelset_field(deck::WheelsetForceCard& w, int field) {
+  switch (field) {
+    case 0: return w.gauge;
+    case 1: return w.radius;
+    case 2: return w.cone_angle;
+    default: return w.creep;
+  }
+}
+
 deck::WheelsetElement& wheelset_of(deck::Case& c, int index) {
   if (c.comgen) return c.comgen->wheelsets.at(static_cast<std::size_t>(index));
   return c.train.value().wheelset;
+}
+
+Parameter wheelset_parameter(const std::string& prefix, std::size_t ci, std::size_t w, int f, double value) {
+  Parameter p;
+  p.kind = Parameter::Kind::wheelset;
+  p.case_index = static_cast<int>(ci);
+  p.wheelset = static_cast<int>(w);
+  p.field = f;
+  p.name = prefix + "wheelset " + std::to_string(w + 1) + " " + kWheelsetFields[static_cast<std::size_t>(f)];
+  p.value = value;
+  return p;
 }
 
 // Real namelist variables that hold component names (F6.2 identifiers), not quantities.
@@ -123,16 +144,13 @@ std::vector<Parameter> deck_parameters(const std::vector<deck::Case>& cases) {
       if (c.comgen) wheelsets = c.comgen->wheelsets;
       else if (c.train) wheelsets.push_back(c.train->wheelset);
       for (std::size_t w = 0; w < wheelsets.size(); ++w)
-        for (int f = 0; f < 4; ++f) {
-          Parameter p;
-          p.kind = Parameter::Kind::wheelset;
-          p.case_index = static_cast<int>(ci);
-          p.wheelset = static_cast<int>(w);
-          p.field = f;
-          p.name = prefix + "wheelset " + std::to_string(w + 1) + " " + kWheelsetFields[static_cast<std::size_t>(f)];
-          p.value = wheelset_field(wheelsets[w], f);
-          out.push_back(std::move(p));
-        }
+        for (int f = 0; f < 4; ++f) out.push_back(wheelset_parameter(prefix, ci, w, f, wheelset_field(wheelsets[w], f)));
+    } else if (c.ntype == 4) {
+      // A lag-only card (velocity and distance alone) makes no force: nothing to vary.
+      std::vector<deck::WheelsetForceCard> cards = c.wheelsets;
+      for (std::size_t w = 0; w < cards.size(); ++w)
+        if (!cards[w].lag_only)
+          for (int f = 0; f < 4; ++f) out.push_back(wheelset_parameter(prefix, ci, w, f, wheelset_field(cards[w], f)));
     }
     for (const deck::GroupValues* g : groups_of(scratch[ci]))
       for (const auto& [variable, array] : g->arrays()) {
@@ -179,7 +197,8 @@ void apply(std::vector<deck::Case>& cases, const Parameter& p, double value) {
       request::parameter_ref(cases, p.record) = value;
       return;
     case Parameter::Kind::wheelset:
-      wheelset_field(wheelset_of(c, p.wheelset), p.field) = value;
+      if (c.ntype == 4) wheelset_field(c.wheelsets.at(static_cast<std::size_t>(p.wheelset)), p.field) = value;
+      else wheelset_field(wheelset_of(c, p.wheelset), p.field) = value;
       return;
     case Parameter::Kind::namelist: {
       deck::GroupValues* g = group_named(c, p.group);

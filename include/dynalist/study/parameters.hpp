@@ -1,6 +1,7 @@
 // The deck values a parameter study can vary, by name: the speed sweep's sensitivity parameters
 // ("case 2 spring 1 stiffness", "case 1 node 2 mass Izz", "case 1 truck_mass"), the wheelset card
-// fields ("case 2 wheelset 1 cone") and the real namelist elements of a case
+// fields ("case 2 wheelset 1 cone", and of the force cards after SHAKE, "case 4 wheelset 1 cone")
+// and the real namelist elements of a case
 // ("case 3 COMPO STIFF(1,2)"). A '*' in place of a number selects every match. No physics here.
 #pragma once
 #include <string>
@@ -18,7 +19,8 @@ struct Parameter {
   enum class Kind { record, wheelset, namelist } kind = Kind::record;
   request::DeckParameter record;  // Kind::record: a sensitivity parameter of the sweep
   int case_index = 0;             // 0-based into the deck's cases
-  int wheelset = 0;               // Kind::wheelset: 0-based COMGEN wheelset card (0 for TRAIN)
+  int wheelset = 0;               // Kind::wheelset: 0-based COMGEN wheelset card (0 for TRAIN) or
+                                  // wheelset card after SHAKE (a Segment 4 case)
   int field = 0;                  // Kind::wheelset: 0 gauge, 1 radius, 2 cone, 3 creep
   std::string group, variable;    // Kind::namelist: "COMPO", "STIFF"
   long i = 1, j = 1;              // Kind::namelist: 1-based subscripts

@@ -277,6 +277,32 @@ TEST(StudyCommand, ResponseRmsMatchesSegment4OfTheDeckEditedToThePointAndSpeed) 
   }
 }
 
+// `case * wheelset * cone` sets the truck's wheelset cards and the force cards after SHAKE (whose
+// cone makes the force): the RMS is that of a plain run of the deck with all six cones edited.
+TEST(StudyCommand, AConicityStudyMovesTheForceCardsToo) {
+  dynalist::testing::TempFolder tmp("study-cone");
+  const std::string dir = (tmp / "s").string();
+  int status = -1;
+  const std::string out = run("study --from 400 --to 800 --steps 4 --no-sensitivities --quiet --vary "
+                              "'case * wheelset * cone=0.02:0.04:2' --look 11 --at-speed 450 --out " + dir + " " + kSample1,
+                              status);
+  ASSERT_EQ(status, 0) << out;
+  const nlohmann::json j = nlohmann::json::parse(dynalist::testing::read_file(dir + "/results.json"));
+  ASSERT_EQ(j["points"].size(), 2u);
+  const double cones[] = {0.02, 0.04};
+  for (std::size_t k = 0; k < 2; ++k) {
+    std::ifstream in(kSample1);
+    std::string line, text;
+    char field[32];
+    std::snprintf(field, sizeof field, "%10.6f", cones[k]);
+    while (std::getline(in, line)) text += (line.find("5.01.33333333") != std::string::npos ? line.replace(25, 10, field) : line) + "\n";
+    const std::string deck = (tmp / ("cone" + std::to_string(k) + ".dat")).string();
+    std::ofstream(deck) << text;
+    const double expected = segment4_rms(deck, false).at(11), got = j["points"][k]["rms_u11"].get<double>();
+    EXPECT_NEAR(got, expected, 1e-12 * expected) << "cone " << cones[k];
+  }
+}
+
 // Every --look mistake is an input error (exit 1) found before the study folder is made.
 TEST(StudyCommand, LookErrorsAreInputErrorsCheckedBeforeAnyWork) {
   dynalist::testing::TempFolder tmp("study-look");

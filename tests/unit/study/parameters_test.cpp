@@ -59,6 +59,31 @@ TEST(StudyParameters, StarSelectsEveryWheelsetOfTheCase) {
   EXPECT_EQ(d.cases[1].comgen->wheelsets[0].cone_angle, 0.025);  // the deck itself is untouched
 }
 
+// The wheelset cards after SHAKE make the Segment 4 forces from the same four fields: a
+// conicity study can move the trucks' cards and the force cards together.
+TEST(StudyParameters, TheForceCardsAfterShakeAreWheelsetsToo) {
+  const deck::Deck d = sample1();
+  const std::vector<std::string> n = names(deck_parameters(d.cases));
+  for (const char* name : {"case 4 wheelset 1 gauge", "case 4 wheelset 1 radius", "case 4 wheelset 4 cone", "case 4 wheelset 4 creep"})
+    EXPECT_NE(std::find(n.begin(), n.end(), name), n.end()) << name;
+  EXPECT_EQ(std::find(n.begin(), n.end(), "case 4 wheelset 5 cone"), n.end());
+  const std::vector<Parameter> cone = resolve(d.cases, "case * wheelset * cone", {});
+  ASSERT_EQ(cone.size(), 6u);  // the truck's two COMGEN cards and the four force cards
+  std::vector<deck::Case> cases = d.cases;
+  for (const auto& p : cone) apply(cases, p, 0.04);
+  for (const auto& w : cases[1].comgen->wheelsets) EXPECT_EQ(w.cone_angle, 0.04);
+  for (const auto& w : cases[3].wheelsets) EXPECT_EQ(w.cone_angle, 0.04);
+  apply(cases, resolve(d.cases, "case 4 wheelset 2 creep", {}).at(0), 2e6);
+  EXPECT_EQ(cases[3].wheelsets[1].creep, 2e6);
+  EXPECT_EQ(cases[3].wheelsets[0].creep, 3e6);
+  // A lag-only card (velocity and distance alone) makes no force and has nothing to vary.
+  cases = d.cases;
+  cases[3].wheelsets[0].lag_only = true;
+  const std::vector<std::string> lagged = names(deck_parameters(cases));
+  EXPECT_EQ(std::find(lagged.begin(), lagged.end(), "case 4 wheelset 1 cone"), lagged.end());
+  EXPECT_NE(std::find(lagged.begin(), lagged.end(), "case 4 wheelset 2 cone"), lagged.end());
+}
+
 TEST(StudyParameters, RecordsAndNamelistElementsAreSet) {
   const deck::Deck d = sample1();
   std::vector<deck::Case> cases = d.cases;
