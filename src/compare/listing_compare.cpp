@@ -202,6 +202,45 @@ void mark_card_echo(std::vector<Line>& lines) {
   }
 }
 
+bool is_ruler_caption(const Line& l) {
+  const auto& t = l.tokens;
+  return t.size() == 2 && t[0].kind == Kind::word && t[0].text == "COLUMN" && t[1].kind == Kind::word &&
+         t[1].text == "LOCATIONS";
+}
+
+bool only_whole_numbers(const Line& l) {
+  return !l.tokens.empty() && std::all_of(l.tokens.begin(), l.tokens.end(), [](const Token& t) {
+           return t.kind == Kind::number && t.num.whole;
+         });
+}
+
+// Marks the column-location rulers of matrix printouts as skipped: each "COLUMN LOCATIONS"
+// caption, and the lines of column numbers right above or below it (blank lines between
+// allowed), when together they count 1, 2, 3, ... They locate columns and hold no results; an
+// old printout's ruler need not be as wide as the matrix (Appendix C's run to 20 whatever the
+// matrix), so comparing them would only report layout.
+void mark_column_rulers(std::vector<Line>& lines) {
+  const auto n = static_cast<std::ptrdiff_t>(lines.size());
+  for (std::ptrdiff_t c = 0; c < n; ++c) {
+    if (lines[c].role == Role::skipped || !is_ruler_caption(lines[c])) continue;
+    lines[c].role = Role::skipped;
+    for (const std::ptrdiff_t step : {-1, 1}) {
+      std::ptrdiff_t i = c + step;
+      while (i >= 0 && i < n && lines[i].tokens.empty()) i += step;
+      const std::ptrdiff_t start = i;
+      while (i >= 0 && i < n && lines[i].role != Role::skipped && only_whole_numbers(lines[i])) i += step;
+      if (i == start) continue;  // no line of numbers
+      const std::ptrdiff_t lo = std::min(start, i - step), hi = std::max(start, i - step);  // in reading order
+      double expected = 1;
+      bool counts = true;
+      for (std::ptrdiff_t k = lo; k <= hi && counts; ++k)
+        for (const Token& t : lines[k].tokens) counts = counts && t.num.value == expected++;
+      if (!counts) continue;
+      for (std::ptrdiff_t k = lo; k <= hi; ++k) lines[k].role = Role::skipped;
+    }
+  }
+}
+
 bool is_data(const Line& l) {
   const auto& t = l.tokens;
   if (t[0].kind == Kind::number || t[0].kind == Kind::unreadable) return true;
@@ -292,6 +331,7 @@ Listing parse(std::string_view text) {
   Listing L;
   split_lines(text, L.lines);
   mark_card_echo(L.lines);
+  mark_column_rulers(L.lines);
   return L;
 }
 
@@ -490,6 +530,19 @@ std::optional<PrintedNumber> read_number(std::string_view t) {
   p.unit = std::pow(10.0, exponent - static_cast<int>(fraction));
   p.bare_zero = p.value == 0 && !exponent_given;
   return p;
+}
+
+std::vector<PrintedLine> column_ruler_lines(std::string_view text) {
+  std::vector<Line> lines;
+  split_lines(text, lines);
+  mark_card_echo(lines);
+  std::vector<bool> echo(lines.size());
+  for (std::size_t k = 0; k < lines.size(); ++k) echo[k] = lines[k].role == Role::skipped;
+  mark_column_rulers(lines);
+  std::vector<PrintedLine> out;
+  for (std::size_t k = 0; k < lines.size(); ++k)
+    if (lines[k].role == Role::skipped && !echo[k]) out.push_back({lines[k].number, lines[k].raw});
+  return out;
 }
 
 bool Result::equal() const {

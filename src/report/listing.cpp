@@ -3,6 +3,13 @@
 #include "dynalist/report/fortran_format.hpp"
 
 namespace dynalist::report {
+namespace {
+
+constexpr int row_label_width = 9;  // " ROW" and I5: continuation lines and the ruler indent as much
+
+std::string real_cell(double v) { return v == 0.0 ? pad_left(".0", 11) : " " + fmt_1pe(v, 10, 3); }
+
+}  // namespace
 
 void Listing::line(const std::string& text) {
   // Trailing blanks are never significant in the listing.
@@ -20,37 +27,43 @@ void Listing::heading(const std::string& title) {
   line(" " + std::string(title.size(), '-'));
 }
 
-void Listing::matrix_by_rows(const std::string& title, const Mat& m) {
-  heading(title);
-  constexpr int per_line = 10;
-  for (Eigen::Index i = 0; i < m.rows(); ++i) {
-    std::string row = " ROW" + fmt_i(static_cast<long>(i + 1), 5);
-    for (Eigen::Index j = 0; j < m.cols(); ++j) {
+void Listing::matrix_rows(const std::string& title, Eigen::Index rows, Eigen::Index cols, int field, int per_line,
+                          const std::function<std::string(Eigen::Index, Eigen::Index)>& cell) {
+  // One loop lays out the ruler and the rows, so a ruler number always sits over its column.
+  auto lay_out = [&](std::string first, auto&& text_of) {
+    for (Eigen::Index j = 0; j < cols; ++j) {
       if (j > 0 && j % per_line == 0) {
-        line(row);
-        row = std::string(9, ' ');
+        line(first);
+        first = std::string(row_label_width, ' ');
       }
-      double v = m(i, j);
-      row += v == 0.0 ? pad_left(".0", 11) : " " + fmt_1pe(v, 10, 3);
+      first += text_of(j);
     }
-    line(row);
+    line(first);
+  };
+  if (cols > 0) {
+    blank();
+    lay_out(std::string(row_label_width, ' '), [&](Eigen::Index j) { return fmt_i(static_cast<long>(j + 1), field); });
+    line(" --- COLUMN LOCATIONS ---");
   }
+  heading(title);
+  for (Eigen::Index i = 0; i < rows; ++i)
+    lay_out(" ROW" + fmt_i(static_cast<long>(i + 1), row_label_width - 4), [&](Eigen::Index j) { return cell(i, j); });
+}
+
+void Listing::matrix_by_rows(const std::string& title, const Mat& m) {
+  matrix_rows(title, m.rows(), m.cols(), 11, 10, [&](Eigen::Index i, Eigen::Index j) { return real_cell(m(i, j)); });
+}
+
+void Listing::matrix_by_rows(const std::string& title, const SpMat& m) {
+  const Eigen::SparseMatrix<double, Eigen::RowMajor> by_rows = m;  // coeff() searches one row
+  matrix_rows(title, m.rows(), m.cols(), 11, 10,
+              [&](Eigen::Index i, Eigen::Index j) { return real_cell(by_rows.coeff(i, j)); });
 }
 
 void Listing::complex_matrix_by_rows(const std::string& title, const CMat& m) {
-  heading(title);
-  constexpr int per_line = 4;
-  for (Eigen::Index i = 0; i < m.rows(); ++i) {
-    std::string row = " ROW" + fmt_i(static_cast<long>(i + 1), 5);
-    for (Eigen::Index j = 0; j < m.cols(); ++j) {
-      if (j > 0 && j % per_line == 0) {
-        line(row);
-        row = std::string(9, ' ');
-      }
-      row += "  (" + fmt_1pe(m(i, j).real(), 10, 3) + "," + fmt_1pe(m(i, j).imag(), 10, 3) + ")";
-    }
-    line(row);
-  }
+  matrix_rows(title, m.rows(), m.cols(), 25, 4, [&](Eigen::Index i, Eigen::Index j) {
+    return "  (" + fmt_1pe(m(i, j).real(), 10, 3) + "," + fmt_1pe(m(i, j).imag(), 10, 3) + ")";
+  });
 }
 
 }  // namespace dynalist::report

@@ -55,26 +55,7 @@ void print_constraint_matrix(Listing& out, const Mat& g, const PrintFlags& flags
 
 void print_constraint_matrix(Listing& out, const SpMat& g, const PrintFlags& flags) {
   if (flags.imatx != 0 || g.rows() == 0) return;
-  // Listing::matrix_by_rows's layout, row by row from the row-major copy.
-  const Eigen::SparseMatrix<double, Eigen::RowMajor> rows = g;
-  out.heading("THE CONSTRAINT MATRIX (G) LISTED BY ROWS.");
-  constexpr int per_line = 10;
-  Vec dense_row(g.cols());
-  for (Eigen::Index i = 0; i < rows.rows(); ++i) {
-    dense_row.setZero();
-    for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(rows, i); it; ++it)
-      dense_row(it.col()) = it.value();
-    std::string row = " ROW" + fmt_i(static_cast<long>(i + 1), 5);
-    for (Eigen::Index j = 0; j < g.cols(); ++j) {
-      if (j > 0 && j % per_line == 0) {
-        out.line(row);
-        row = std::string(9, ' ');
-      }
-      const double v = dense_row(j);
-      row += v == 0.0 ? pad_left(".0", 11) : " " + fmt_1pe(v, 10, 3);
-    }
-    out.line(row);
-  }
+  out.matrix_by_rows("THE CONSTRAINT MATRIX (G) LISTED BY ROWS.", g);
 }
 
 void print_segment3_sparse(Listing& out, const SystemSummary& s, const SpMat& g, const SparseSystemSizes& sizes,

@@ -2,6 +2,7 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -27,6 +28,16 @@ std::vector<GoldenMismatch> compare_listings(const std::string& expected, const 
   options.complete = true;
   std::vector<GoldenMismatch> out;
   if (card_echo(expected) != card_echo(actual)) out.push_back({1, 1, "the card echo differs"});
+  // The column-location rulers, which the comparison ignores too, as text.
+  const auto old_rulers = compare::column_ruler_lines(expected), new_rulers = compare::column_ruler_lines(actual);
+  for (std::size_t k = 0; k < std::max(old_rulers.size(), new_rulers.size()); ++k) {
+    const compare::PrintedLine none;
+    const auto& o = k < old_rulers.size() ? old_rulers[k] : none;
+    const auto& n = k < new_rulers.size() ? new_rulers[k] : none;
+    if (o.line != 0 && n.line != 0 && o.text == n.text) continue;
+    out.push_back({o.line, n.line, "column-location ruler: '" + o.text + "' vs '" + n.text + "'"});
+    break;  // the rest would only be shifted
+  }
   for (const auto& f : compare::compare_listings(expected, actual, options).findings) {
     if (!f.is_difference()) continue;
     std::string reason = f.section + (f.place.empty() ? "" : ", " + f.place) + ": ";
@@ -45,6 +56,13 @@ std::string read_file(const std::string& path) {
   std::ostringstream s;
   s << f.rdbuf();
   return s.str();
+}
+
+std::vector<std::string> text_lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string l; std::getline(in, l);) out.push_back(l);
+  return out;
 }
 
 int run_command(const std::string& command, std::string& output) {

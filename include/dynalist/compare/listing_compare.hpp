@@ -2,9 +2,10 @@
 //
 // The listings are aligned by their headings (banner sentences and column headers) and, inside a
 // heading, by row labels ("ROW 3", a leading coordinate or mode number, or the row's place), not
-// by line numbers. The card-echo header, title lines, blank lines, page breaks (form feeds) and
-// underlines are ignored. OLD may be typed or scanned from paper: numbers are read tolerantly
-// (extra spaces, `.184`, `E` or `D` exponents, `1.047-01` without the exponent letter), and a
+// by line numbers. The card-echo header, title lines, blank lines, page breaks (form feeds),
+// underlines and the column-location rulers of matrix printouts are ignored. OLD may be typed
+// or scanned from paper: numbers are read tolerantly (extra spaces, `.184`, `E` or `D`
+// exponents, `1.047-01` without the exponent letter), and a
 // token that looks like a number but cannot be read (`2.5J96E+03`, `--.0`, or one holding `?`,
 // the typist's mark for an illegible digit) is reported and skipped.
 //
@@ -79,5 +80,14 @@ struct Result {
 };
 
 Result compare_listings(std::string_view old_text, std::string_view new_text, const Options& options = {});
+
+// The column-location rulers of matrix printouts, which the comparison ignores as layout: each
+// "--- COLUMN LOCATIONS ---" caption and the lines of column numbers 1, 2, 3, ... right above
+// or below it (blank lines between allowed), in line order.
+struct PrintedLine {
+  int line = 0;  // 1-based
+  std::string text;
+};
+std::vector<PrintedLine> column_ruler_lines(std::string_view text);
 
 }  // namespace dynalist::compare

@@ -115,6 +115,67 @@ TEST(CompareListings, WrappedMatrixRowsContinueTheirRow) {
   EXPECT_EQ(r.findings[0].old_line, 3);
 }
 
+// A matrix printout as dynalist prints it: the ruler (one number per column, over the column),
+// its caption, then the heading and the rows.
+const std::string dynalist_damp =
+    "\n"
+    "                   1          2          3          4\n"
+    " --- COLUMN LOCATIONS ---\n"
+    "\n"
+    " THE DAMPING MATRIX (DAMP) LISTED BY ROWS.\n"
+    " -----------------------------------------\n"
+    " ROW    1  1.550E+03         .0         .0 -1.550E+03\n"
+    " ROW    2         .0  1.333E+04         .0         .0\n";
+
+TEST(CompareListings, ColumnRulersAreLayoutNotRows) {
+  Options complete;
+  complete.complete = true;
+  // Against itself, and against the same printout without its ruler: nothing to report, and
+  // the ruler's numbers are not compared.
+  const Result self = compare_listings(dynalist_damp, dynalist_damp, complete);
+  EXPECT_TRUE(self.findings.empty());
+  EXPECT_EQ(self.summary.compared, 8);
+  std::string no_ruler = dynalist_damp;
+  no_ruler.erase(0, no_ruler.find(" THE DAMPING"));
+  EXPECT_TRUE(compare_listings(no_ruler, dynalist_damp, complete).findings.empty());
+  EXPECT_TRUE(compare_listings(dynalist_damp, no_ruler, complete).findings.empty());
+  // Appendix C's rulers run to 20 whatever the matrix, wrapped after 10, with the caption below
+  // or above them and blank lines between: all layout.
+  const std::string rows = " THE DAMPING MATRIX (DAMP) LISTED BY ROWS.\n\n ROW 1 1.550E+03 .0 .0 -1.550E+03\n"
+                           " ROW 2 .0 1.333E+04 .0 .0\n";
+  const std::string ruler = " 1 2 3 4 5 6 7 8 9 10\n 11 12 13 14 15 16 17 18 19 20\n";
+  for (const std::string& old_text : {ruler + "\n --- COLUMN LOCATIONS ---\n\n" + rows,
+                                      " -- COLUMN LOCATIONS --\n" + ruler + rows}) {
+    const Result r = compare_listings(old_text, dynalist_damp, complete);
+    EXPECT_TRUE(r.findings.empty()) << old_text;
+    EXPECT_EQ(r.summary.compared, 8) << old_text;
+  }
+  EXPECT_EQ(column_ruler_lines(ruler + "\n --- COLUMN LOCATIONS ---\n\n" + rows).size(), 3u);
+  // Whole numbers by a caption that do not count 1, 2, 3, ... are a row, and are compared.
+  const std::string coordinates = " THE DEPENDENT SYSTEM P-COORDINATES ARE\n\n    1    2   13   14\n\n";
+  std::string changed = coordinates;
+  changed.replace(changed.find("13"), 2, "12");
+  const Result r = compare_listings(coordinates + dynalist_damp, changed + dynalist_damp);
+  ASSERT_EQ(r.findings.size(), 1u);
+  EXPECT_EQ(r.findings[0].place, "row 1/column 2");
+  EXPECT_EQ(column_ruler_lines(coordinates + dynalist_damp).size(), 2u);
+}
+
+TEST(CompareListings, ColumnRulerLinesAsPrinted) {
+  const auto lines = column_ruler_lines(dynalist_damp);
+  ASSERT_EQ(lines.size(), 2u);
+  EXPECT_EQ(lines[0].line, 2);
+  EXPECT_EQ(lines[0].text, "                   1          2          3          4");
+  EXPECT_EQ(lines[1].line, 3);
+  EXPECT_EQ(lines[1].text, " --- COLUMN LOCATIONS ---");
+  // The golden comparison holds the rulers to their text: a misplaced column number differs.
+  std::string moved = dynalist_damp;
+  moved.replace(moved.find("  2  "), 5, " 2   ");
+  EXPECT_TRUE(compare_listings(dynalist_damp, moved).equal());
+  EXPECT_FALSE(testing::compare_listings(dynalist_damp, moved).empty());
+  EXPECT_TRUE(testing::compare_listings(dynalist_damp, dynalist_damp).empty());
+}
+
 // Sample Problem 1's golden listing, the whole program's output.
 const std::string& sample1() {
   static const std::string text = source("tests/regression/golden/sample1.lst");
