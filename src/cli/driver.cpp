@@ -16,6 +16,12 @@ report::PrintFlags print_flags(const deck::GroupValues& start) {
   return f;
 }
 
+void progress_stage(RunContext& ctx, int segment, std::string_view step) {
+  std::string text = "Segment " + std::to_string(segment) + ", case " + std::to_string(ctx.case_number);
+  if (!step.empty()) text += ": " + std::string(step);
+  ctx.progress.stage(text);
+}
+
 void echo_cards(const deck::Deck& deck, report::Listing& listing) {
   listing.line(" DYNALIST II  -  PROGRAM CARD INPUT");
   listing.line(" CARD   " + std::string("----+----1----+----2----+----3----+----4----+----5----+----6----+----7----+----8"));
@@ -26,6 +32,7 @@ void echo_cards(const deck::Deck& deck, report::Listing& listing) {
 void run_cases(RunContext& ctx) {
   for (const auto& c : ctx.deck.cases) {
     ++ctx.case_number;
+    if (c.ntype >= 1 && c.ntype <= 4) progress_stage(ctx, static_cast<int>(c.ntype));
     check_size_limits(c, ctx.options.limits);
     if (ctx.options.strict_limits) check_legacy_limits(c);
     switch (c.ntype) {

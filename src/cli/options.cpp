@@ -35,6 +35,8 @@ options:
   --max-size N             raise the size guards to at least N (defaults: 100000 per dimension,
                            1000000 for NFREQ and NTIME, 100000 for NFOUR)
   --no-echo                do not echo the input cards at the top of the listing
+  --quiet                  no progress on standard error (otherwise work that takes more than
+                           a second shows its segment and case and "frequency k of N")
   --version                print the version
   -h, --help               print this help
 
@@ -73,6 +75,7 @@ ParsedOptions parse_options(const std::vector<std::string>& args) {
           flag({"--check"}, o.check),
           flag({"--strict-limits"}, o.strict_limits),
           flag({"--no-echo"}, o.no_echo),
+          flag({"--quiet"}, o.quiet),
           choice<solve::ResponseMethod>({"--response-method"}, o.response_method,
                                         {{"modal", solve::ResponseMethod::modal}, {"direct", solve::ResponseMethod::direct}}),
           choice<SystemMethod>({"--system-method"}, o.system_method,

@@ -2,6 +2,8 @@
 
 #include <unistd.h>
 
+#include <cmath>
+#include <cstdlib>
 #include <iostream>
 #include <sstream>
 
@@ -12,7 +14,6 @@ using std::chrono::duration_cast;
 using std::chrono::milliseconds;
 using std::chrono::seconds;
 
-constexpr milliseconds kSilentStart{1000};   // short runs draw nothing
 constexpr milliseconds kTerminalRedraw{100};  // at most ten redraws a second
 
 std::string time_left(std::chrono::steady_clock::duration elapsed, long done, long total) {
@@ -34,8 +35,10 @@ std::string time_left(std::chrono::steady_clock::duration elapsed, long done, lo
 
 }  // namespace
 
-ProgressLine::ProgressLine(std::ostream& out, bool terminal, Clock clock, milliseconds plain_interval)
-    : out_(out), terminal_(terminal), clock_(std::move(clock)), plain_interval_(plain_interval) {
+ProgressLine::ProgressLine(std::ostream& out, bool terminal, Clock clock, milliseconds plain_interval,
+                           milliseconds silent_start)
+    : out_(out), terminal_(terminal), clock_(std::move(clock)), plain_interval_(plain_interval),
+      silent_start_(silent_start) {
   start_ = clock_();
   last_drawn_ = start_;
   what_start_ = start_;
@@ -74,7 +77,7 @@ void ProgressLine::step(std::string_view what, long done, long total, std::strin
 // once the silent start is over).
 void ProgressLine::show(bool force) {
   auto now = clock_();
-  if (now - start_ < kSilentStart || text_ == drawn_) return;
+  if (now - start_ < silent_start_ || text_ == drawn_) return;
   if (terminal_) {
     if (ever_drawn_ && !force && now - last_drawn_ < kTerminalRedraw) return;
     out_ << "\r\x1b[K" << text_ << std::flush;
@@ -88,9 +91,19 @@ void ProgressLine::show(bool force) {
   ever_drawn_ = true;
 }
 
+milliseconds progress_delay(const char* setting) {
+  constexpr milliseconds kSilentStart{1000};  // short runs draw nothing
+  if (!setting || !*setting) return kSilentStart;
+  char* end = nullptr;
+  const double s = std::strtod(setting, &end);
+  if (*end != '\0' || !std::isfinite(s) || s < 0 || s > 1e6) return kSilentStart;
+  return milliseconds(static_cast<long long>(s * 1000.0 + 0.5));
+}
+
 std::unique_ptr<core::Progress> make_stderr_progress(bool quiet) {
   if (quiet) return std::make_unique<core::SilentProgress>();
-  return std::make_unique<ProgressLine>(std::cerr, isatty(STDERR_FILENO) == 1);
+  return std::make_unique<ProgressLine>(std::cerr, isatty(STDERR_FILENO) == 1, std::chrono::steady_clock::now,
+                                        seconds(5), progress_delay(std::getenv("DYNALIST_PROGRESS_DELAY")));
 }
 
 }  // namespace dynalist::cli

@@ -15,6 +15,7 @@
 #include "dynalist/cli/listing_file.hpp"
 #include "dynalist/cli/stage_times.hpp"
 #include "dynalist/cli/options.hpp"
+#include "dynalist/cli/progress_line.hpp"
 #include "dynalist/cli/study.hpp"
 #include "dynalist/cli/sweep.hpp"
 #include "dynalist/cli/text_file.hpp"
@@ -74,6 +75,8 @@ int run(int argc, char** argv, std::ostream& out, std::ostream& err) {
   // Tapes are fsynced and renamed in the background while the run goes on; a failed write is
   // reported (and stops the run) at the next tape call, or at the latest below.
   const auto fs = datafile::write_behind(datafile::real_file_system());
+  // Progress goes to standard error only, never to the listing or the JSON.
+  std::unique_ptr<core::Progress> progress = make_stderr_progress(options.quiet || options.check);
   try {
     deck::ReadOptions read_options;
     read_options.limits = options.limits;
@@ -99,7 +102,7 @@ int run(int argc, char** argv, std::ostream& out, std::ostream& err) {
     }
     report::Listing listing(*listing_stream);
 
-    RunContext ctx{options, deck, listing, diags, tapes, cases, nullptr, 0};
+    RunContext ctx{options, deck, listing, diags, tapes, cases, nullptr, 0, *progress};
     if (!options.no_echo) {
       const StageTimes::Scope t(stage_times(), "listing");
       echo_cards(deck, listing);
@@ -148,6 +151,7 @@ int run(int argc, char** argv, std::ostream& out, std::ostream& err) {
     }
   }
   close_time.reset();
+  progress.reset();  // a progress line on a terminal is cleared before the messages
   print_diagnostics(diags, err, printed);
   if (!error_text.empty()) err << error_text << '\n';
 

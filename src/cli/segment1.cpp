@@ -37,6 +37,7 @@ void run_segment1(RunContext& ctx, const deck::Case& c) {
   data.model = component;
   std::optional<solve::ComponentModes> modes;
   if (component.nfree > 0) {
+    progress_stage(ctx, 1, "component modes");
     modes = solve::solve_component(component);
     data.modes = modes->eigen.modes;
     data.modes_computed = static_cast<int>(data.modes.eigenvalues.size());

@@ -40,6 +40,7 @@ FoundModes least_damped(const solve::ModalData& md, const solve::ReducedSystem& 
 }
 
 void run_sparse(RunContext& ctx, const deck::Case& c, const request::SynRequest& syn, const datafile::ComponentDataFile& cdf) {
+  progress_stage(ctx, 3, "sparse assembly");
   solve::ModalData md = solve::assemble_sparse(cdf.components, syn.input);
   const int np = static_cast<int>(md.beta.rows()), dof = static_cast<int>(md.beta.cols());
   if (ctx.options.strict_limits) check_legacy_system_size(np, md.nu, 2 * dof, c.group->loc());
@@ -57,6 +58,7 @@ void run_sparse(RunContext& ctx, const deck::Case& c, const request::SynRequest&
   FoundModes found;
   report::LeastDampedTable table;
   if (sizes.least_damped_requested > 0) {
+    progress_stage(ctx, 3, "least-damped eigenvalues");
     found = least_damped(md, reduced, sizes.least_damped_requested);
     for (const auto& w : found.modes.warnings) ctx.diags.warn("system", w);
     table = {&found.modes, &found.u_vectors};
@@ -93,13 +95,16 @@ void run_segment3(RunContext& ctx, const deck::Case& c) {
     return;
   }
   std::optional<StageTimes::Scope> time(std::in_place, stage_times(), "synthesis");
+  progress_stage(ctx, 3, "synthesis");
   solve::SystemModel system = solve::synthesize(cdf.components, syn.input);
   if (ctx.options.strict_limits) check_legacy_system_size(system.np, system.nu, system.ncolt, c.group->loc());
 
   // solve_system in its two stages, timed apart.
   time.emplace(stage_times(), "eigen");
+  progress_stage(ctx, 3, "system eigenvalues");
   solve::SystemModes modes = solve::system_modes(system);
   time.emplace(stage_times(), "blocks");
+  progress_stage(ctx, 3, "modal data");
   modes.modal = solve::system_modal_data(system, modes, modes.eigen.warnings);
   for (const auto& w : modes.eigen.warnings) ctx.diags.warn("system", w);
   modes.modal.title = ctx.deck.title;
@@ -108,6 +113,7 @@ void run_segment3(RunContext& ctx, const deck::Case& c) {
   ctx.tapes.write_mdf(modes.modal);
 
   time.emplace(stage_times(), "listing");
+  progress_stage(ctx, 3, "listing");
   const report::SystemSummary summary = summary_of(syn, system.nu);
   ctx.listing.blank();
   ctx.listing.line(" " + ctx.deck.title);

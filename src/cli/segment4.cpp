@@ -56,9 +56,10 @@ void run_segment4(RunContext& ctx, const deck::Case& c) {
   // A sparse-path M.D.F. holds no modes: the direct method is the only correct one.
   const bool automatic_direct = solve::holds_assembled_only(mdf) && ctx.options.response_method != solve::ResponseMethod::direct;
   shake.request.method = solve::effective_method(mdf, shake.request.method);
-  solve::ResponseResult result = solve::compute_response(mdf, shake.request);
+  solve::ResponseResult result = solve::compute_response(mdf, shake.request, ctx.progress);
   for (const auto& w : result.warnings) ctx.diags.warn("system", w);
 
+  progress_stage(ctx, 4, "listing");
   report::Segment4Listing what;
   what.request = &shake.request;
   what.wheelsets = &shake.wheelsets;

@@ -9,6 +9,7 @@
 
 #include "sweep_options.hpp"
 #include "dynalist/core/format.hpp"
+#include "dynalist/cli/progress_line.hpp"
 #include "dynalist/cli/sweep.hpp"
 #include "dynalist/cli/text_file.hpp"
 #include "dynalist/plot/root_locus.hpp"
@@ -31,10 +32,11 @@ std::string check_sweep_range(double from, double to, double tolerance) {
 
 std::string sweep_usage() {
   return "usage: dynalist sweep [--from V0 --to V1 --steps N] [--tolerance T] [--threads N]\n"
-         "                      [--json F] [--csv F] [--plots P] [--no-sensitivities] DECK\n"
+         "                      [--json F] [--csv F] [--plots P] [--no-sensitivities] [--quiet] DECK\n"
          "Runs the deck's Segment 1-3 cases in memory at each velocity (every wheelset element),\n"
          "tracks the system modes by eigenvector correlation and reports the critical speed.\n"
-         "Defaults: 0.1x to 2x the deck's wheelset velocity, 50 steps, tolerance 1e-6 relative.\n";
+         "Defaults: 0.1x to 2x the deck's wheelset velocity, 50 steps, tolerance 1e-6 relative.\n"
+         "Progress (sweep speed k of N, bisection, sensitivities) goes to standard error; --quiet: none.\n";
 }
 
 ParsedSweep parse_sweep_options(const std::vector<std::string>& args) {
@@ -49,6 +51,7 @@ ParsedSweep parse_sweep_options(const std::vector<std::string>& args) {
           text({"--csv"}, o.csv),
           text({"--plots"}, o.plots),
           flag({"--no-sensitivities"}, o.sensitivities, false),
+          flag({"--quiet"}, o.quiet),
       },
       [&](const std::string& a) {
         if (!o.deck.empty()) return "more than one deck given ('" + o.deck + "' and '" + a + "')";
@@ -86,12 +89,16 @@ int run_sweep_command(const std::vector<std::string>& args, std::ostream& out, s
     o.to = range.to;
     const std::vector<deck::Case>& cases = deck.cases;
     solve::SweepEvaluator eval = [&cases](double v) { return sweep_sample(cases, v); };
-    const solve::TrackedSweep sweep = solve::run_sweep(eval, solve::velocity_grid(o.from, o.to, o.steps), o.threads);
-    const solve::CriticalSpeed crit = solve::find_critical_speed(eval, sweep, o.tolerance);
+    // Progress goes to standard error only; it is gone (a terminal line cleared) before the summary.
+    std::unique_ptr<core::Progress> progress = make_stderr_progress(o.quiet);
+    const solve::TrackedSweep sweep =
+        solve::run_sweep(eval, solve::velocity_grid(o.from, o.to, o.steps), o.threads, *progress);
+    const solve::CriticalSpeed crit = solve::find_critical_speed(eval, sweep, o.tolerance, *progress);
 
     std::vector<Sensitivity> sens;
     if (o.sensitivities && crit.kind != solve::CriticalSpeed::Kind::stable)
-      sens = sensitivities(cases, crit.velocity, crit.column);
+      sens = sensitivities(cases, crit.velocity, crit.column, *progress);
+    progress.reset();
 
     // Summary.
     out << " DYNALIST SWEEP  " << deck.title << '\n';

@@ -76,7 +76,8 @@ solve::SweepSample sweep_sample(const std::vector<deck::Case>& cases, double v) 
   return s;
 }
 
-std::vector<Sensitivity> sensitivities(const std::vector<deck::Case>& cases, double v, int column) {
+std::vector<Sensitivity> sensitivities(const std::vector<deck::Case>& cases, double v, int column,
+                                       core::Progress& progress) {
   std::vector<deck::Case> at = cases;
   request::set_wheelset_velocity(at, v);
   Diagnostics quiet;
@@ -97,7 +98,8 @@ std::vector<Sensitivity> sensitivities(const std::vector<deck::Case>& cases, dou
   };
 
   std::vector<Sensitivity> out;
-  for (const request::DeckParameter& p : request::deck_parameters(at)) {
+  const std::vector<request::DeckParameter> parameters = request::deck_parameters(at);
+  for (const request::DeckParameter& p : parameters) {
     const double h = 1e-3 * std::abs(p.value);
     std::vector<deck::Case> plus = at, minus = at;
     request::parameter_ref(plus, p) = p.value + h;
@@ -109,6 +111,7 @@ std::vector<Sensitivity> sensitivities(const std::vector<deck::Case>& cases, dou
     s.derivative = solve::eigenvalue_derivative(base.system.E, chi, psi, lambda, dE, dF);
     s.relative = s.derivative.real() * p.value;
     out.push_back(std::move(s));
+    progress.step("sensitivity", static_cast<long>(out.size()), static_cast<long>(parameters.size()));
   }
   std::stable_sort(out.begin(), out.end(),
                    [](const Sensitivity& a, const Sensitivity& b) { return std::abs(a.relative) > std::abs(b.relative); });

@@ -306,7 +306,7 @@ ResponseMethod effective_method(const ModalData& mdf, ResponseMethod requested) 
   return holds_assembled_only(mdf) ? ResponseMethod::direct : requested;
 }
 
-ResponseResult compute_response(const ModalData& mdf, const ResponseRequest& rq) {
+ResponseResult compute_response(const ModalData& mdf, const ResponseRequest& rq, core::Progress& progress) {
   check_request(mdf, rq);
   ResponseResult result;
   LookResponse look(mdf, rq, result);
@@ -316,7 +316,10 @@ ResponseResult compute_response(const ModalData& mdf, const ResponseRequest& rq)
   if (rq.nfreq > 0) {
     const Vec f = frequency_grid(rq.omin, rq.omax, rq.nfreq);
     CMat u(static_cast<Eigen::Index>(nl), f.size());
-    for (Eigen::Index k = 0; k < f.size(); ++k) u.col(k) = look.at(kTwoPi * f(k));
+    for (Eigen::Index k = 0; k < f.size(); ++k) {
+      u.col(k) = look.at(kTwoPi * f(k));
+      progress.step("frequency", static_cast<long>(k) + 1, static_cast<long>(f.size()));
+    }
     for (std::size_t i = 0; i < nl; ++i) {
       const auto ii = static_cast<Eigen::Index>(i);
       result.frequency.push_back({rq.look[i], f, u.row(ii).transpose()});
@@ -376,7 +379,10 @@ ResponseResult compute_response(const ModalData& mdf, const ResponseRequest& rq)
             "stiffness): its static response is unbounded and is left out of "
             "the periodic response");
     }
-    for (int n = 1; n <= rq.nfour; ++n) h.col(n) = look.at(n * w0);
+    for (int n = 1; n <= rq.nfour; ++n) {
+      h.col(n) = look.at(n * w0);
+      progress.step("harmonic", n, rq.nfour);
+    }
     for (std::size_t i = 0; i < nl; ++i)
       result.periodic.push_back(
           sample_series(respond(input, h.row(static_cast<Eigen::Index>(i)).transpose()), rq.period, rq.look[i]));

@@ -2,6 +2,7 @@
 #include "dynalist/solve/sweep.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <exception>
 #include <limits>
@@ -9,6 +10,7 @@
 #include <thread>
 
 #include "dynalist/core/error.hpp"
+#include "dynalist/core/format.hpp"
 #include "dynalist/solve/eigen.hpp"
 
 namespace dynalist::solve {
@@ -95,13 +97,15 @@ std::vector<double> velocity_grid(double v0, double v1, int steps) {
   return v;
 }
 
-TrackedSweep run_sweep(const SweepEvaluator& evaluate, const std::vector<double>& velocities, unsigned threads) {
+TrackedSweep run_sweep(const SweepEvaluator& evaluate, const std::vector<double>& velocities, unsigned threads,
+                       core::Progress& progress) {
   const std::size_t n = velocities.size();
   TrackedSweep t;
   t.samples.resize(n);
   std::vector<std::exception_ptr> errors(n);
   if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
   threads = static_cast<unsigned>(std::min<std::size_t>(threads, std::max<std::size_t>(n, 1)));
+  std::atomic<long> finished{0};
   // Static interleaved partition: each point is computed by exactly one thread, independently.
   auto work = [&](unsigned first) {
     for (std::size_t k = first; k < n; k += threads) {
@@ -110,6 +114,7 @@ TrackedSweep run_sweep(const SweepEvaluator& evaluate, const std::vector<double>
       } catch (...) {
         errors[k] = std::current_exception();
       }
+      progress.step("sweep speed", ++finished, static_cast<long>(n));
     }
   };
   if (threads <= 1) {
@@ -172,10 +177,20 @@ struct Refined {
   int column;
 };
 
+// The bisection steps that halve [lo, hi] below tol * min(|lo|, |hi|): at least as many as refine
+// takes, which stops below tol times the larger end of the bracket (at least 1, at most 200).
+long bisection_steps(double lo, double hi, double tol) {
+  const double width = std::abs(hi - lo), target = tol * std::min(std::abs(hi), std::abs(lo));
+  if (!(width > target) || !(target > 0)) return 1;
+  return std::clamp(static_cast<long>(std::ceil(std::log2(width / target))), 1L, 200L);
+}
+
 // Bisection on Re(lambda) of one tracked mode between a stable and an unstable grid point.
-Refined refine(const SweepEvaluator& evaluate, SweepSample lo, int col_lo, SweepSample hi, int col_hi, double tol) {
+Refined refine(const SweepEvaluator& evaluate, SweepSample lo, int col_lo, SweepSample hi, int col_hi, double tol,
+               core::Progress& progress) {
   Refined r{hi.velocity, lo.velocity, hi.velocity, 0, hi, col_hi};
   const double atol = std::max(tol, 1e-15);
+  const long steps = bisection_steps(r.lo, r.hi, atol);
   while (std::abs(r.hi - r.lo) > atol * std::max(std::abs(r.hi), std::abs(r.lo)) && r.iterations < 200) {
     const double mid = 0.5 * (r.lo + r.hi);
     if (mid == r.lo || mid == r.hi) break;
@@ -193,6 +208,8 @@ Refined refine(const SweepEvaluator& evaluate, SweepSample lo, int col_lo, Sweep
       lo = std::move(s);
       col_lo = j;
     }
+    progress.step("bisection", std::min<long>(r.iterations, steps), steps,
+                  "bracket " + format_double("%.9g", r.lo) + " - " + format_double("%.9g", r.hi));
   }
   // Report the neutral point as the bracket midpoint, with the modes solved there.
   r.velocity = 0.5 * (r.lo + r.hi);
@@ -203,7 +220,8 @@ Refined refine(const SweepEvaluator& evaluate, SweepSample lo, int col_lo, Sweep
 
 }  // namespace
 
-CriticalSpeed find_critical_speed(const SweepEvaluator& evaluate, const TrackedSweep& sweep, double rel_tolerance) {
+CriticalSpeed find_critical_speed(const SweepEvaluator& evaluate, const TrackedSweep& sweep, double rel_tolerance,
+                                  core::Progress& progress) {
   CriticalSpeed out;
   const int npts = static_cast<int>(sweep.samples.size());
   const int m = sweep.modes();
@@ -233,7 +251,7 @@ CriticalSpeed find_critical_speed(const SweepEvaluator& evaluate, const TrackedS
     for (int j = 0; j < m; ++j) {
       if (is_unstable(sweep.eigenvalue(k, j)) || !is_unstable(sweep.eigenvalue(k + 1, j))) continue;
       Refined r = refine(evaluate, sweep.samples[k], sweep.column[k][j], sweep.samples[k + 1], sweep.column[k + 1][j],
-                         rel_tolerance);
+                         rel_tolerance, progress);
       if (!found || r.velocity < best.velocity) {
         best = std::move(r);
         best_mode = j;

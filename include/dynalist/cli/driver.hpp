@@ -3,11 +3,13 @@
 #pragma once
 #include <memory>
 #include <ostream>
+#include <string_view>
 
 #include <nlohmann/json.hpp>
 
 #include "dynalist/cli/options.hpp"
 #include "dynalist/core/error.hpp"
+#include "dynalist/core/progress.hpp"
 #include "dynalist/datafile/tapes.hpp"
 #include "dynalist/deck/deck.hpp"
 #include "dynalist/plot/plots.hpp"
@@ -24,9 +26,14 @@ struct RunContext {
   nlohmann::json& json_cases;  // array; each segment appends its case object
   std::unique_ptr<plot::PlotSink> plots;  // opened on the first plot request
   int case_number = 0;                    // 1-based, for labels
+  core::Progress& progress = core::no_progress();  // segment and case, frequency k of N (stderr only)
 };
 
 report::PrintFlags print_flags(const deck::GroupValues& start);
+
+// Reports the stage "Segment N, case K" (or "Segment N, case K: step") of the current case to
+// ctx.progress.
+void progress_stage(RunContext& ctx, int segment, std::string_view step = {});
 
 void run_segment1(RunContext& ctx, const deck::Case& c);
 void run_segment2(RunContext& ctx, const deck::Case& c);

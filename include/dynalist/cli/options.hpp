@@ -27,6 +27,7 @@ struct Options {
   bool check = false;            // --check: read and validate only
   bool strict_limits = false;    // --strict-limits: the 1976 limits of Section 2.6 are errors
   bool no_echo = false;          // --no-echo: do not echo the cards at the top of the listing
+  bool quiet = false;            // --quiet: no progress on standard error
   solve::ResponseMethod response_method = solve::ResponseMethod::modal;  // --response-method
   SystemMethod system_method = SystemMethod::dense;  // --system-method
   int least_damped = kDefaultLeastDamped;            // --least-damped K (sparse mode; 0 = none)

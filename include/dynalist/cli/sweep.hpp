@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "dynalist/core/error.hpp"
+#include "dynalist/core/progress.hpp"
 #include "dynalist/deck/deck.hpp"
 #include "dynalist/request/sweep_parameters.hpp"
 #include "dynalist/solve/sweep.hpp"
@@ -35,7 +36,9 @@ struct Sensitivity {
 // Sensitivities of mode `column` of the system at velocity v, component modes held fixed
 // (exact for untruncated components). dE/dp, dF/dp by central differences of the re-assembled
 // system matrices (linear in each parameter, so exact). Sorted by |relative|, largest first.
-std::vector<Sensitivity> sensitivities(const std::vector<deck::Case>& cases, double v, int column);
+// Each parameter done is reported to progress as "sensitivity" k of N.
+std::vector<Sensitivity> sensitivities(const std::vector<deck::Case>& cases, double v, int column,
+                                       core::Progress& progress = core::no_progress());
 
 struct SweepOptions {
   std::string deck;
@@ -45,6 +48,7 @@ struct SweepOptions {
   unsigned threads = 0;
   std::string json, csv, plots;
   bool sensitivities = true;
+  bool quiet = false;  // --quiet: no progress on standard error
 };
 struct ParsedSweep {
   SweepOptions options;

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "dynalist/core/linalg.hpp"
+#include "dynalist/core/progress.hpp"
 #include "dynalist/solve/modal_data.hpp"
 
 namespace dynalist::solve {
@@ -116,7 +117,9 @@ bool holds_assembled_only(const ModalData& mdf);
 ResponseMethod effective_method(const ModalData& mdf, ResponseMethod requested);
 
 // Throws NumericalError for a singular direct solve; warns (in result) for a singular
-// static-correction stiffness and skips the correction.
-ResponseResult compute_response(const ModalData& mdf, const ResponseRequest& request);
+// static-correction stiffness and skips the correction. Reports each frequency of the grid and
+// each harmonic to progress.
+ResponseResult compute_response(const ModalData& mdf, const ResponseRequest& request,
+                                core::Progress& progress = core::no_progress());
 
 }  // namespace dynalist::solve

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "dynalist/core/linalg.hpp"
+#include "dynalist/core/progress.hpp"
 
 namespace dynalist::solve {
 
@@ -39,8 +40,10 @@ struct TrackedSweep {
 
 // Evaluates every velocity (in parallel on `threads` threads; 0 = hardware concurrency), then
 // tracks. Mode ids are the sort positions at the first velocity. Identical for any thread count.
-// Exceptions from the evaluator are rethrown (the one of the lowest velocity index).
-TrackedSweep run_sweep(const SweepEvaluator& evaluate, const std::vector<double>& velocities, unsigned threads = 0);
+// Exceptions from the evaluator are rethrown (the one of the lowest velocity index). Each velocity
+// solved is reported to progress as "sweep speed" k of N (k counts the points finished).
+TrackedSweep run_sweep(const SweepEvaluator& evaluate, const std::vector<double>& velocities, unsigned threads = 0,
+                       core::Progress& progress = core::no_progress());
 
 // Evenly spaced grid from v0 to v1 with `steps` intervals (steps + 1 points).
 std::vector<double> velocity_grid(double v0, double v1, int steps);
@@ -62,9 +65,10 @@ struct CriticalSpeed {
 // Lowest velocity where a tracked mode's real part goes from negative to positive: bracketed
 // on the sweep grid, refined by bisection until the bracket is below rel_tolerance * velocity.
 // On the grid a real part counts as positive above 1e-10 * |lambda| (so exactly neutral rigid
-// modes stay "not unstable"); inside the bracket the plain sign of Re decides.
+// modes stay "not unstable"); inside the bracket the plain sign of Re decides. Each bisection
+// step is reported to progress as "bisection" k of the steps the tolerance needs, with the bracket.
 CriticalSpeed find_critical_speed(const SweepEvaluator& evaluate, const TrackedSweep& sweep,
-                                  double rel_tolerance = 1e-6);
+                                  double rel_tolerance = 1e-6, core::Progress& progress = core::no_progress());
 bool is_unstable(cplx lambda);
 
 // Damping ratio -Re/|lambda| (1 for lambda = 0) and frequency |Im| / 2 pi in Hz.

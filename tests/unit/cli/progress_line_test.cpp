@@ -64,6 +64,32 @@ TEST(ProgressLine, TerminalLineIsRedrawnInPlaceWithTimeLeftAndClearedAtTheEnd) {
   EXPECT_EQ(s.find('\n'), std::string::npos);
 }
 
+TEST(ProgressLine, SilentStartIsAdjustable) {
+  std::ostringstream out;
+  FakeClock clock;
+  ProgressLine p(out, false, clock.fn(), 5s, 0ms);
+  p.stage("Segment 1, case 1");  // at once: no silent start
+  EXPECT_EQ(out.str(), "dynalist: Segment 1, case 1\n");
+  std::ostringstream later;
+  ProgressLine q(later, false, clock.fn(), 5s, 3s);
+  clock.now += 2s;
+  q.stage("Segment 3, case 2");
+  EXPECT_EQ(later.str(), "");
+  clock.now += 2s;
+  q.step("frequency", 5, 5);
+  EXPECT_EQ(later.str(), "dynalist: Segment 3, case 2: frequency 5 of 5\n");
+}
+
+TEST(ProgressLine, DelaySettingIsSecondsOrElseOneSecond) {
+  EXPECT_EQ(progress_delay(nullptr), 1000ms);
+  EXPECT_EQ(progress_delay(""), 1000ms);
+  EXPECT_EQ(progress_delay("0"), 0ms);
+  EXPECT_EQ(progress_delay("2.5"), 2500ms);
+  EXPECT_EQ(progress_delay("-1"), 1000ms);
+  EXPECT_EQ(progress_delay("soon"), 1000ms);
+  EXPECT_EQ(progress_delay("3s"), 1000ms);
+}
+
 TEST(ProgressLine, QuietIsSilentAndOtherwiseALineOnStandardError) {
   EXPECT_NE(dynamic_cast<core::SilentProgress*>(make_stderr_progress(true).get()), nullptr);
   EXPECT_NE(dynamic_cast<ProgressLine*>(make_stderr_progress(false).get()), nullptr);

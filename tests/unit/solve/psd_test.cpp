@@ -4,7 +4,11 @@
 
 #include <cmath>
 #include <numbers>
+#include <string>
+#include <string_view>
+#include <vector>
 
+#include "dynalist/core/progress.hpp"
 #include "dynalist/solve/response.hpp"
 
 namespace dynalist::solve {
@@ -24,6 +28,18 @@ ModalData one_dof(double m, double c, double k) {
   d.force_projection.resize(2, 1);
   d.force_projection << r, -r;
   return d;
+}
+
+// A unit force at u1 seen at u1, over OMIN..OMAX in NFREQ intervals (no frequencies: nfreq 0).
+ResponseRequest unit_force_request(double omin = 0, double omax = 0, int nfreq = 0) {
+  ResponseRequest rq;
+  rq.forces.u = {0};
+  rq.forces.forc0 = Vec::Ones(1);
+  rq.look = {0};
+  rq.omin = omin;
+  rq.omax = omax;
+  rq.nfreq = nfreq;
+  return rq;
 }
 
 TEST(Psd, LogLogInterpolationIsAPowerLaw) {
@@ -48,13 +64,7 @@ TEST(Psd, WhiteNoiseMedianOfFlatSpectrumIsMidpoint) {
 
 TEST(Psd, OneDofWhiteNoiseRms) {
   const double m = 1.5, k = 6.0e4, zeta = 0.05, wn = std::sqrt(k / m), c = 2 * zeta * m * wn, s0 = 2.0e-3;
-  ResponseRequest rq;
-  rq.forces.u = {0};
-  rq.forces.forc0 = Vec::Ones(1);
-  rq.look = {0};
-  rq.omin = 1e-3;
-  rq.omax = 1e4;
-  rq.nfreq = 20000;
+  ResponseRequest rq = unit_force_request(1e-3, 1e4, 20000);
   rq.psd = true;
   rq.cycles = Vec(2);
   rq.cycles << 1e-4, 1e5;
@@ -83,13 +93,7 @@ TEST(Psd, OneDofWhiteNoiseRms) {
 
 TEST(Sine, AmplitudeIsTransferTimesInput) {
   const double m = 1, k = 100, c = 0.4;
-  ResponseRequest rq;
-  rq.forces.u = {0};
-  rq.forces.forc0 = Vec::Ones(1);
-  rq.look = {0};
-  rq.omin = 0.1;
-  rq.omax = 10;
-  rq.nfreq = 20;
+  ResponseRequest rq = unit_force_request(0.1, 10, 20);
   rq.sine = true;
   rq.cycles = Vec(2);
   rq.cycles << 0.1, 10;
@@ -106,10 +110,7 @@ TEST(Sine, AmplitudeIsTransferTimesInput) {
 
 TEST(Periodic, RigidBodyModeWithStaticTermIsReported) {
   ModalData d = one_dof(1.0, 0.5, 0.0);  // k = 0: a zero eigenvalue
-  ResponseRequest rq;
-  rq.forces.u = {0};
-  rq.forces.forc0 = Vec::Ones(1);
-  rq.look = {0};
+  ResponseRequest rq = unit_force_request();
   rq.nfour = 2;
   rq.period = 1;
   rq.a0_over_2 = 1;
@@ -120,6 +121,37 @@ TEST(Periodic, RigidBodyModeWithStaticTermIsReported) {
   ASSERT_EQ(r.warnings.size(), 1u);
   EXPECT_NE(r.warnings[0].find("rigid-body"), std::string::npos);
   EXPECT_TRUE(std::isfinite(r.periodic[0].max));
+}
+
+// Progress of a response: each frequency of the grid and each harmonic once, in order; the result
+// is the same as without a progress sink.
+class RecordedProgress final : public core::Progress {
+ public:
+  void stage(std::string_view text) override { stages.emplace_back(text); }
+  void step(std::string_view what, long done, long total, std::string_view) override {
+    steps.push_back(std::string(what) + " " + std::to_string(done) + "/" + std::to_string(total));
+  }
+  std::vector<std::string> stages, steps;
+};
+
+TEST(ResponseProgress, EveryFrequencyAndHarmonicIsReportedOnce) {
+  ResponseRequest rq = unit_force_request(1.0, 100.0, 4);  // 5 grid points
+  rq.nfour = 3;
+  rq.period = 0.5;
+  rq.a = Vec::Ones(3);
+  rq.b = Vec::Zero(3);
+  const ModalData d = one_dof(2.0, 30.0, 8.0e4);
+  RecordedProgress progress;
+  const ResponseResult with = compute_response(d, rq, progress);
+  const ResponseResult without = compute_response(d, rq);
+  const std::vector<std::string> expected = {"frequency 1/5", "frequency 2/5", "frequency 3/5", "frequency 4/5",
+                                             "frequency 5/5", "harmonic 1/3",  "harmonic 2/3",  "harmonic 3/3"};
+  EXPECT_EQ(progress.steps, expected);
+  EXPECT_TRUE(progress.stages.empty());
+  ASSERT_EQ(with.frequency.size(), 1u);
+  EXPECT_EQ(with.frequency[0].response, without.frequency[0].response);
+  ASSERT_EQ(with.periodic.size(), 1u);
+  EXPECT_EQ(with.periodic[0].rms, without.periodic[0].rms);
 }
 
 }  // namespace

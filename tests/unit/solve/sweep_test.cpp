@@ -4,11 +4,17 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <mutex>
 #include <numeric>
 #include <random>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "dynalist/core/error.hpp"
+#include "dynalist/core/format.hpp"
+#include "dynalist/core/progress.hpp"
 #include "dynalist/solve/eigen.hpp"
 #include "dynalist/solve/sweep.hpp"
 
@@ -169,6 +175,61 @@ TEST(SweepThreads, EvaluatorErrorsPropagate) {
     return oscillators(v, {1}, {0.1}, {1});
   };
   EXPECT_THROW(run_sweep(eval, velocity_grid(1, 10, 9), 2), std::runtime_error);
+}
+
+// Progress of a sweep: every velocity once (counted as they finish, on any number of threads),
+// then the bisection steps up to the number the tolerance needs, each naming a bracket that holds
+// the critical speed.
+class RecordedProgress final : public core::Progress {
+ public:
+  void stage(std::string_view) override {}
+  void step(std::string_view what, long done, long total, std::string_view detail) override {
+    const std::lock_guard<std::mutex> lock(mutex);
+    steps.push_back({std::string(what), done, total, std::string(detail)});
+  }
+  struct Step {
+    std::string what;
+    long done, total;
+    std::string detail;
+  };
+  std::mutex mutex;
+  std::vector<Step> steps;
+};
+
+TEST(SweepProgress, EveryVelocityAndBisectionStepIsReported) {
+  SweepEvaluator eval = [](double v) { return oscillators(v, {1, 2}, {0.5, 2 - v / 50}, {4, 50}); };
+  for (unsigned threads : {1u, 3u}) {
+    RecordedProgress progress;
+    const auto t = run_sweep(eval, velocity_grid(10, 400, 13), threads, progress);
+    ASSERT_EQ(progress.steps.size(), 14u);
+    std::vector<long> done;
+    for (const auto& s : progress.steps) {
+      EXPECT_EQ(s.what, "sweep speed");
+      EXPECT_EQ(s.total, 14);
+      done.push_back(s.done);
+    }
+    std::sort(done.begin(), done.end());
+    for (long k = 0; k < 14; ++k) EXPECT_EQ(done[static_cast<std::size_t>(k)], k + 1);
+    progress.steps.clear();
+    const auto c = find_critical_speed(eval, t, 1e-6, progress);
+    // Re = 0 at the grid point 100 counts as stable, so the bracket is 100 - 130, and 30 / 2^k
+    // falls below 1e-6 * 100 at k = 19. Both eigenvalues of the oscillator's conjugate pair cross
+    // there: each is refined, so the steps count to 19 twice.
+    ASSERT_EQ(c.iterations, 19);
+    ASSERT_EQ(progress.steps.size(), 38u);
+    for (std::size_t k = 0; k < progress.steps.size(); ++k) {
+      const auto& s = progress.steps[k];
+      EXPECT_EQ(s.what, "bisection");
+      EXPECT_EQ(s.total, 19);
+      EXPECT_EQ(s.done, static_cast<long>(k % 19) + 1);
+      double lo = 0, hi = 0;
+      ASSERT_EQ(std::sscanf(s.detail.c_str(), "bracket %lf - %lf", &lo, &hi), 2) << s.detail;
+      EXPECT_LE(lo, 100.0 + 1e-6);
+      EXPECT_GE(hi, 100.0 - 1e-6);
+    }
+    EXPECT_EQ(progress.steps.back().detail,
+              "bracket " + format_double("%.9g", c.bracket_lo) + " - " + format_double("%.9g", c.bracket_hi));
+  }
 }
 
 TEST(SweepGrid, EndpointsAndSpacing) {
