@@ -2,9 +2,9 @@
 #include <algorithm>
 
 #include "dynalist/cli/driver.hpp"
-#include "dynalist/cli/listing_hooks.hpp"
 #include "dynalist/cli/strict_limits.hpp"
 #include "dynalist/model/builders.hpp"
+#include "dynalist/report/segment1_listing.hpp"
 #include "dynalist/solve/component_modes.hpp"
 #include "dynalist/solve/synthesis.hpp"
 
@@ -16,8 +16,6 @@ void run_segment1(RunContext& ctx, const deck::Case& c) {
 
   model::CaseComponent built = model::build_component(c, ctx.diags, ctx.options.limits);
   const model::ComponentModel& component = built.model;
-  SegmentOneListing printed;
-  printed.comgen = std::move(built.comgen);
 
   // The latest C.D.F. (NEWTAP=0 starts a new one).
   datafile::ComponentDataFile cdf;
@@ -55,10 +53,20 @@ void run_segment1(RunContext& ctx, const deck::Case& c) {
     ctx.tapes.write_mdf(mdf);
   }
 
+  report::Segment1Printout printed;
+  printed.title = ctx.deck.title;
   printed.component = &component;
+  if (c.comgen && built.comgen) {
+    printed.comgen_cards = &*c.comgen;
+    printed.comgen = &*built.comgen;
+  }
+  if (c.train) printed.train_cards = &*c.train;
   printed.modes = modes ? &*modes : nullptr;
   printed.latest_tape = latest;
-  print_segment1(ctx, c, flags, printed);
+  report::print_segment1(ctx.listing, printed, flags);
+  nlohmann::json j = report::segment1_json(printed);
+  j["case"] = ctx.case_number;
+  ctx.json_cases.push_back(std::move(j));
 }
 
 }  // namespace dynalist::cli

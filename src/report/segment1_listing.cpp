@@ -1,7 +1,9 @@
 // Segment 1 printout: the component as Appendix C lists it.
 #include "dynalist/report/segment1_listing.hpp"
 
+#include "dynalist/report/comgen_listing.hpp"
 #include "dynalist/report/fortran_format.hpp"
+#include "dynalist/report/json_modes.hpp"
 #include "dynalist/report/modes_listing.hpp"
 
 namespace dynalist::report {
@@ -57,18 +59,44 @@ void print_updates(Listing& out, const model::ComponentModel& c) {
              ") UPDATED FROM " + trim(fmt_1pe(u.old_value, 10, 3)) + " TO " + trim(fmt_1pe(u.new_value, 10, 3)));
 }
 
-void print_segment1(Listing& out, const model::ComponentModel& c, const solve::ComponentModes* modes,
-                    const PrintFlags& flags) {
-  print_component_summary(out, c);
-  print_component_matrices(out, c, flags);
-  print_updates(out, c);
-  if (!modes) return;
-  ModesListing m;
-  m.subject = "COMPONENT";
-  m.eigen = &modes->eigen;
-  m.u_vectors = &modes->u_vectors;
-  m.p_vectors = &modes->p_vectors;
-  print_modes(out, m, flags);
+void print_segment1(Listing& out, const Segment1Printout& what, const PrintFlags& flags) {
+  const model::ComponentModel& m = *what.component;
+  out.blank();
+  out.line(" " + what.title);
+  if (what.comgen_cards && what.comgen) print_comgen(out, *what.comgen_cards, *what.comgen, flags);
+  if (what.train_cards) print_train(out, *what.train_cards, m, flags);
+  print_component_summary(out, m);
+  if (what.modes) {
+    ModesListing modes;
+    modes.subject = "COMPONENT";
+    modes.eigen = &what.modes->eigen;
+    modes.u_vectors = &what.modes->u_vectors;
+    modes.p_vectors = &what.modes->p_vectors;
+    // Segment 2 selects component modes by eigenvalue number, so every eigenvalue gets its row.
+    modes.rows = TableRows::per_eigenvalue;
+    print_modes(out, modes, flags);
+  }
+  print_cdf_tape(out, what.latest_tape);
+  print_component_matrices(out, m, flags);
+  print_updates(out, m);
+}
+
+nlohmann::json segment1_json(const Segment1Printout& what) {
+  const model::ComponentModel& m = *what.component;
+  nlohmann::json j = {{"ntype", 1},
+                      {"segment", 1},
+                      {"component", model::component_name(m.name)},
+                      {"nu", m.nu},
+                      {"ncon", m.ncon},
+                      {"nfree", m.nfree},
+                      {"cdf_tape", what.latest_tape}};
+  if (what.modes) {
+    j.update(modes_json(what.modes->eigen, what.modes->u_vectors, &what.modes->p_vectors));
+    j["mdf_tape"] = 12;
+  } else {
+    j["eigenproblem"] = "bypassed";
+  }
+  return j;
 }
 
 }  // namespace dynalist::report

@@ -39,7 +39,11 @@ model::ComponentModel oscillator() {
 std::string segment1_text(const model::ComponentModel& c, const solve::ComponentModes* modes, PrintFlags flags) {
   std::ostringstream os;
   Listing out(os);
-  print_segment1(out, c, modes, flags);
+  Segment1Printout what;
+  what.title = "OSCILLATOR";
+  what.component = &c;
+  what.modes = modes;
+  print_segment1(out, what, flags);
   return os.str();
 }
 
@@ -195,4 +199,37 @@ TEST(JsonModes, FieldsInPrintedOrderAndScaling) {
   EXPECT_NEAR(j["modes"][1]["damping_ratio"].get<double>(), 0.1, 1e-12);
   EXPECT_EQ(j["modes"][0]["principal_u"], nlohmann::json::array({2, 1}));
   EXPECT_EQ(j["p_eigenvectors"].size(), 2u);
+}
+
+TEST(Segment1Listing, AppendixCOrderThenTheCaseJson) {
+  auto c = oscillator();
+  auto modes = solve::solve_component(c);
+  std::string text = segment1_text(c, &modes, {});
+  // Title, summary, modes, the tape message, then the matrices (Appendix C's order).
+  const auto title = text.find(" OSCILLATOR\n"), summary = text.find("INFORMATION IS FOR COMPONENT 1.00"),
+             table = text.find(" *** COMPONENT EIGENVALUES ***"), tape = text.find("IS NOW ON TAPE 10\n"),
+             mass = text.find("THE MASS MATRIX (AMASS)");
+  ASSERT_NE(mass, std::string::npos);
+  EXPECT_LT(title, summary);
+  EXPECT_LT(summary, table);
+  EXPECT_LT(table, tape);
+  EXPECT_LT(tape, mass);
+  // Every eigenvalue has its own table row (Segment 2 selects modes by eigenvalue number).
+  EXPECT_NE(text.find("\n       2 ", table), std::string::npos) << text.substr(table);
+
+  Segment1Printout what;
+  what.component = &c;
+  what.modes = &modes;
+  what.latest_tape = 11;
+  nlohmann::json j = segment1_json(what);
+  EXPECT_EQ(j.at("ntype"), 1);
+  EXPECT_EQ(j.at("component"), "1.00");
+  EXPECT_EQ(j.at("nfree"), 1);
+  EXPECT_EQ(j.at("cdf_tape"), 11);
+  EXPECT_EQ(j.at("mdf_tape"), 12);
+  EXPECT_EQ(j.at("eigenvalues").size(), 2u);
+  what.modes = nullptr;
+  j = segment1_json(what);
+  EXPECT_EQ(j.at("eigenproblem"), "bypassed");
+  EXPECT_FALSE(j.contains("mdf_tape"));
 }
