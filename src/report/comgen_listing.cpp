@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <utility>
 #include <vector>
 
 #include "dynalist/model/component.hpp"
@@ -51,7 +52,7 @@ void node_tables(Listing& out, const deck::ComgenInput& c) {
   for (std::size_t i = 0; i < c.geometry.size(); ++i) {
     const auto& g = c.geometry[i];
     std::string row = fmt_i(g.node, 5);
-    for (double v : {g.x, g.y, g.z}) row += v == 0.0 ? pad_left(".0", 15) : fmt_f(v, 15, 5);
+    for (double v : {g.x, g.y, g.z}) row += zero_as_dot0(v, 15, fmt_f(v, 15, 5));
     if (i < c.constraints.size()) row += dof_ints(c.constraints[i].dof);
     out.line(row);
   }
@@ -196,16 +197,16 @@ void u_table(Listing& out, const deck::ComgenInput& c, const model::ComponentMod
 }  // namespace
 
 std::string comgen_number(double value, int w, int sig) {
-  if (value == 0.0) return pad_left(".0", static_cast<std::size_t>(w));
   // Decide F or E on the value rounded to `sig` digits, so 9.9999999 prints as 10.00000.
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*e", sig - 1, std::fabs(value));
   const double r = std::strtod(buf, nullptr);
+  std::string printed = fmt_1pe(value, w, sig - 1);
   if (r >= 0.1 && r < std::pow(10.0, sig)) {
     const int before = std::max(0, static_cast<int>(std::floor(std::log10(r))) + 1);
-    return fmt_f(value, w, sig - before);
+    printed = fmt_f(value, w, sig - before);
   }
-  return fmt_1pe(value, w, sig - 1);
+  return zero_as_dot0(value, static_cast<std::size_t>(w), std::move(printed));
 }
 
 void print_comgen(Listing& out, const deck::ComgenInput& cards, const model::ComgenResult& result,

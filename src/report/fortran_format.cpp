@@ -163,4 +163,8 @@ std::string fmt_complex(std::complex<double> value, int w, int d) {
   return "(" + trim(fmt_e(value.real(), w, d)) + ", " + trim(fmt_e(value.imag(), w, d)) + ")";
 }
 
+std::string zero_as_dot0(double value, std::size_t w, std::string printed) {
+  return value == 0.0 ? pad_left(".0", w) : printed;
+}
+
 }  // namespace dynalist::report

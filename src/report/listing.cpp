@@ -7,7 +7,7 @@ namespace {
 
 constexpr int row_label_width = 9;  // " ROW" and I5: continuation lines and the ruler indent as much
 
-std::string real_cell(double v) { return v == 0.0 ? pad_left(".0", 11) : " " + fmt_1pe(v, 10, 3); }
+std::string real_cell(double v) { return zero_as_dot0(v, 11, " " + fmt_1pe(v, 10, 3)); }
 
 }  // namespace
 

@@ -159,7 +159,7 @@ void print_periodic(Listing& out, const Segment4Listing& w) {
     across(out, rq.wave_time.size(), 3, "       TIME  EXCITATION  ", [&](Eigen::Index k) {
       // Times in F as Appendix C prints them (".10000"); an exact zero as ".0".
       const double t = rq.wave_time(k);
-      return "  " + (t == 0.0 ? s4_number(t, 10, 4) : pad_left(f_number(t, 5), 10)) + s4_number(rq.wave(k), 12, 4) + "  ";
+      return "  " + zero_as_dot0(t, 10, pad_left(f_number(t, 5), 10)) + s4_number(rq.wave(k), 12, 4) + "  ";
     });
     out.blank();
   } else {
@@ -199,8 +199,7 @@ std::string response_kind_word(int kind) {
 }
 
 std::string s4_number(double value, int w, int d) {
-  if (value == 0.0) return pad_left(".0", static_cast<std::size_t>(w));
-  return fmt_1pe(value, w, d);
+  return zero_as_dot0(value, static_cast<std::size_t>(w), fmt_1pe(value, w, d));
 }
 
 void print_segment4(Listing& out, const Segment4Listing& w) {

@@ -21,6 +21,9 @@ std::string fmt_f_fraction(double value, int d);
 std::string fmt_g(double value, int w, int d);       // Gw.d (F when 0.1 <= |x| < 10^d, else E)
 // "(-0.18704E-01, -0.36709E+00)"
 std::string fmt_complex(std::complex<double> value, int w, int d);
+// Appendix C prints an exact zero as ".0", right-justified in the field, whatever the field's
+// format; `printed` is the field as any other value prints. Every field with that rule uses this.
+std::string zero_as_dot0(double value, std::size_t w, std::string printed);
 // Left-pad / right-pad helpers.
 std::string pad_left(const std::string& s, std::size_t w);
 std::string pad_right(const std::string& s, std::size_t w);

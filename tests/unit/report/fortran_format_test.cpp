@@ -124,5 +124,12 @@ TEST(FortranFormat, DigitsAgreeWithPrintfOverManyMagnitudes) {
   EXPECT_GT(compared, 39000);  // ties and 3-digit exponents are rare
 }
 
+TEST(FortranFormat, ZeroAsDot0RightJustifiedWhateverTheFormat) {
+  EXPECT_EQ(zero_as_dot0(0.0, 11, " " + fmt_1pe(0.0, 10, 3)), "         .0");
+  EXPECT_EQ(zero_as_dot0(-0.0, 6, fmt_f(-0.0, 6, 2)), "    .0");
+  EXPECT_EQ(zero_as_dot0(2.5, 11, " " + fmt_1pe(2.5, 10, 3)), "  2.500E+00");
+  EXPECT_EQ(zero_as_dot0(1e-300, 10, fmt_1pe(1e-300, 10, 3)), fmt_1pe(1e-300, 10, 3));  // tiny is not zero
+}
+
 }  // namespace
 }  // namespace dynalist::report
