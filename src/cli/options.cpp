@@ -23,7 +23,9 @@ options:
   --plots PATH             plots: PATH.pdf (one multi-page PDF) or DIR/ (one PNG per plot)
                            (default: beside the listing as <listing>.pdf, or <deck>.pdf)
   --no-plots               draw no plots even when IPLOT=1
-  --check                  read and validate the deck only; print what was understood
+  --check                  read and validate the deck without running it (every check that
+                           needs no tape, the components named against TAPE10 when the tapes
+                           folder holds one); print what was understood
   --strict-limits          enforce the 1976 program limits of Section 2.6 as errors
   --response-method M      modal (default) or direct: solve the assembled sparse system at
                            every frequency instead of modal superposition (no truncation error)

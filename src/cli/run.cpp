@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "dynalist/cli/compare_command.hpp"
+#include "dynalist/cli/deck_check.hpp"
 #include "dynalist/cli/driver.hpp"
 #include "dynalist/cli/listing_file.hpp"
 #include "dynalist/cli/stage_times.hpp"
@@ -88,6 +89,7 @@ int run(int argc, char** argv, std::ostream& out, std::ostream& err) {
     print_diagnostics(diags, err, printed);
 
     if (options.check) {
+      check_deck(deck, options, *fs);
       report::print_check(deck, out);
       return 0;
     }

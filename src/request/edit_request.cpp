@@ -16,10 +16,9 @@ bool given(const deck::GroupValues& g, const std::string& name, long i, long j) 
   return it != g.arrays().end() && it->second.elements.count({i, j}) > 0;
 }
 
-}  // namespace
-
-EditRequest edit_request(const deck::GroupValues& editt, const std::vector<solve::ComponentData>& cdf,
-                         Diagnostics& diags) {
+// modes_known: cdf holds the components' modes, so the mode numbers are checked against them.
+EditRequest read_edit(const deck::GroupValues& editt, const std::vector<solve::ComponentData>& cdf, Diagnostics& diags,
+                      bool modes_known) {
   EditRequest out;
   const double del = editt.real("DELETE");
   if (del != 0.0) {
@@ -70,6 +69,7 @@ EditRequest edit_request(const deck::GroupValues& editt, const std::vector<solve
       }
     }
 
+  if (!modes_known) return out;
   for (const auto& p : solve::check_mode_selection(cdf, out.keep)) {
     const long i = p.component + 1;
     const SourceLoc loc = p.component < 0   ? editt.loc_of("NMODE2", 1)
@@ -78,6 +78,18 @@ EditRequest edit_request(const deck::GroupValues& editt, const std::vector<solve
     throw InputError(loc, p.message);
   }
   return out;
+}
+
+}  // namespace
+
+EditRequest edit_request(const deck::GroupValues& editt, const std::vector<solve::ComponentData>& cdf,
+                         Diagnostics& diags) {
+  return read_edit(editt, cdf, diags, true);
+}
+
+void check_edit(const deck::GroupValues& editt, const std::vector<solve::ComponentData>& cdf) {
+  Diagnostics ignored;  // the warnings are the run's to give
+  (void)read_edit(editt, cdf, ignored, false);
 }
 
 }  // namespace dynalist::request

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <string>
 
 #include "dynalist/core/error.hpp"
@@ -32,22 +33,21 @@ void check_count(const Reader& r, const std::string& count_name, long n, const s
                               std::to_string(given) + (given == 1 ? " entry" : " entries"));
 }
 
-std::vector<int> coordinates(const Reader& r, const std::string& name, long n, int nu) {
+// nu: NUNCOT, when known.
+std::vector<int> coordinates(const Reader& r, const std::string& name, long n, std::optional<int> nu) {
   std::vector<int> out;
   for (long i = 1; i <= n; ++i) {
     const long u = r.g_.integer(name, i);
-    if (u < 1 || u > nu)
+    if (u < 1 || (nu && u > *nu))
       r.fail(name, i, name + "(" + std::to_string(i) + ") = " + std::to_string(u) + " is not a system u-coordinate (1.." +
-                          std::to_string(nu) + ")");
+                          (nu ? std::to_string(*nu) : std::string("NUNCOT")) + ")");
     out.push_back(static_cast<int>(u - 1));
   }
   return out;
 }
 
-}  // namespace
-
-ShakeRequest shake_request(const deck::GroupValues& shake, const std::vector<deck::WheelsetForceCard>& wheelsets,
-                           int nu) {
+ShakeRequest read_shake(const deck::GroupValues& shake, const std::vector<deck::WheelsetForceCard>& wheelsets,
+                        std::optional<int> nu) {
   const Reader r(shake);
   ShakeRequest out;
   solve::ResponseRequest& rq = out.request;
@@ -169,6 +169,18 @@ ShakeRequest shake_request(const deck::GroupValues& shake, const std::vector<dec
     }
   }
   return out;
+}
+
+}  // namespace
+
+ShakeRequest shake_request(const deck::GroupValues& shake, const std::vector<deck::WheelsetForceCard>& wheelsets,
+                           int nu) {
+  return read_shake(shake, wheelsets, nu);
+}
+
+void check_shake(const deck::GroupValues& shake, const std::vector<deck::WheelsetForceCard>& wheelsets,
+                 std::optional<int> nu) {
+  (void)read_shake(shake, wheelsets, nu);
 }
 
 }  // namespace dynalist::request

@@ -34,33 +34,45 @@ SourceLoc g_row_loc(const deck::GroupValues& syn, int row) {
 
 }  // namespace
 
+void check_syn_counts(const deck::GroupValues& syn) {
+  const long ncomp = syn.integer("NCOMP");
+  if (ncomp < 1) throw InputError(syn.loc_of("NCOMP"), "NCOMP = " + std::to_string(ncomp) + ": at least one component must be assembled");
+  check_count(syn, "NCOMP", ncomp, "PRENAM");
+  const long nrowg = syn.integer("NROWG");
+  if (nrowg < 0) throw InputError(syn.loc_of("NROWG"), "NROWG = " + std::to_string(nrowg) + " must not be negative");
+  check_count(syn, "NROWG", nrowg, "KDEP");
+}
+
+void check_syn_names(const deck::GroupValues& syn, const std::vector<double>& on_file) {
+  for (long i = 1; i <= syn.integer("NCOMP"); ++i) {
+    const double name = syn.real("PRENAM", i);
+    if (std::any_of(on_file.begin(), on_file.end(), [&](double n) { return model::same_name(n, name); })) continue;
+    std::string held;
+    for (double n : on_file) held += " " + model::component_name(n);
+    throw InputError(syn.loc_of("PRENAM", i), sub("PRENAM", i) + " = " + model::component_name(name) +
+                                                  " is not on the component data file" +
+                                                  (on_file.empty() ? std::string(" (the file is empty)") : " (it holds" + held + ")"));
+  }
+}
+
 SynRequest syn_request(const deck::GroupValues& syn, const std::vector<solve::ComponentData>& cdf) {
   SynRequest out;
   solve::SynthesisInput& in = out.input;
 
+  check_syn_counts(syn);
+  std::vector<double> on_file;
+  for (const auto& c : cdf) on_file.push_back(c.model.name);
+  check_syn_names(syn, on_file);
   const long ncomp = syn.integer("NCOMP");
-  if (ncomp < 1) throw InputError(syn.loc_of("NCOMP"), "NCOMP = " + std::to_string(ncomp) + ": at least one component must be assembled");
-  check_count(syn, "NCOMP", ncomp, "PRENAM");
   int nu = 0;
   for (long i = 1; i <= ncomp; ++i) {
-    const double name = syn.real("PRENAM", i);
-    const int index = solve::find_component(cdf, name);
-    if (index < 0) {
-      std::string held;
-      for (const auto& c : cdf) held += " " + model::component_name(c.model.name);
-      throw InputError(syn.loc_of("PRENAM", i),
-                       sub("PRENAM", i) + " = " + model::component_name(name) +
-                           " is not on the component data file" +
-                           (cdf.empty() ? std::string(" (the file is empty)") : " (it holds" + held + ")"));
-    }
+    const int index = solve::find_component(cdf, syn.real("PRENAM", i));
     in.components.push_back(index);
     out.names.push_back(cdf[static_cast<std::size_t>(index)].model.name);
     nu += cdf[static_cast<std::size_t>(index)].model.nu;
   }
 
   const long nrowg = syn.integer("NROWG");
-  if (nrowg < 0) throw InputError(syn.loc_of("NROWG"), "NROWG = " + std::to_string(nrowg) + " must not be negative");
-  check_count(syn, "NROWG", nrowg, "KDEP");
   if (const auto bad = syn.outside("G", nrowg, nu)) {
     const auto [i, j] = bad->first;
     const std::string el = "G(" + std::to_string(i) + "," + std::to_string(j) + ")";

@@ -1,5 +1,5 @@
 // docs/errors.md is the catalogue of every diagnostic. These tests keep it honest:
-// (a) every bad deck it names exists, (b) every message a bad deck expects appears in it (as one of
+// (a) every bad deck it names exists, (b) every message a bad deck expects (the run's, and --check's from a "check:" line) appears in it (as one of
 // its patterns, `*` standing for the variable parts), (c) there are at least as many catalogued
 // input diagnostics as `throw InputError(` sites in src/, so a new diagnostic without an entry fails,
 // (d) per entry: every input diagnostic has a bad deck whose expected message is one of its
@@ -162,6 +162,22 @@ std::string first_line(const std::string& text) {
   return s;
 }
 
+// The message of --check from a .expected "check: MESSAGE" line ("" when absent or "check: passes").
+std::string check_line(const std::string& text) {
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind("check: ", 0) == 0 && line.rfind("check: passes", 0) != 0) return first_line(line.substr(7));
+  return "";
+}
+
+// The messages a .expected file holds: the run's (line 1) and, when it differs, --check's.
+std::vector<std::string> expected_messages(const std::string& text) {
+  std::vector<std::string> out{first_line(text)};
+  if (std::string check = check_line(text); !check.empty()) out.push_back(check);
+  return out;
+}
+
 TEST(ErrorCatalogue, MatcherTreatsStarAsAnyText) {
   EXPECT_TRUE(matches("NNOD must be at least 1 (found *)", "NNOD must be at least 1 (found 0)"));
   EXPECT_TRUE(matches("* is not defined", "node 7 is not defined"));
@@ -188,15 +204,16 @@ TEST(ErrorCatalogue, EveryExpectedMessageIsCatalogued) {
   const Catalogue c = read_catalogue();
   const auto expected_files = files_under(source_dir / "tests" / "bad", {".expected"});
   ASSERT_FALSE(expected_files.empty());
-  for (const auto& file : expected_files) {
-    bool warning = false;
-    const std::string message = bare_message(first_line(read_file(file.string())), warning);
-    const bool found = std::any_of(c.entries.begin(), c.entries.end(), [&](const Entry& e) {
-      return (e.kind == 'W') == warning && matches(e.pattern, message, warning);
-    });
-    EXPECT_TRUE(found) << fs::relative(file, source_dir).string() << ": message '" << message
-                       << "' has no entry in docs/errors.md";
-  }
+  for (const auto& file : expected_files)
+    for (const std::string& line : expected_messages(read_file(file.string()))) {
+      bool warning = false;
+      const std::string message = bare_message(line, warning);
+      const bool found = std::any_of(c.entries.begin(), c.entries.end(), [&](const Entry& e) {
+        return (e.kind == 'W') == warning && matches(e.pattern, message, warning);
+      });
+      EXPECT_TRUE(found) << fs::relative(file, source_dir).string() << ": message '" << message
+                         << "' has no entry in docs/errors.md";
+    }
 }
 
 TEST(ErrorCatalogue, EveryInputErrorSiteHasAnEntry) {
@@ -289,9 +306,13 @@ TEST(ErrorCatalogue, EveryInputEntryHasABadDeckOrANamedUnitTest) {
       fs::path expected = source_dir / deck;
       expected.replace_extension(".expected");
       if (!fs::is_regular_file(expected)) continue;  // EveryNamedBadDeckExists reports it
-      bool warning = false;
-      const std::string message = bare_message(first_line(read_file(expected.string())), warning);
-      EXPECT_TRUE(matches(e.pattern, message)) << deck << " expects '" << message << "', not this entry's message";
+      // The run's message or, for a message only --check gives, the deck's "check:" line.
+      const std::vector<std::string> lines = expected_messages(read_file(expected.string()));
+      const bool shown = std::any_of(lines.begin(), lines.end(), [&](const std::string& line) {
+        bool warning = false;
+        return matches(e.pattern, bare_message(line, warning));
+      });
+      EXPECT_TRUE(shown) << deck << " expects '" << lines.front() << "', not this entry's message";
     }
     if (!e.bad_decks.empty()) continue;
     ASSERT_FALSE(e.no_deck.empty()) << "no bad deck and no reason why none can reach it";

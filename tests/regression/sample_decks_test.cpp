@@ -15,15 +15,29 @@ namespace fs = std::filesystem;
 namespace dynalist::testing {
 namespace {
 
+// Samples 2 and 3 start from the C.D.F. Sample 1 leaves: --check looks for it in the tapes folder.
 TEST(SampleDecks, CheckUnderstandsEveryDeck) {
+  TempFolder tapes("sp_check");
+  ASSERT_EQ(run_deck("decks/sample1.dat", tapes.path(), tapes.path()).status, 0);
   for (int k = 1; k <= 5; ++k) {
     std::string out;
     std::string deck = "decks/sample" + std::to_string(k) + ".dat";
-    int status = run_command("cd " + std::string(DYNALIST_SOURCE_DIR) + " && " + DYNALIST_BINARY + " --check " + deck, out);
+    int status = run_command("cd " + std::string(DYNALIST_SOURCE_DIR) + " && " + DYNALIST_BINARY + " --check --tapes " +
+                                 tapes.path().string() + " " + deck,
+                             out);
     EXPECT_EQ(status, 0) << deck << "\n" << out;
     EXPECT_NE(out.find("START NTYPE = "), std::string::npos) << deck << "\n" << out.substr(0, 2000);
     EXPECT_EQ(out.find("warning"), std::string::npos) << deck << "\n" << out.substr(0, 2000);
   }
+  // Without Sample 1's tapes, Sample 2's first case (EDITT DELETE) has no C.D.F. to edit.
+  const TempFolder empty("sp_check_empty");
+  std::string out;
+  EXPECT_EQ(run_command("cd " + std::string(DYNALIST_SOURCE_DIR) + " && " + DYNALIST_BINARY + " --check --tapes " +
+                            empty.path().string() + " decks/sample2.dat",
+                        out),
+            1);
+  EXPECT_NE(out.find("decks/sample2.dat:2:2: error: Segment 2 (case 1) needs a component data file"), std::string::npos)
+      << out.substr(0, 2000);
 }
 
 TEST(SampleDecks, OneTwoThreeInSequenceShareTheTapes) {

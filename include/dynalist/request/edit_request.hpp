@@ -19,5 +19,8 @@ struct EditRequest {
 // cdf: the latest C.D.F. the edit applies to. Warnings (ignored entries) go to diags.
 EditRequest edit_request(const deck::GroupValues& editt, const std::vector<solve::ComponentData>& cdf,
                          Diagnostics& diags);
+// The checks of edit_request that need the components' names and number only, not their modes
+// (--check, where the modes are not solved): everything but the mode numbers against the modes.
+void check_edit(const deck::GroupValues& editt, const std::vector<solve::ComponentData>& cdf);
 
 }  // namespace dynalist::request

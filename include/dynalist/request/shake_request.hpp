@@ -2,6 +2,7 @@
 // (manual Section 3.3 SHAKE, Section 3.6, Appendix A). Every check is an InputError at the
 // element (or card) that is wrong.
 #pragma once
+#include <optional>
 #include <vector>
 
 #include "dynalist/deck/fixed_inputs.hpp"
@@ -21,5 +22,9 @@ struct ShakeRequest {
 // nu = NUNCOT of the system on the M.D.F.
 ShakeRequest shake_request(const deck::GroupValues& shake, const std::vector<deck::WheelsetForceCard>& wheelsets,
                            int nu);
+// The same checks when the system's size may not be known (--check with a TAPE12 from an earlier
+// run): without nu, LAXLE and LOOK are only checked to be at least 1.
+void check_shake(const deck::GroupValues& shake, const std::vector<deck::WheelsetForceCard>& wheelsets,
+                 std::optional<int> nu);
 
 }  // namespace dynalist::request

@@ -16,7 +16,7 @@ TEST(Options, DefaultsAndDeck) {
 
 TEST(Options, ValuesWithSpaceOrEquals) {
   auto p = parse_options({"-o", "x.lst", "--tapes=t", "--json", "r.json", "--plots=p/", "--response-method", "direct",
-                          "--strict-limits", "--check", "d.dat"});
+                          "--strict-limits", "--check", "--quiet", "d.dat"});
   ASSERT_TRUE(p.error.empty()) << p.error;
   EXPECT_EQ(p.options.output, "x.lst");
   EXPECT_EQ(p.options.tapes, "t");
@@ -25,6 +25,8 @@ TEST(Options, ValuesWithSpaceOrEquals) {
   EXPECT_EQ(p.options.response_method, solve::ResponseMethod::direct);
   EXPECT_TRUE(p.options.strict_limits);
   EXPECT_TRUE(p.options.check);
+  EXPECT_TRUE(p.options.quiet);
+  EXPECT_FALSE(parse_options({"d.dat"}).options.quiet);
 }
 
 TEST(Options, UsageErrorsAreReported) {
