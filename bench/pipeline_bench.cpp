@@ -96,7 +96,7 @@ class Pipeline {
         fs_(datafile::write_behind(datafile::real_file_system())),  // as the CLI does
         tapes_(folder_.str(), *fs_),
         ctx_{options_, deck_, listing_, diags_, tapes_, cases_, nullptr, 0} {
-    tapes_.lock();
+    tapes_.lock({.writes = true});
   }
   // Runs the cases of the given NTYPE (in deck order); the JSON of earlier runs is dropped first.
   void run(int ntype) {

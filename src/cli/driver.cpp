@@ -29,6 +29,20 @@ void echo_cards(const deck::Deck& deck, report::Listing& listing) {
   listing.blank();
 }
 
+datafile::Tapes::FolderUse tape_use(const deck::Deck& deck) {
+  datafile::Tapes::FolderUse use;
+  bool cdf_written = false, mdf_written = false;
+  for (const auto& c : deck.cases) {
+    const bool reads_cdf = (c.ntype == 1 && c.start.integer("NEWTAP") != 0) || c.ntype == 2 || c.ntype == 3;
+    if ((reads_cdf && !cdf_written) || (c.ntype == 4 && !mdf_written)) use.reads_saved = true;
+    cdf_written = cdf_written || c.ntype == 1 || c.ntype == 2;
+    mdf_written = mdf_written || c.ntype == 1 || c.ntype == 3;
+    use.writes = use.writes || cdf_written || mdf_written;
+    if (c.ntype == 5) break;  // normal termination: later cases are not run
+  }
+  return use;
+}
+
 void run_cases(RunContext& ctx) {
   for (const auto& c : ctx.deck.cases) {
     ++ctx.case_number;

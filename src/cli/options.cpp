@@ -14,12 +14,15 @@ std::string usage_text() {
        dynalist compare OLD NEW              (two listings number by number: dynalist compare --help)
 
 Runs a DYNALIST II card deck: Segment 1 (components), 2 (edit the component data file),
-3 (synthesis and system modes) and 4 (response), as its stacked cases say.
+3 (synthesis and system modes) and 4 (response), as its stacked cases say. A DECK of -
+reads the deck from standard input (named <stdin> in messages). No output may be the deck.
 
 options:
-  -o, --output FILE        write the listing to FILE (default: standard output)
-  --tapes DIR              folder holding TAPE10, TAPE11, TAPE12 (default: current folder)
-  --json FILE              write machine-readable results (docs/json.md)
+  -o, --output FILE        write the listing to FILE (default standard output, also for -o -)
+  --tapes DIR              folder holding TAPE10, TAPE11, TAPE12 (default: current folder;
+                           created by a run that writes tapes before reading any)
+  --json FILE              write machine-readable results (docs/json.md); --json - writes them
+                           to standard output (the listing then needs -o FILE)
   --plots PATH             plots: PATH.pdf (one multi-page PDF) or DIR/ (one PNG per plot)
                            (default: beside the listing as <listing>.pdf, or <deck>.pdf)
   --no-plots               draw no plots even when IPLOT=1
@@ -102,12 +105,18 @@ ParsedOptions parse_options(const std::vector<std::string>& args) {
     return r;
   }
   if (o.deck.empty() && !o.show_help && !o.show_version) r.error = "no deck given (see --help)";
+  const bool listing_on_stdout = o.output.empty() || o.output == kStandardOutput;
+  if (r.error.empty() && o.json == kStandardOutput && listing_on_stdout && !o.check)
+    r.error = "--json - and the listing would both go to standard output: give the listing a file with -o FILE";
   return r;
 }
 
 std::string default_plot_path(const Options& options) {
   namespace fs = std::filesystem;
-  fs::path base = options.output.empty() ? fs::path(options.deck).filename() : fs::path(options.output);
+  const bool listing_on_stdout = options.output.empty() || options.output == kStandardOutput;
+  fs::path base = !listing_on_stdout ? fs::path(options.output)
+                  : options.deck == "-" ? fs::path("stdin")
+                                        : fs::path(options.deck).filename();
   base.replace_extension(".pdf");
   return base.string();
 }

@@ -16,6 +16,7 @@
 #include "dynalist/cli/listing_file.hpp"
 #include "dynalist/cli/stage_times.hpp"
 #include "dynalist/cli/options.hpp"
+#include "dynalist/cli/output_paths.hpp"
 #include "dynalist/cli/progress_line.hpp"
 #include "dynalist/cli/study.hpp"
 #include "dynalist/cli/sweep.hpp"
@@ -49,6 +50,7 @@ int run(int argc, char** argv, std::ostream& out, std::ostream& err) {
   if (!args.empty() && args.front() == "compare")  // listings number by number (src/cli/compare_command.cpp)
     return run_compare_command(std::vector<std::string>(args.begin() + 1, args.end()), out, err);
   ParsedOptions parsed = parse_options(args);
+  if (parsed.error.empty()) parsed.error = plot_path_error(parsed.options);
   if (!parsed.error.empty()) {
     err << "dynalist: error: " << parsed.error << '\n';
     return static_cast<int>(ExitStatus::input_error);
@@ -94,10 +96,19 @@ int run(int argc, char** argv, std::ostream& out, std::ostream& err) {
       return 0;
     }
 
+    // Every output is checked before any case runs: none may be the deck, and the JSON and plots
+    // written at the end must have a folder to go to.
+    const bool with_plots = plots_wanted(options, deck);
+    if (const std::string clash = output_over_deck_error(options, with_plots); !clash.empty()) {
+      err << "dynalist: error: " << clash << '\n';
+      return static_cast<int>(ExitStatus::input_error);
+    }
+    check_outputs_writable(options, with_plots);
+
     // The lock first: a run refused by it has not touched the listing.
     datafile::Tapes tapes(options.tapes, *fs);
-    tapes.lock();
-    if (!options.output.empty()) {
+    tapes.lock(tape_use(deck));
+    if (!options.output.empty() && options.output != kStandardOutput) {
       listing_file = std::make_unique<ListingFile>(options.output);
       listing_file_stream = std::make_unique<std::ostream>(listing_file.get());
       listing_stream = listing_file_stream.get();
@@ -163,10 +174,14 @@ int run(int argc, char** argv, std::ostream& out, std::ostream& err) {
     results["diagnostics"] = diagnostics_json(diags);
     results["status"] = static_cast<int>(status);
     if (!error_text.empty()) results["error"] = error_text;
+    const std::string text = results.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
     try {
-      write_text_atomic(options.json, results.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+      if (options.json == kStandardOutput)
+        out << text << std::flush;  // the caller's standard output writer reports a failed write
+      else
+        write_text_atomic(options.json, text);
     } catch (const DataFileError& e) {
-      err << e.formatted() << '\n';
+      if (error_text.find(e.formatted()) == std::string::npos) err << e.formatted() << '\n';  // not twice
       if (status == ExitStatus::ok) status = ExitStatus::datafile_error;
     }
   }

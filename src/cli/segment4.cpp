@@ -44,9 +44,6 @@ void draw_plots(RunContext& ctx, const deck::Case& c, const request::ShakeReques
 }  // namespace
 
 void run_segment4(RunContext& ctx, const deck::Case& c) {
-  if (!ctx.tapes.has_mdf())
-    throw DataFileError(ctx.tapes.path(12), "there is no modal data file on TAPE12: run Segment 1 with NFREE > 0 or "
-                                            "Segment 3 first, or place a saved M.D.F. as TAPE12 in the tapes folder");
   solve::ModalData mdf = ctx.tapes.read_mdf();
   request::ShakeRequest shake = request::shake_request(*c.group, c.wheelsets, mdf.nu);
   shake.request.method = ctx.options.response_method;

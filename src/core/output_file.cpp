@@ -172,6 +172,15 @@ void OutputFile::commit() {
   }
 }
 
+void check_output_path(const std::string& path) {
+  struct stat st {};
+  if (!path.empty() && ::stat(path.c_str(), &st) == 0) {
+    if (S_ISDIR(st.st_mode)) throw DataFileError(path, std::string("cannot write: ") + std::strerror(EISDIR));
+    if (!S_ISREG(st.st_mode)) return;  // written directly when the run opens it
+  }
+  const OutputFile probe(path);  // its temporary is removed again without a commit
+}
+
 void write_output_file(const std::string& path, std::string_view bytes) {
   OutputFile out(path);
   out.write(bytes);

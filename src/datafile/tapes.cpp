@@ -3,6 +3,7 @@
 
 #include <fcntl.h>
 #include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -18,6 +19,25 @@ std::string join(const std::string& folder, const std::string& name) {
   if (folder.empty()) return name;
   return folder.back() == '/' ? folder + name : folder + "/" + name;
 }
+
+std::string shown_folder(const std::string& folder) {
+  return folder.empty() || folder == "." ? std::string("the current folder") : folder;
+}
+
+// flock, retried when a signal interrupts it: 0 or the errno.
+int flock_errno(int fd, int operation) {
+  int rc = 0;
+  do {
+    rc = ::flock(fd, operation | LOCK_NB);
+  } while (rc != 0 && errno == EINTR);
+  return rc == 0 ? 0 : errno;
+}
+
+// The file system has no locks for this file (some network file systems).
+bool no_locks_here(int err) { return err == ENOLCK || err == EOPNOTSUPP || err == ENOTSUP || err == EINVAL; }
+
+// The lock file cannot be created because the folder may not be written (for this user, or at all).
+bool read_only_folder(int err) { return err == EACCES || err == EROFS || err == EPERM; }
 }  // namespace
 
 Tapes::Tapes(std::string folder, FileSystem& fs) : folder_(std::move(folder)), fs_(fs) {}
@@ -36,7 +56,9 @@ std::string Tapes::path(int tape) const { return join(folder_, "TAPE" + std::to_
 
 ComponentDataFile Tapes::read_cdf() {
   const std::string p = path(int_);
-  if (!fs_.exists(p)) return {};
+  if (!fs_.exists(p))
+    throw DataFileError(p, "TAPE" + std::to_string(int_) + " not found in " + shown_folder(folder_) +
+                               ": run Segment 1 with NEWTAP=0 first, or place a saved C.D.F. as TAPE10 in the tapes folder");
   return decode_cdf(fs_.read(p), p);
 }
 
@@ -58,7 +80,10 @@ bool Tapes::has_mdf() { return fs_.exists(path(12)); }
 
 solve::ModalData Tapes::read_mdf() {
   const std::string p = path(12);
-  if (!fs_.exists(p)) throw DataFileError(p, "no modal data file (M.D.F.): run Segment 1 or 3 first");
+  if (!fs_.exists(p))
+    throw DataFileError(p, "TAPE12 not found in " + shown_folder(folder_) +
+                               ": run Segment 1 with NFREE > 0 or Segment 3 first, or place a saved M.D.F. as TAPE12 "
+                               "in the tapes folder");
   return decode_mdf(fs_.read(p), p);
 }
 
@@ -74,22 +99,30 @@ void Tapes::write_mdf(const solve::ModalData& mdf) {
   fs_.write_atomic(p, bytes);
 }
 
-void Tapes::lock() {
-  if (lock_fd_ >= 0) return;  // already ours
+void Tapes::lock(FolderUse use) {
+  if (lock_fd_ >= 0 || (!use.reads_saved && !use.writes)) return;  // already ours, or no tape is touched
   const std::string folder = folder_.empty() ? std::string(".") : folder_;
-  fs_.create_folder(folder);
+  struct stat st {};
+  const bool exists = ::stat(folder.c_str(), &st) == 0;
+  if (!exists && use.reads_saved)
+    throw DataFileError(folder, std::string("tapes folder not found: ") + std::strerror(errno) +
+                                    " (the run reads a tape from it; only a run that writes tapes before reading "
+                                    "any creates the folder)");
+  if (use.writes) fs_.create_folder(folder);
+  else if (!S_ISDIR(st.st_mode)) throw DataFileError(folder, "tapes folder is not a folder");
   const std::string lock_path = join(folder_, ".dynalist.lock");
-  const int fd = ::open(lock_path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);
+  int fd = ::open(lock_path.c_str(), (use.writes ? O_RDWR | O_CREAT : O_RDONLY) | O_CLOEXEC, 0666);
+  if (fd < 0 && !use.writes && errno == ENOENT) {
+    fd = ::open(lock_path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);
+    if (fd < 0 && read_only_folder(errno)) return;  // nobody can lock this folder: read without a lock
+  }
   if (fd < 0) throw DataFileError(folder, "cannot open the lock file " + lock_path + ": " + std::strerror(errno));
-  int rc = 0;
-  do {
-    rc = ::flock(fd, LOCK_EX | LOCK_NB);
-  } while (rc != 0 && errno == EINTR);
-  if (rc != 0) {
-    const int err = errno;
+  const int err = flock_errno(fd, use.writes ? LOCK_EX : LOCK_SH);
+  if (err != 0) {
     ::close(fd);
     if (err == EWOULDBLOCK)
       throw DataFileError(folder, "tapes folder is in use by another dynalist run (lock held on " + lock_path + ")");
+    if (!use.writes && no_locks_here(err)) return;
     throw DataFileError(folder, "cannot lock " + lock_path + ": " + std::strerror(err));
   }
   lock_fd_ = fd;

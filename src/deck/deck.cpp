@@ -2,8 +2,13 @@
 // until NTYPE=5 (Section 3.1).
 #include "dynalist/deck/deck.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cmath>
-#include <fstream>
+#include <cstring>
 
 #include "dynalist/deck/namelist.hpp"
 #include "fixed_cards.hpp"
@@ -174,16 +179,42 @@ Deck parse_deck(const std::string& text, const std::string& deck_name, Diagnosti
   return d;
 }
 
-Deck read_deck(const std::string& path, Diagnostics& diags, const ReadOptions& options) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw InputError(SourceLoc{path, 0, 0}, "cannot read the deck file");
-  // istream::read, not `s << f.rdbuf()`: a failed read (a folder, a failing disk) then sets badbit
-  // on f instead of being taken for the end of an empty deck.
+std::string read_deck_text(const std::string& path) {
+  const bool from_stdin = path == kStandardInput;
+  const std::string name = deck_name(path);
+  const int fd = from_stdin ? STDIN_FILENO : ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw InputError(SourceLoc{name, 0, 0}, std::string("cannot read the deck file: ") + std::strerror(errno));
+  // Closes what was opened here (never standard input) on every way out.
+  const auto done = [&] {
+    if (!from_stdin) ::close(fd);
+  };
+  struct stat st {};
+  if (::fstat(fd, &st) == 0 && S_ISDIR(st.st_mode)) {
+    done();
+    throw InputError(SourceLoc{name, 0, 0}, std::string("cannot read the deck file: ") + std::strerror(EISDIR));
+  }
+  // Read to the end: a pipe (process substitution, standard input) delivers the deck in pieces.
   std::string text;
   char buf[65536];
-  while (f.read(buf, sizeof buf) || f.gcount() > 0) text.append(buf, static_cast<std::size_t>(f.gcount()));
-  if (f.bad()) throw InputError(SourceLoc{path, 0, 0}, "error while reading the deck file");
-  return parse_deck(text, path, diags, options);
+  for (;;) {
+    const ssize_t got = ::read(fd, buf, sizeof buf);
+    if (got < 0) {
+      if (errno == EINTR) continue;
+      const int err = errno;
+      done();
+      throw InputError(SourceLoc{name, 0, 0}, std::string("error while reading the deck file: ") + std::strerror(err));
+    }
+    if (got == 0) break;
+    text.append(buf, static_cast<std::size_t>(got));
+  }
+  done();
+  return text;
+}
+
+std::string deck_name(const std::string& path) { return path == kStandardInput ? std::string(kStandardInputName) : path; }
+
+Deck read_deck(const std::string& path, Diagnostics& diags, const ReadOptions& options) {
+  return parse_deck(read_deck_text(path), deck_name(path), diags, options);
 }
 
 }  // namespace dynalist::deck

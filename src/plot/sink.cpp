@@ -1,10 +1,13 @@
 // Where pages go: one multi-page PDF (cairo_pdf_surface) or one PNG per page (image surface).
 #include <cairo-pdf.h>
 #include <cairo.h>
+#include <unistd.h>
 
 #include <cctype>
+#include <cerrno>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <system_error>
 
@@ -18,6 +21,7 @@ namespace {
 
 namespace fs = std::filesystem;
 constexpr double kPdfPointsPerInch = 72.0;
+constexpr const char* kPathRule = "plot path must end in .pdf (one PDF) or '/' (a folder of PNGs)";
 constexpr const char* kFixedCreationDate = "1976-01-01T00:00:00Z";  // the year of DYNALIST II
 
 std::string cairo_reason(cairo_status_t st) { return cairo_status_to_string(st); }
@@ -182,19 +186,44 @@ std::unique_ptr<PlotSink> open_raster_sink(std::vector<Raster>& out) {
   return std::unique_ptr<PlotSink>(new RasterSink(out));
 }
 
-std::unique_ptr<PlotSink> PlotSink::open(const std::string& path) {
+PlotTarget plot_target(const std::string& path) {
   std::error_code ec;
-  if (path.empty()) throw DataFileError(path, "no plot file named");
-  if (ends_with(path, "/") || fs::is_directory(path, ec)) {
-    fs::create_directories(path, ec);
-    if (!fs::is_directory(path, ec))
-      throw DataFileError(path, "cannot create the plot folder" + (ec ? ": " + ec.message() : std::string()));
-    return std::unique_ptr<PlotSink>(new PngSink(path));
-  }
+  if (path.empty()) return PlotTarget::invalid;
+  if (ends_with(path, "/") || fs::is_directory(path, ec)) return PlotTarget::png_folder;
   std::string lower = path;
   for (auto& ch : lower) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-  if (ends_with(lower, ".pdf")) return std::unique_ptr<PlotSink>(new PdfSink(path));
-  throw DataFileError(path, "plot path must end in .pdf (one PDF) or '/' (a folder of PNGs)");
+  return ends_with(lower, ".pdf") ? PlotTarget::pdf : PlotTarget::invalid;
+}
+
+void check_plot_path(const std::string& path) {
+  switch (plot_target(path)) {
+    case PlotTarget::invalid: throw DataFileError(path, path.empty() ? "no plot file named" : kPathRule);
+    case PlotTarget::pdf: core::check_output_path(path); return;
+    case PlotTarget::png_folder: break;
+  }
+  // The folder itself when it exists, else the nearest folder above it, where it would be created.
+  fs::path at = path;
+  std::error_code ec;
+  while (!fs::exists(at, ec) && at.has_relative_path() && at != at.parent_path()) at = at.parent_path();
+  if (at.empty()) at = ".";
+  const bool is_folder = fs::is_directory(at, ec);
+  const int err = !is_folder ? ENOTDIR : ::access(at.c_str(), W_OK | X_OK) != 0 ? errno : 0;
+  if (err == 0) return;
+  if (is_folder && at == fs::path(path)) throw DataFileError(path, std::string("cannot write plots: ") + std::strerror(err));
+  throw DataFileError(path, std::string("cannot create the plot folder: ") + std::strerror(err));
+}
+
+std::unique_ptr<PlotSink> PlotSink::open(const std::string& path) {
+  std::error_code ec;
+  switch (plot_target(path)) {
+    case PlotTarget::invalid: throw DataFileError(path, path.empty() ? "no plot file named" : kPathRule);
+    case PlotTarget::pdf: return std::unique_ptr<PlotSink>(new PdfSink(path));
+    case PlotTarget::png_folder: break;
+  }
+  fs::create_directories(path, ec);
+  if (!fs::is_directory(path, ec))
+    throw DataFileError(path, "cannot create the plot folder" + (ec ? ": " + ec.message() : std::string()));
+  return std::unique_ptr<PlotSink>(new PngSink(path));
 }
 
 PlotSink::~PlotSink() = default;

@@ -40,6 +40,11 @@ void run_segment2(RunContext& ctx, const deck::Case& c);
 void run_segment3(RunContext& ctx, const deck::Case& c);
 void run_segment4(RunContext& ctx, const deck::Case& c);
 
+// How the deck's cases use the tapes folder, in order: Segments 1 (NEWTAP=1), 2 and 3 read the
+// C.D.F., Segment 4 the M.D.F.; Segments 1 and 2 write the C.D.F., 1 and 3 the M.D.F. A read
+// before this run's own write of that file reads a saved tape.
+datafile::Tapes::FolderUse tape_use(const deck::Deck& deck);
+
 // Runs every case; exceptions propagate (the caller maps them to exit statuses).
 void run_cases(RunContext& ctx);
 

@@ -17,11 +17,14 @@ enum class SystemMethod {
 // --least-damped default in sparse mode (each conjugate pair counts as two).
 inline constexpr int kDefaultLeastDamped = 0;  // response runs stay fast; a stability study asks
 
+// `-o -` and `--json -` write standard output (a deck of `-` is standard input: deck::kStandardInput).
+inline constexpr const char* kStandardOutput = "-";
+
 struct Options {
-  std::string deck;              // the deck file
-  std::string output;            // -o/--output listing file; empty = stdout
+  std::string deck;              // the deck file; "-" = standard input
+  std::string output;            // -o/--output listing file; empty or "-" = stdout
   std::string tapes = ".";       // --tapes folder with TAPE10, TAPE11, TAPE12
-  std::string json;              // --json FILE
+  std::string json;              // --json FILE; "-" = stdout
   std::string plots;             // --plots FILE.pdf | DIR/ ; empty = default beside the listing
   bool no_plots = false;         // --no-plots
   bool check = false;            // --check: read and validate only
@@ -44,7 +47,9 @@ ParsedOptions parse_options(const std::vector<std::string>& args);
 std::string usage_text();
 std::string version_text();
 
-// Where plots go when --plots is not given: beside the listing (<stem>.pdf), or <deck stem>.pdf.
+// Where plots go when --plots is not given: beside the listing file (<stem>.pdf), or <deck stem>.pdf
+// in the current folder when the listing goes to standard output (stdin.pdf for a deck read from
+// standard input).
 std::string default_plot_path(const Options& options);
 
 }  // namespace dynalist::cli

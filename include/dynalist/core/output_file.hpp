@@ -56,6 +56,13 @@ class OutputFile {
   std::size_t used_ = 0;
 };
 
+// Before any work is done: throws the DataFileError that OutputFile(path) would throw (the
+// temporary cannot be created: a missing or read-only folder, a path through a file), or
+// DataFileError(path, "cannot write: Is a directory") for a folder in the way, which OutputFile
+// would meet only at commit(). Leaves nothing behind. A device, pipe or terminal at path is not
+// opened here (a FIFO's reader would take the open and close for the end of the output).
+void check_output_path(const std::string& path);
+
 // A whole file at once through OutputFile.
 void write_output_file(const std::string& path, std::string_view bytes);
 

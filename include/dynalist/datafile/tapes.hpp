@@ -22,19 +22,33 @@ class Tapes {
   int output_tape() const { return noutt_; }  // NOUTT: 11 initially
   std::string path(int tape) const;           // folder/TAPE10 ...
 
-  // The latest C.D.F. (on tape INT); an absent tape reads as an empty file.
+  // The latest C.D.F. (on tape INT). An absent tape is DataFileError(tape, "TAPE10 not found in
+  // DIR: ...") with what to do.
   ComponentDataFile read_cdf();
   // Write to NOUTT, then swap INT and NOUTT. Returns the tape now holding the latest version.
   // On failure (DataFileError naming the tape) nothing is swapped and the old tapes survive.
   int write_cdf(const ComponentDataFile& cdf);
   bool has_mdf();
+  // The M.D.F. on TAPE12; an absent tape is DataFileError(tape, "TAPE12 not found in DIR: ...").
   solve::ModalData read_mdf();
   void write_mdf(const solve::ModalData& mdf);
 
-  // Exclusive lock on the folder for the run (flock on folder/.dynalist.lock, always the real
-  // OS, whatever FileSystem is given). Creates the folder if missing; a second call is a no-op;
-  // released by the destructor. Throws DataFileError(folder, ...) when another run holds it.
-  void lock();
+  // Takes the tapes folder for the run, as `use` says (flock on folder/.dynalist.lock, always the
+  // real OS, whatever FileSystem is given); a second call is a no-op; released by the destructor.
+  // - A run that reads a tape it has not written (reads_saved) needs the folder: a missing one is
+  //   DataFileError(folder, "tapes folder not found: ...") and is not created.
+  // - A run that writes tapes: the folder is created if missing (with its parents), and the lock
+  //   is exclusive (the lock file is created).
+  // - A run that only reads: a shared lock, so that readers run side by side and never while a
+  //   writer runs; no lock at all when the lock file is missing and cannot be created (a read-only
+  //   folder or file system) or the file system takes no locks. Tapes are replaced by rename, so
+  //   such a reader still sees each tape whole.
+  // Throws DataFileError(folder, ...) when another run holds the lock (exclusive against shared).
+  struct FolderUse {
+    bool reads_saved = false;  // reads a tape this run has not written first
+    bool writes = false;       // writes a tape
+  };
+  void lock(FolderUse use);
 
  private:
   std::string folder_;

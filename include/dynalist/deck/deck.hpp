@@ -40,7 +40,18 @@ struct ReadOptions {
 // Parse a whole deck. Throws InputError (deck:card:column) on the first error; warnings go to diags.
 Deck parse_deck(const std::string& text, const std::string& deck_name, Diagnostics& diags,
                 const ReadOptions& options = {});
-// Reads the file; an unreadable file is an InputError at deck level.
+// The deck path that means standard input (`dynalist - < deck.dat`), and the name such a deck has
+// in its diagnostics ("<stdin>:3:2: error: ...").
+inline constexpr const char* kStandardInput = "-";
+inline constexpr const char* kStandardInputName = "<stdin>";
+std::string deck_name(const std::string& path);  // kStandardInputName for "-", else path
+
+// The whole deck file (or standard input for "-"), read to its end. A deck that cannot be opened
+// or read is an InputError at deck level with the system's reason: "cannot read the deck file: No
+// such file or directory" (or "Is a directory", "Permission denied"), "error while reading the
+// deck file: Input/output error".
+std::string read_deck_text(const std::string& path);
+// read_deck_text, then parse_deck under deck_name(path).
 Deck read_deck(const std::string& path, Diagnostics& diags, const ReadOptions& options = {});
 
 }  // namespace dynalist::deck

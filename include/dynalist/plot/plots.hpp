@@ -33,6 +33,16 @@ struct PlotJob {
 
 class Canvas;  // one page being drawn; defined inside src/plot (wraps cairo)
 
+// What a --plots path names: one multi-page PDF (ends in .pdf, any case), a folder of PNGs (ends
+// in '/' or is an existing folder), or neither (a usage error: "plot path must end in ...").
+enum class PlotTarget { pdf, png_folder, invalid };
+PlotTarget plot_target(const std::string& path);
+
+// Before any plot is drawn: throws the DataFileError(path, reason) that opening the plots would
+// meet (the PDF's temporary cannot be created beside it, the PNG folder or the folder it would be
+// created in is not a writable folder). Leaves nothing behind and creates no folder.
+void check_plot_path(const std::string& path);
+
 // One multi-page PDF (path ends in .pdf) or one PNG per plot in a folder (path ends in '/' or is
 // an existing folder; a missing folder ending in '/' is created). Throws
 // dynalist::DataFileError(path, reason) when it cannot be written.

@@ -45,7 +45,10 @@ std::string syn(const std::string& name) { return " $START NTYPE=3,$END\n $SYN N
 
 // A tapes folder whose TAPE10 holds component 1.00, written by a real run.
 void make_tape(const dynalist::testing::TempFolder& folder) {
-  { std::ofstream(folder / "one.dat") << kTitle << kOneDof << kEnd; }
+  // NEWTAP=0: a new C.D.F. (NEWTAP=1 adds to the one on TAPE10, which a fresh folder lacks).
+  std::string first = kOneDof;
+  first.replace(first.find("NEWTAP=1"), 8, "NEWTAP=0");
+  { std::ofstream(folder / "one.dat") << kTitle << first << kEnd; }
   std::string output;
   ASSERT_EQ(dynalist::testing::run_command(std::string(DYNALIST_BINARY) + " --no-plots -o /dev/null --tapes '" + folder.str() +
                                                "' '" + (folder / "one.dat").string() + "'",

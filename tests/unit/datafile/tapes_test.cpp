@@ -51,6 +51,9 @@ class MemoryFileSystem final : public FileSystem {
   void create_folder(const std::string&) override {}
 };
 
+const Tapes::FolderUse kWrites{.reads_saved = false, .writes = true};
+const Tapes::FolderUse kOnlyReads{.reads_saved = true, .writes = false};
+
 TEST(Tapes, StartsWithIntTenAndNouttEleven) {
   MemoryFileSystem fs;
   Tapes tapes("run", fs);
@@ -59,7 +62,22 @@ TEST(Tapes, StartsWithIntTenAndNouttEleven) {
   EXPECT_EQ(tapes.path(10), "run/TAPE10");
   EXPECT_EQ(Tapes("run/", fs).path(12), "run/TAPE12");
   EXPECT_EQ(Tapes("", fs).path(11), "TAPE11");
-  EXPECT_TRUE(tapes.read_cdf().components.empty());  // absent TAPE10 = empty C.D.F.
+  // An absent tape is an error that names it and the folder, not an empty file.
+  try {
+    (void)tapes.read_cdf();
+    FAIL() << "read a missing TAPE10";
+  } catch (const DataFileError& e) {
+    EXPECT_EQ(e.file(), "run/TAPE10");
+    EXPECT_EQ(std::string(e.what()), "TAPE10 not found in run: run Segment 1 with NEWTAP=0 first, or place a saved "
+                                     "C.D.F. as TAPE10 in the tapes folder");
+  }
+  try {
+    (void)Tapes(".", fs).read_mdf();
+    FAIL() << "read a missing TAPE12";
+  } catch (const DataFileError& e) {
+    EXPECT_EQ(e.file(), "./TAPE12");
+    EXPECT_EQ(std::string(e.what()).substr(0, 38), "TAPE12 not found in the current folder");
+  }
 }
 
 TEST(Tapes, AlternatesElevenTenElevenTen) {
@@ -120,7 +138,8 @@ TEST(Tapes, ModalDataFileOnTapeTwelve) {
   Tapes tapes("run", fs);
   EXPECT_FALSE(tapes.has_mdf());
   EXPECT_EQ(testing::refusal([&] { (void)tapes.read_mdf(); }),
-            "no modal data file (M.D.F.): run Segment 1 or 3 first");
+            "TAPE12 not found in run: run Segment 1 with NFREE > 0 or Segment 3 first, or place a saved M.D.F. as "
+            "TAPE12 in the tapes folder");
   tapes.write_mdf(testing::sample_mdf());
   EXPECT_TRUE(tapes.has_mdf());
   EXPECT_EQ(fs.files.count("run/TAPE12"), 1U);
@@ -156,7 +175,7 @@ TEST(Tapes, RealFilesAndRestartFromASavedTape) {
   const std::string folder = dir / "new/tapes";  // created on demand
   {
     Tapes tapes(folder, *fs);
-    tapes.lock();
+    tapes.lock(kWrites);
     EXPECT_EQ(tapes.write_cdf(testing::sample_cdf()), 11);
     tapes.write_mdf(testing::sample_mdf());
   }
@@ -180,7 +199,7 @@ TEST(Tapes, LockHeldByAnotherRunIsRefused) {
   {
     Tapes tapes(dir.str(), *fs);
     try {
-      tapes.lock();
+      tapes.lock(kWrites);
       FAIL() << "took a lock another run holds";
     } catch (const DataFileError& e) {
       EXPECT_EQ(e.file(), dir.str());
@@ -191,19 +210,59 @@ TEST(Tapes, LockHeldByAnotherRunIsRefused) {
   ::close(other);  // the other run ends
   {
     Tapes first(dir.str(), *fs);
-    first.lock();
-    first.lock();  // a second call by the holder is harmless
+    first.lock(kWrites);
+    first.lock(kWrites);  // a second call by the holder is harmless
     Tapes second(dir.str(), *fs);
-    EXPECT_THROW(second.lock(), DataFileError);
+    EXPECT_THROW(second.lock(kWrites), DataFileError);
   }
   Tapes after(dir.str(), *fs);  // the destructor released it
-  EXPECT_NO_THROW(after.lock());
+  EXPECT_NO_THROW(after.lock(kWrites));
 }
 
 TEST(Tapes, LockInAnImpossibleFolderFails) {
   auto fs = real_file_system();
   Tapes tapes("/dev/null/tapes", *fs);
-  EXPECT_THROW(tapes.lock(), DataFileError);
+  EXPECT_THROW(tapes.lock(kWrites), DataFileError);
+}
+
+// Runs that only read share the folder; a writer excludes them and they exclude it.
+TEST(Tapes, ReadersShareTheLockAndExcludeAWriter) {
+  TempFolder dir;
+  auto fs = real_file_system();
+  {
+    Tapes reader(dir.str(), *fs), other_reader(dir.str(), *fs), writer(dir.str(), *fs);
+    reader.lock(kOnlyReads);
+    EXPECT_NO_THROW(other_reader.lock(kOnlyReads));
+    EXPECT_THROW(writer.lock(kWrites), DataFileError);
+  }
+  Tapes writer(dir.str(), *fs), reader(dir.str(), *fs);
+  writer.lock(kWrites);
+  EXPECT_THROW(reader.lock(kOnlyReads), DataFileError);
+}
+
+// A run that reads saved tapes needs their folder: a missing one is an error, and is not created;
+// a run that only writes creates it.
+TEST(Tapes, AMissingFolderIsCreatedOnlyForARunThatWritesFirst) {
+  TempFolder dir;
+  auto fs = real_file_system();
+  const std::string folder = dir / "mistyped";
+  for (const Tapes::FolderUse use : {kOnlyReads, Tapes::FolderUse{.reads_saved = true, .writes = true}}) {
+    Tapes tapes(folder, *fs);
+    try {
+      tapes.lock(use);
+      FAIL() << "locked a missing folder";
+    } catch (const DataFileError& e) {
+      EXPECT_EQ(e.file(), folder);
+      EXPECT_EQ(std::string(e.what()).rfind("tapes folder not found: No such file or directory", 0), 0U) << e.what();
+    }
+    EXPECT_FALSE(std::filesystem::exists(folder));
+  }
+  Tapes nothing(folder, *fs);
+  nothing.lock({});  // a run that touches no tape takes nothing
+  EXPECT_FALSE(std::filesystem::exists(folder));
+  Tapes writer(folder, *fs);
+  writer.lock(kWrites);
+  EXPECT_TRUE(std::filesystem::is_directory(folder));
 }
 
 }  // namespace

@@ -50,14 +50,22 @@ TEST(UnreachableDeck, TooManyElementsWithALoweredLimit) {
             6U);
 }
 
+// Each says why, with the system's reason.
 TEST(UnreachableDeck, MissingDeckFile) {
-  EXPECT_EQ(read_error("/nonexistent/deck.dat"), "/nonexistent/deck.dat: error: cannot read the deck file");
+  EXPECT_EQ(read_error("/nonexistent/deck.dat"), "/nonexistent/deck.dat: error: cannot read the deck file: No such file or directory");
 }
 
-// A folder opens as a file but cannot be read: the read error, not "deck is empty".
-TEST(UnreachableDeck, UnreadableDeckFile) {
+// A folder opens but is not a deck: said at once, not taken for an empty deck.
+TEST(UnreachableDeck, DeckThatIsAFolder) {
   const std::string folder = std::filesystem::temp_directory_path().string();
-  EXPECT_EQ(read_error(folder), folder + ": error: error while reading the deck file");
+  EXPECT_EQ(read_error(folder), folder + ": error: cannot read the deck file: Is a directory");
+}
+
+// A file that opens but whose read fails (a failing disk): /proc/self/mem opens as a regular file
+// and its first bytes, at address 0, are never mapped, so read() fails with EIO.
+TEST(UnreachableDeck, UnreadableDeckFile) {
+  if (!std::filesystem::exists("/proc/self/mem")) GTEST_SKIP() << "no /proc/self/mem";
+  EXPECT_EQ(read_error("/proc/self/mem"), "/proc/self/mem: error: error while reading the deck file: Input/output error");
 }
 
 }  // namespace

@@ -1,0 +1,27 @@
+// The outputs of a `dynalist` run checked before any case runs, so that a wrong path costs no
+// computing: an output that is the deck file itself, a --plots path of the wrong kind, a folder
+// that cannot take the JSON or the plots.
+#pragma once
+#include <string>
+
+#include "dynalist/cli/options.hpp"
+#include "dynalist/deck/deck.hpp"
+
+namespace dynalist::cli {
+
+// True when a case of the deck draws plots (Segment 4 with IPLOT=1) and --no-plots is not given.
+bool plots_wanted(const Options& options, const deck::Deck& deck);
+
+// "" or the usage error (exit 1) for a --plots path that is neither a .pdf nor a folder.
+std::string plot_path_error(const Options& options);
+
+// "" or the usage error (exit 1) for an output that is the deck file itself: the listing, the
+// JSON, the plots (when drawn) or a tape. Files are compared by identity (st_dev and st_ino, links
+// followed), not by name; a deck read from standard input is compared when that is a file.
+std::string output_over_deck_error(const Options& options, bool with_plots);
+
+// Throws the DataFileError (exit 2) that writing the JSON or the plots (when drawn) would meet at
+// the end of the run: a missing or read-only folder, a folder in the way. Leaves nothing behind.
+void check_outputs_writable(const Options& options, bool with_plots);
+
+}  // namespace dynalist::cli

@@ -1,0 +1,72 @@
+#include "dynalist/cli/output_paths.hpp"
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <utility>
+#include <vector>
+
+#include "dynalist/core/output_file.hpp"
+#include "dynalist/plot/plots.hpp"
+
+namespace dynalist::cli {
+namespace {
+
+// An output path and what the message calls it.
+struct Output {
+  std::string option;  // "-o", "--json", "--plots", "--tapes"
+  std::string path;
+  std::string what;    // "the listing"
+};
+
+bool is_file(const std::string& path) { return !path.empty() && path != kStandardOutput; }
+
+std::string plot_path(const Options& options) { return options.plots.empty() ? default_plot_path(options) : options.plots; }
+
+std::string tape_path(const std::string& folder, int tape) {
+  const std::string name = "TAPE" + std::to_string(tape);
+  return folder.empty() ? name : folder.back() == '/' ? folder + name : folder + "/" + name;
+}
+
+}  // namespace
+
+bool plots_wanted(const Options& options, const deck::Deck& deck) {
+  if (options.no_plots) return false;
+  for (const auto& c : deck.cases)
+    if (c.ntype == 4 && c.start.integer("IPLOT") == 1) return true;
+  return false;
+}
+
+std::string plot_path_error(const Options& options) {
+  if (options.no_plots || options.plots.empty() || plot::plot_target(options.plots) != plot::PlotTarget::invalid) return {};
+  return "--plots " + options.plots + ": a plot path must end in .pdf (one PDF) or '/' (a folder of PNGs)";
+}
+
+std::string output_over_deck_error(const Options& options, bool with_plots) {
+  struct stat deck {};
+  if (options.deck == deck::kStandardInput) {
+    if (::fstat(STDIN_FILENO, &deck) != 0 || !S_ISREG(deck.st_mode)) return {};
+  } else if (::stat(options.deck.c_str(), &deck) != 0) {
+    return {};  // reading the deck says why
+  }
+  std::vector<Output> outputs;
+  if (is_file(options.output)) outputs.push_back({"-o", options.output, "the listing"});
+  if (is_file(options.json)) outputs.push_back({"--json", options.json, "the JSON results"});
+  if (with_plots) outputs.push_back({options.plots.empty() ? "the default plot file" : "--plots", plot_path(options), "the plots"});
+  for (int tape : {10, 11, 12}) outputs.push_back({"--tapes", tape_path(options.tapes, tape), "a tape"});
+  for (const Output& o : outputs) {
+    struct stat st {};
+    if (::stat(o.path.c_str(), &st) != 0 || st.st_dev != deck.st_dev || st.st_ino != deck.st_ino) continue;
+    const std::string deck_shown = deck::deck_name(options.deck);
+    return o.option + " " + o.path + " is the deck file " + deck_shown + " itself (the same file): " + o.what +
+           " would overwrite the deck";
+  }
+  return {};
+}
+
+void check_outputs_writable(const Options& options, bool with_plots) {
+  if (is_file(options.json)) core::check_output_path(options.json);
+  if (with_plots) plot::check_plot_path(plot_path(options));
+}
+
+}  // namespace dynalist::cli
