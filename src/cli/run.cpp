@@ -138,7 +138,7 @@ int run(int argc, char** argv, std::ostream& out, std::ostream& err) {
     error_text = e.formatted();
   } catch (const std::bad_alloc&) {
     status = ExitStatus::numerical_failure;
-    error_text = options.deck + ": error: out of memory (the model is too large for this machine)";
+    error_text = deck::deck_name(options.deck) + ": error: out of memory (the model is too large for this machine)";
   }
   // Errors met while finishing the files: the first error decides the status; a message already
   // given (a failed tape write that also stopped the run at a later tape call) is not repeated.
@@ -152,7 +152,7 @@ int run(int argc, char** argv, std::ostream& out, std::ostream& err) {
     also(ExitStatus::datafile_error, e.formatted());
   } catch (const std::bad_alloc&) {
     also(ExitStatus::numerical_failure,
-         options.deck + ": error: out of memory (the model is too large for this machine)");
+         deck::deck_name(options.deck) + ": error: out of memory (the model is too large for this machine)");
   }
   std::optional<StageTimes::Scope> close_time(std::in_place, stage_times(), "listing");
   listing_stream->flush();

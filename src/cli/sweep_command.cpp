@@ -83,7 +83,7 @@ int run_sweep_command(const std::vector<std::string>& args, std::ostream& out, s
     deck::Deck deck = deck::read_deck(o.deck, diags);
     for (const auto& d : diags.items()) err << format(d) << '\n';
     if (!request::has_wheelsets(deck.cases))
-      err << o.deck << ": warning: the deck has no wheelset element; its modes do not depend on speed\n";
+      err << deck::deck_name(o.deck) << ": warning: the deck has no wheelset element; its modes do not depend on speed\n";
     const request::VelocityRange range = request::sweep_range(deck, {o.from, o.to});
     o.from = range.from;
     o.to = range.to;
@@ -187,7 +187,7 @@ int run_sweep_command(const std::vector<std::string>& args, std::ostream& out, s
     err << e.formatted() << '\n';
     return static_cast<int>(ExitStatus::numerical_failure);
   } catch (const std::bad_alloc&) {
-    err << o.deck << ": error: out of memory\n";
+    err << deck::deck_name(o.deck) << ": error: out of memory\n";
     return static_cast<int>(ExitStatus::numerical_failure);
   }
   return 0;

@@ -51,6 +51,9 @@ TEST(UnixHabits, ADeckFromStandardInputGivesTheSameListingAsTheFile) {
   spit(dir / "bad.dat", " A TITLE\n $START NTYPE=1,NOSUCH=1,$END\n");
   EXPECT_EQ(dynalist(dir.path(), "--tapes t3 - < bad.dat", out), 1) << out;
   EXPECT_TRUE(contains(out, "<stdin>:2:")) << out;
+  // So does dynalist sweep (Sample 4 has no wheelset and no Segment 3: a warning, then an error).
+  EXPECT_EQ(dynalist(dir.path(), "sweep --quiet - < " + kDecks + "sample4.dat", out), 1) << out;
+  EXPECT_TRUE(contains(out, "<stdin>: warning: the deck has no wheelset element")) << out;
 }
 
 TEST(UnixHabits, TheListingOnStandardOutputEqualsTheListingFile) {
