@@ -55,6 +55,7 @@ void run_segment4(RunContext& ctx, const deck::Case& c) {
   shake.request.method = solve::effective_method(mdf, shake.request.method);
   solve::ResponseResult result = solve::compute_response(mdf, shake.request, ctx.progress);
   for (const auto& w : result.warnings) ctx.diags.warn("system", w);
+  solve::check_finite(result, "case " + std::to_string(ctx.case_number));
 
   progress_stage(ctx, 4, "listing");
   report::Segment4Listing what;

@@ -2,8 +2,10 @@
 #include "dynalist/core/format.hpp"
 #include "dynalist/request/shake_request.hpp"
 
+#include <cfloat>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <optional>
 #include <string>
 
@@ -31,6 +33,37 @@ void check_count(const Reader& r, const std::string& count_name, long n, const s
   if (given < n)
     r.fail(count_name, 1, count_name + " = " + std::to_string(n) + " but " + list_name + " has " +
                               std::to_string(given) + (given == 1 ? " entry" : " entries"));
+}
+
+// Segment 4 forms (i W)^2 at every circular frequency W it evaluates (the mass term -W^2 M, FORC2,
+// KIND = 2): a W whose square overflows makes Inf - Inf and Inf x 0 (NaN) in every response, and
+// one whose square is subnormal or zero drops the mass term or keeps it with fewer digits than
+// the other terms. So every W = 2 pi f must satisfy DBL_MIN <= W^2 <= DBL_MAX, that is
+// sqrt(DBL_MIN) <= W <= sqrt(DBL_MAX) (1.49E-154 .. 1.34E+154 rad/s).
+constexpr double kTwoPi = 2 * std::numbers::pi;
+bool square_overflows(double w) { return !(w * w <= DBL_MAX); }
+bool square_underflows(double w) { return !(w * w >= DBL_MIN); }
+
+// The frequency range in Hz: OMIN and OMAX, with the bounds the squares allow.
+void check_frequency_range(const Reader& r, double omin, double omax) {
+  if (square_underflows(kTwoPi * omin))
+    r.fail("OMIN", 1, "OMIN = " + format_double("%g", omin) + " is too small: (2 pi OMIN)^2 underflows (OMIN must be at least " +
+                          format_double("%.3E", std::sqrt(DBL_MIN) / kTwoPi) + " Hz)");
+  if (square_overflows(kTwoPi * omax))
+    r.fail("OMAX", 1, "OMAX = " + format_double("%g", omax) + " is too large: (2 pi OMAX)^2 overflows (OMAX must be at most " +
+                          format_double("%.3E", std::sqrt(DBL_MAX) / kTwoPi) + " Hz)");
+}
+
+// PERIOD > 0 with NFOUR harmonics: the fundamental 2 pi / PERIOD and the highest harmonic
+// 2 pi NFOUR / PERIOD within the bounds above.
+void check_period(const Reader& r, double period, long nfour) {
+  const double w0 = kTwoPi / period;
+  if (square_overflows(static_cast<double>(nfour) * w0))
+    r.fail("PERIOD", 1, "PERIOD = " + format_double("%g", period) + " is too small: the highest harmonic's (2 pi NFOUR / PERIOD)^2 overflows (PERIOD must be at least " +
+                            format_double("%.3E", kTwoPi * static_cast<double>(nfour) / std::sqrt(DBL_MAX)) + " for NFOUR = " + std::to_string(nfour) + ")");
+  if (square_underflows(w0))
+    r.fail("PERIOD", 1, "PERIOD = " + format_double("%g", period) + " is too large: the fundamental's (2 pi / PERIOD)^2 underflows (PERIOD must be at most " +
+                            format_double("%.3E", kTwoPi / std::sqrt(DBL_MIN)) + ")");
 }
 
 // nu: NUNCOT, when known.
@@ -111,6 +144,7 @@ ShakeRequest read_shake(const deck::GroupValues& shake, const std::vector<deck::
   if (nfreq > 0) {
     if (!(rq.omin > 0)) r.fail("OMIN", 1, "OMIN = " + format_double("%g", rq.omin) + " must be greater than zero (logarithmic spectrum)");
     if (!(rq.omax > rq.omin)) r.fail("OMAX", 1, "OMAX = " + format_double("%g", rq.omax) + " must be greater than OMIN = " + format_double("%g", rq.omin));
+    check_frequency_range(r, rq.omin, rq.omax);
   }
   const long npsd = shake.integer("NPSD"), nsine = shake.integer("NSINE");
   if (npsd != 0 && nsine != 0) r.fail("NSINE", 1, "NPSD and NSINE must not both be given");
@@ -147,6 +181,7 @@ ShakeRequest read_shake(const deck::GroupValues& shake, const std::vector<deck::
   if (nfour > 0) {
     rq.period = shake.real("PERIOD");
     if (!(rq.period > 0)) r.fail("PERIOD", 1, "PERIOD = " + format_double("%g", rq.period) + " must be greater than zero");
+    check_period(r, rq.period, nfour);
     const long ntime = shake.integer("NTIME");
     out.ntime = static_cast<int>(ntime);
     if (ntime == 1 || ntime < 0) r.fail("NTIME", 1, "NTIME = " + std::to_string(ntime) + " must be 0 or at least 2");
@@ -154,10 +189,20 @@ ShakeRequest read_shake(const deck::GroupValues& shake, const std::vector<deck::
       rq.wave_time = shake.vector("TIME", ntime);
       rq.wave = shake.vector("WAVE", ntime);
       if (rq.wave_time(0) != 0.0) r.fail("TIME", 1, "TIME(1) = " + format_double("%g", rq.wave_time(0)) + " must be 0");
-      for (long i = 2; i <= ntime; ++i)
-        if (rq.wave_time(i - 1) < rq.wave_time(i - 2))  // equal times make a jump
-          r.fail("TIME", i, "TIME must increase: TIME(" + std::to_string(i) + ") = " + format_double("%g", rq.wave_time(i - 1)) +
-                                " follows " + format_double("%g", rq.wave_time(i - 2)));
+      // A ramp over a step dt enters the Fourier integrals as slope x (cos(k t1) - cos(k t0)) / k^2,
+      // where the rounding of k t (about DBL_EPSILON k PERIOD) leaves a relative error of about
+      // DBL_EPSILON PERIOD / dt: a positive step below DBL_EPSILON PERIOD is rounding, not a ramp.
+      const double min_step = DBL_EPSILON * rq.period;
+      for (long i = 2; i <= ntime; ++i) {
+        const double t1 = rq.wave_time(i - 1), t0 = rq.wave_time(i - 2);
+        if (t1 < t0)  // equal times make a jump
+          r.fail("TIME", i, "TIME must increase: TIME(" + std::to_string(i) + ") = " + format_double("%g", t1) +
+                                " follows " + format_double("%g", t0));
+        if (t1 > t0 && t1 - t0 < min_step)
+          r.fail("TIME", i, "TIME(" + std::to_string(i) + ") - TIME(" + std::to_string(i - 1) + ") = " + format_double("%.3E", t1 - t0) +
+                                " is below the rounding of the times (DBL_EPSILON x PERIOD = " + format_double("%.3E", min_step) +
+                                "): give equal times for a jump");
+      }
       const double tend = rq.wave_time(ntime - 1);
       if (std::abs(tend - rq.period) > 1e-9 * rq.period)
         r.fail("TIME", ntime, "TIME(" + std::to_string(ntime) + ") = " + format_double("%g", tend) + " must equal PERIOD = " +

@@ -390,4 +390,33 @@ ResponseResult compute_response(const ModalData& mdf, const ResponseRequest& rq,
   return result;
 }
 
+namespace {
+bool finite(const Vec& v) { return v.allFinite(); }
+bool finite(const CVec& v) { return v.allFinite(); }
+bool finite(double x) { return std::isfinite(x); }
+bool finite(const FourierSeries& s) { return finite(s.a0_over_2) && finite(s.a) && finite(s.b); }
+bool finite(const PeriodicCurve& c) {
+  return finite(c.series) && finite(c.value) && finite(c.max) && finite(c.min) && finite(c.rms);
+}
+}  // namespace
+
+void check_finite(const ResponseResult& result, const std::string& subject) {
+  auto fail = [&subject](const std::string& quantity, int u) {
+    throw NumericalError(subject, "the " + quantity + (u >= 0 ? " at coordinate " + std::to_string(u + 1) : "") + " is not finite");
+  };
+  for (const FrequencyCurve& c : result.frequency)
+    if (!finite(c.response)) fail("frequency response", c.u);
+  for (const PsdCurve& c : result.psd) {
+    if (!finite(c.input) || !finite(c.input_rms) || !finite(c.input_median_hz)) fail("input PSD", -1);
+    if (!finite(c.response) || !finite(c.rms) || !finite(c.median_hz)) fail("PSD response", c.u);
+  }
+  for (const SineCurve& c : result.sine) {
+    if (!finite(c.input)) fail("input sine amplitude", -1);
+    if (!finite(c.response)) fail("sine response", c.u);
+  }
+  if (result.input_wave && !finite(*result.input_wave)) fail("periodic input waveform", -1);
+  for (const PeriodicCurve& c : result.periodic)
+    if (!finite(c)) fail("periodic response", c.u);
+}
+
 }  // namespace dynalist::solve

@@ -122,4 +122,9 @@ ResponseMethod effective_method(const ModalData& mdf, ResponseMethod requested);
 ResponseResult compute_response(const ModalData& mdf, const ResponseRequest& request,
                                 core::Progress& progress = core::no_progress());
 
+// The last guard before a result is printed: throws NumericalError(subject, "the <quantity> at
+// coordinate <u> is not finite") for the first NaN or infinity among the curves, their input
+// spectra and waveform, and their statistics (RMS, median, extremes).
+void check_finite(const ResponseResult& result, const std::string& subject);
+
 }  // namespace dynalist::solve

@@ -99,6 +99,39 @@ TEST(ShakeRequest, ValidationErrorsPointAtTheElement) {
             std::string::npos);
 }
 
+// Every circular frequency W = 2 pi f Segment 4 evaluates needs DBL_MIN <= W^2 <= DBL_MAX: the
+// bounds in Hz are sqrt(DBL_MIN) / 2 pi = 2.374E-155 and sqrt(DBL_MAX) / 2 pi = 2.134E+153; for
+// PERIOD with NFOUR = 5 harmonics, 2 pi 5 / sqrt(DBL_MAX) = 2.343E-153 and 2 pi / sqrt(DBL_MIN)
+// = 4.212E+154. Values just inside each bound pass, just outside are refused at the element.
+TEST(ShakeRequest, FrequenciesWhoseSquaresLeaveTheDoubleRangeAreRefused) {
+  const std::string base = " $SHAKE NAXLE=1,LAXLE(1)=4,NLOOK=1,LOOK(1)=1,\n ";
+  EXPECT_EQ(error_of(base + "NFREQ=10,OMIN=2.38E-155,OMAX=10.,$END"), "no error");
+  EXPECT_EQ(error_of(base + "NFREQ=10,OMIN=2.37E-155,OMAX=10.,$END"),
+            "t.dat:4:16: error: OMIN = 2.37e-155 is too small: (2 pi OMIN)^2 underflows (OMIN must be at least 2.374E-155 Hz)");
+  EXPECT_EQ(error_of(base + "NFREQ=10,OMIN=1.,OMAX=2.13E153,$END"), "no error");
+  EXPECT_EQ(error_of(base + "NFREQ=10,OMIN=1.,OMAX=2.14E153,$END"),
+            "t.dat:4:24: error: OMAX = 2.14e+153 is too large: (2 pi OMAX)^2 overflows (OMAX must be at most 2.134E+153 Hz)");
+  EXPECT_EQ(error_of(base + "NFOUR=5,PERIOD=2.35E-153,$END"), "no error");
+  EXPECT_EQ(error_of(base + "NFOUR=5,PERIOD=2.34E-153,$END"),
+            "t.dat:4:17: error: PERIOD = 2.34e-153 is too small: the highest harmonic's (2 pi NFOUR / PERIOD)^2 overflows "
+            "(PERIOD must be at least 2.343E-153 for NFOUR = 5)");
+  EXPECT_EQ(error_of(base + "NFOUR=5,PERIOD=4.21E154,$END"), "no error");
+  EXPECT_EQ(error_of(base + "NFOUR=5,PERIOD=4.22E154,$END"),
+            "t.dat:4:17: error: PERIOD = 4.22e+154 is too large: the fundamental's (2 pi / PERIOD)^2 underflows "
+            "(PERIOD must be at most 4.212E+154)");
+}
+
+// A positive TIME step below DBL_EPSILON x PERIOD is rounding; a step of exactly that passes and
+// equal times (a jump) pass.
+TEST(ShakeRequest, TimeStepsBelowTheRoundingOfTheTimesAreRefused) {
+  const std::string base = " $SHAKE NAXLE=1,LAXLE(1)=4,NLOOK=1,LOOK(1)=1,NFOUR=5,PERIOD=1.,NTIME=4,\n ";
+  EXPECT_EQ(error_of(base + "TIME(1)=0.,.5,.5,1.,WAVE(1)=0,1,0,0,$END"), "no error");
+  EXPECT_EQ(error_of(base + "TIME(1)=0.,.5,.5000000000000002,1.,WAVE(1)=0,1,0,0,$END"), "no error");
+  EXPECT_EQ(error_of(base + "TIME(1)=0.,.5,.5000000000000001,1.,WAVE(1)=0,1,0,0,$END"),
+            "t.dat:4:16: error: TIME(3) - TIME(2) = 1.110E-16 is below the rounding of the times "
+            "(DBL_EPSILON x PERIOD = 2.220E-16): give equal times for a jump");
+}
+
 TEST(ShakeRequest, ErrorLocationIsTheElementsCard) {
   const std::string e = error_of(" $SHAKE NAXLE=1,LAXLE(1)=4,NLOOK=1,\n LOOK(1)=99,$END");
   EXPECT_EQ(e.rfind("t.dat:4:", 0), 0u) << e;  // card 4 holds LOOK

@@ -5,6 +5,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <numeric>
 
@@ -136,6 +137,45 @@ double max_rel_error(const ResponseResult& r, const TestSystem& s, const Respons
     }
   }
   return worst;
+}
+
+// The last guard names the first non-finite quantity and its coordinate (1-based).
+TEST(CheckFinite, NamesTheQuantityAndCoordinate) {
+  auto message = [](const ResponseResult& r) -> std::string {
+    try {
+      check_finite(r, "case 4");
+    } catch (const NumericalError& e) {
+      return e.formatted();
+    }
+    return "finite";
+  };
+  ResponseResult r;
+  r.frequency.push_back({2, Vec::Ones(3), CVec::Ones(3)});
+  PeriodicCurve wave;
+  wave.series.a = Vec::Ones(2);
+  wave.series.b = Vec::Zero(2);
+  wave.value = Vec::Zero(101);
+  r.input_wave = wave;
+  PeriodicCurve out = wave;
+  out.u = 9;
+  r.periodic.push_back(out);
+  EXPECT_EQ(message(r), "finite");
+  r.periodic[0].value(50) = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(message(r), "case 4: error: the periodic response at coordinate 10 is not finite");
+  r.input_wave->rms = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(message(r), "case 4: error: the periodic input waveform is not finite");
+  r.frequency[0].response(1) = cplx(0, std::numeric_limits<double>::infinity());
+  EXPECT_EQ(message(r), "case 4: error: the frequency response at coordinate 3 is not finite");
+  r = ResponseResult{};
+  r.psd.push_back({0, Vec::Ones(2), Vec::Ones(2), Vec::Ones(2)});
+  EXPECT_EQ(message(r), "finite");
+  r.psd[0].rms = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(message(r), "case 4: error: the PSD response at coordinate 1 is not finite");
+  r.psd[0].input(0) = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(message(r), "case 4: error: the input PSD is not finite");
+  r = ResponseResult{};
+  r.sine.push_back({1, Vec::Ones(2), Vec::Ones(2), Vec::Constant(2, std::numeric_limits<double>::infinity())});
+  EXPECT_EQ(message(r), "case 4: error: the sine response at coordinate 2 is not finite");
 }
 
 TEST(FrequencyGrid, LogSpacedFromOminToOmax) {
