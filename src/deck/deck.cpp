@@ -6,6 +6,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -47,7 +48,9 @@ class DeckParser {
   DeckParser(Deck& d, Diagnostics& diags, const ReadOptions& opt) : d_(d), diags_(diags), opt_(opt) {}
 
   void run() {
-    if (d_.cards.empty()) throw InputError(SourceLoc{d_.name, 0, 0}, "deck is empty: card 1 must be the title");
+    if (d_.cards.empty()) throw InputError(SourceLoc{d_.name, 0, 0}, "deck is empty (0 bytes): card 1 must be the title");
+    refuse_unreadable_line_ends();
+    refuse_blank_deck();
     title(d_.cards.front());
     GroupValues start_acc("START", SourceLoc{});
     while (next_nonblank()) {
@@ -92,6 +95,28 @@ class DeckParser {
     }
     if (namelist_start(c))
       diags_.warn(SourceLoc{d_.name, c.number, 0}, "card 1 is read as the title, but it looks like a namelist card");
+  }
+
+  // Carriage returns without line feeds (classic Mac OS line ends) make the whole deck one card,
+  // which would be read as the title of a deck with no cases.
+  void refuse_unreadable_line_ends() const {
+    if (d_.cards.size() != 1) return;
+    const std::string& raw = d_.cards.front().raw;
+    const auto cr = raw.find('\r');
+    if (cr == std::string::npos) return;
+    const auto lines = std::count(raw.begin(), raw.end(), '\r') + 1;
+    throw InputError(SourceLoc{d_.name, 1, static_cast<int>(std::min<std::size_t>(cr, 79)) + 1},
+                     "the deck's lines end in carriage returns without line feeds (" + std::to_string(lines) +
+                         " lines): it would be read as one card; convert the line ends to LF or CR LF");
+  }
+
+  // A deck of blank cards only has no title and no case: nothing would be run.
+  void refuse_blank_deck() const {
+    if (!std::all_of(d_.cards.begin(), d_.cards.end(), blank)) return;
+    const std::size_t n = d_.cards.size();
+    throw InputError(end_of_deck(d_.cards, d_.name),
+                     "deck holds only blank cards (" + std::to_string(n) + (n == 1 ? " card" : " cards") +
+                         "): card 1 must be the title, then $START");
   }
 
   // Skips blank cards (with a warning); false at the end of the deck.

@@ -27,6 +27,8 @@ std::string describe(const Token& t) {
   }
 }
 
+bool spells_non_finite(const std::string& word) { return word == "NAN" || word == "INF" || word == "INFINITY"; }
+
 Lexer::Lexer(const std::vector<Card>& cards, std::size_t first_card, const std::string& deck_name,
              Diagnostics& diags)
     : cards_(cards), card_(first_card), deck_(deck_name), diags_(diags) {}
@@ -110,6 +112,7 @@ Token Lexer::lex() {
   for (char ch : tok.text) s += upper(ch);
   std::size_t i = 0;
   if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
+  if (spells_non_finite(s.substr(i))) throw InputError(tok.loc, "'" + tok.text + "' is not a finite number");
   std::size_t mant = 0;
   bool point = false, exponent = false;
   while (i < s.size() && (is_digit(s[i]) || (s[i] == '.' && !point))) {

@@ -19,6 +19,9 @@ struct Token {
 };
 
 std::string describe(const Token& t);  // "'AMASS'", "end of deck", ...
+// NAN, INF or INFINITY (upper case, without a sign): how C and Fortran libraries spell the
+// non-finite values, which no deck value may be.
+bool spells_non_finite(const std::string& word);
 
 class Lexer {
  public:

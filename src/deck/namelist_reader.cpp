@@ -132,11 +132,18 @@ class GroupParser {
     raw_.push_back(std::move(a));
   }
 
+  // NAN or INF where a value may stand is lexed as a name; it is a value that is not a number.
+  static void refuse_non_finite(const Token& t) {
+    if (t.kind == Tok::name && detail::spells_non_finite(t.text))
+      throw InputError(t.loc, "'" + t.text + "' is not a finite number");
+  }
+
   // value list: v [, v]... where v is number | n*number | n* | (empty between commas)
   void values(RawAssignment& a, const std::string& name) {
     bool expect_value = true;  // just after '=' or ','
     for (;;) {
       const Token t = lex_.peek();
+      if (expect_value) refuse_non_finite(t);
       if (t.kind == Tok::number) {
         lex_.next();
         RawValue v{t.value, t.integer, false, 1, t.loc};
@@ -146,6 +153,7 @@ class GroupParser {
             throw InputError(t.loc, "repeat count must be a positive integer, found '" + t.text + "'");
           v.repeat = static_cast<long>(std::min(t.value, 1e15));
           const Token r = lex_.peek();
+          refuse_non_finite(r);
           if (r.kind == Tok::number) {
             lex_.next();
             v.value = r.value;

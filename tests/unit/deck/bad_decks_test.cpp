@@ -66,7 +66,19 @@ TEST(BadDecks, InlineCases) {
             "x.dat:4:2: error: expected $UPDATE after $COMPO NEWDAT=1 at card 3, found $START");
   EXPECT_EQ(error_of(" T\n $START NTYPE=4,$END\n $SHAKE NWHEEL=2,$END\n    4       5.0\n $START NTYPE=5,$END\n"),
             "x.dat:5:2: error: expected a SHAKE wheelset card, found namelist $START (1 more card needed)");
-  EXPECT_EQ(error_of(""), "x.dat: error: deck is empty: card 1 must be the title");
+  EXPECT_EQ(error_of(""), "x.dat: error: deck is empty (0 bytes): card 1 must be the title");
+  // Line ends of carriage returns only: one card holding the whole deck.
+  EXPECT_EQ(error_of("\r\r\r"),
+            "x.dat:1:1: error: the deck's lines end in carriage returns without line feeds (3 lines): it would be read "
+            "as one card; convert the line ends to LF or CR LF");
+  EXPECT_EQ(error_of(" T\r $START NTYPE=5,$END"),
+            "x.dat:1:3: error: the deck's lines end in carriage returns without line feeds (2 lines): it would be read "
+            "as one card; convert the line ends to LF or CR LF");
+  // CR LF line ends are read as usual; so is a one-card deck ending in CR LF.
+  EXPECT_EQ(error_of(" T\r\n $START NTYPE=5,$END\r\n"), "no error");
+  // Blank cards only: no title and no case.
+  EXPECT_EQ(error_of("\n\n"), "x.dat:2:1: error: deck holds only blank cards (2 cards): card 1 must be the title, then $START");
+  EXPECT_EQ(error_of("   \t\r\n"), "x.dat:1:1: error: deck holds only blank cards (1 card): card 1 must be the title, then $START");
 }
 
 }  // namespace

@@ -13,6 +13,15 @@ std::vector<GroupValues> read(const std::string& text) {
   Diagnostics diags;
   return read(text, diags);
 }
+// The formatted error of reading text, or "no error".
+std::string message(const std::string& text) {
+  try {
+    read(text);
+  } catch (const InputError& e) {
+    return e.formatted();
+  }
+  return "no error";
+}
 
 TEST(Namelist, Section31EditExampleWithEditAlias) {
   Diagnostics diags;
@@ -149,14 +158,6 @@ TEST(Namelist, ModesWidensToTheLargestNmode2) {
 }
 
 TEST(Namelist, ErrorsCarryDeckCardColumn) {
-  auto message = [](const std::string& text) {
-    try {
-      read(text);
-    } catch (const InputError& e) {
-      return e.formatted();
-    }
-    return std::string("no error");
-  };
   EXPECT_EQ(message(" $START NTYPE=1,NTAPE=1,$END\n"), "t.dat:1:17: error: unknown variable NTAPE in namelist $START");
   EXPECT_EQ(message(" $START SIZE=5E,$END\n"), "t.dat:1:14: error: malformed number '5E'");
   EXPECT_EQ(message(" $START SIZE=ABC,$END\n"), "t.dat:1:14: error: no value given for SIZE, found 'ABC'");
@@ -172,6 +173,21 @@ TEST(Namelist, ErrorsCarryDeckCardColumn) {
             "t.dat:1:27: error: values for LAXLE run past element LAXLE(1000001), beyond the size limit 1000000");
   EXPECT_EQ(message(" $SHAKE LAXLE=0*1,$END\n"), "t.dat:1:15: error: repeat count must be a positive integer, found '0'");
   EXPECT_EQ(message(" $START NTYPE=1,\n"), "t.dat:1:17: error: deck ends inside namelist $START started at card 1 (no $END)");
+}
+
+// NAN, INF and INFINITY, signed or not, in any case, wherever a value may stand: after '=', after
+// a comma and after a repeat count. A too-large number keeps its own message.
+TEST(Namelist, NonFiniteSpellingsAreNotNumbers) {
+  EXPECT_EQ(message(" $START SIZE=NAN,$END\n"), "t.dat:1:14: error: 'NAN' is not a finite number");
+  EXPECT_EQ(message(" $START SIZE=nan,$END\n"), "t.dat:1:14: error: 'NAN' is not a finite number");
+  EXPECT_EQ(message(" $START SIZE=Infinity,$END\n"), "t.dat:1:14: error: 'INFINITY' is not a finite number");
+  EXPECT_EQ(message(" $START SIZE=-inf,$END\n"), "t.dat:1:14: error: '-inf' is not a finite number");
+  EXPECT_EQ(message(" $START SIZE=+NaN,$END\n"), "t.dat:1:14: error: '+NaN' is not a finite number");
+  EXPECT_EQ(message(" $SHAKE LAXLE=1,INF,$END\n"), "t.dat:1:17: error: 'INF' is not a finite number");
+  EXPECT_EQ(message(" $SHAKE LAXLE=2*NAN,$END\n"), "t.dat:1:17: error: 'NAN' is not a finite number");
+  EXPECT_EQ(message(" $SHAKE LAXLE=2*-INF,$END\n"), "t.dat:1:17: error: '-INF' is not a finite number");
+  EXPECT_EQ(message(" $START SIZE=1E999,$END\n"), "t.dat:1:14: error: number '1E999' is too large (beyond 1.8E308)");
+  EXPECT_EQ(message(" $START SIZE=NANO,$END\n"), "t.dat:1:14: error: no value given for SIZE, found 'NANO'");
 }
 
 TEST(Namelist, TextAfterTheTerminatorIsWarnedAndIgnored) {
