@@ -40,7 +40,7 @@ void apply_update(const deck::GroupValues& update, const char* name, char tag, M
 GeneratedBase generated_base(const deck::GroupValues& compo, const deck::GroupValues* update,
                              std::vector<UpdatedTerm>& updates) {
   GeneratedBase b;
-  b.name = compo.real("COMNAM");
+  b.name = read_component_name(compo);
   b.nu = static_cast<int>(compo.integer("NU"));
   b.ncon = static_cast<int>(compo.integer("NCON"));
   b.nfree = static_cast<int>(compo.integer("NFREE"));

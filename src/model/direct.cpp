@@ -1,7 +1,9 @@
 // IGEN=0: the component's matrices straight from namelist COMPO (+ UPDATE when NEWDAT=1).
+#include <cfloat>
 #include <cmath>
 #include <cstdio>
 
+#include "dynalist/core/format.hpp"
 #include "dynalist/core/limits.hpp"
 #include "dynalist/model/builders.hpp"
 #include "dynalist/model/direct_update.hpp"
@@ -137,11 +139,28 @@ SourceLoc mass_term_loc(const deck::GroupValues& compo, const deck::GroupValues*
 
 }  // namespace
 
+double read_component_name(const deck::GroupValues& compo) {
+  const double name = compo.real("COMNAM");
+  const SourceLoc loc = compo.loc_of("COMNAM");
+  if (!std::isfinite(name)) throw InputError(loc, "COMNAM is not a finite number");
+  const std::string given = "COMNAM = " + format_double("%.15g", name);
+  // F6.2 holds -99.99 .. 999.99: in hundredths, -9999 .. 99999 after rounding.
+  const double hundredths = name * 100.0;
+  if (!(hundredths > -9999.5 && hundredths < 99999.5))
+    throw InputError(loc, given + " is outside the component name format F6.2 (-99.99 to 999.99): it would print as ******");
+  // A name typed with two decimals is within the rounding of reading it and scaling by 100
+  // (about DBL_EPSILON x its hundredths) of a whole number of hundredths; 2 DBL_EPSILON allows both.
+  const double k = std::nearbyint(hundredths);
+  if (std::abs(hundredths - k) > 2 * DBL_EPSILON * std::abs(k))
+    throw InputError(loc, given + " has more than two decimals: it prints as " + component_name(name) +
+                              " (F6.2), and names are told apart by those two decimals");
+  return name;
+}
+
 ComponentModel build_direct(const deck::GroupValues& compo, const deck::GroupValues* update, Diagnostics& diags,
                             const SizeLimits& limits) {
   ComponentModel c;
-  c.name = compo.real("COMNAM");
-  if (!std::isfinite(c.name)) throw InputError(compo.loc_of("COMNAM"), "COMNAM is not a finite number");
+  c.name = read_component_name(compo);
   c.nu = static_cast<int>(checked_count(compo, "NU", 1, limits));
   c.ncon = static_cast<int>(checked_count(compo, "NCON", 0, limits));
   c.nfree = static_cast<int>(checked_count(compo, "NFREE", 0, limits));

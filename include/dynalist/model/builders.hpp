@@ -15,6 +15,13 @@
 
 namespace dynalist::model {
 
+// COMNAM as the 1976 program holds and prints it, F6.2: -99.99 to 999.99 with at most two
+// decimals (the listing prints, and the C.D.F. lookup, SYN's PRENAM and EDITT's DELETE compare,
+// names to those two decimals). Throws InputError at COMNAM for a name outside that range (it
+// would print as asterisks), one with more decimals (it would print as, and be taken for, its
+// rounding) and a non-finite one.
+double read_component_name(const deck::GroupValues& compo);
+
 // IGEN=0: AMASS, DAMP, STIFF, PHI from COMPO; ISYMM/ISYMC/ISYMK mirror the upper triangle;
 // NEWDAT=1 applies UPDATE (recorded in ComponentModel::updates). NU, NCON, NFREE and
 // NCON+NFREE are held to limits.max_dimension (the --max-size guard). A free mass term out of

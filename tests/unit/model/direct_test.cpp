@@ -178,6 +178,45 @@ TEST(BuildDirect, NonFiniteValueIsAnErrorAtItsCard) {
   }
 }
 
+// COMNAM must fit F6.2 (-99.99 .. 999.99) with at most two decimals; its edges and names typed
+// with two decimals (whose binary values are not exact) pass.
+TEST(ReadComponentName, F62RangeAndTwoDecimals) {
+  auto error_of = [](double name) -> std::string {
+    GroupBuilder compo("COMPO");
+    compo.set("COMNAM", name);
+    try {
+      model::read_component_name(compo.get());
+    } catch (const InputError& e) {
+      return e.formatted();
+    }
+    return "no error";
+  };
+  for (double ok : {1.0, 2.0, 0.0, -0.0, 999.99, -99.99, 0.07, 1.23, 12.35, 0.01, -0.01, 100.1})
+    EXPECT_EQ(error_of(ok), "no error") << ok;
+  EXPECT_EQ(error_of(1e300),
+            "deck:2:3: error: COMNAM = 1e+300 is outside the component name format F6.2 (-99.99 to 999.99): it would print "
+            "as ******");
+  EXPECT_EQ(error_of(999.995),
+            "deck:2:3: error: COMNAM = 999.995 is outside the component name format F6.2 (-99.99 to 999.99): it would print "
+            "as ******");
+  EXPECT_EQ(error_of(-99.996),
+            "deck:2:3: error: COMNAM = -99.996 is outside the component name format F6.2 (-99.99 to 999.99): it would print "
+            "as ******");
+  EXPECT_EQ(error_of(1000), "deck:2:3: error: COMNAM = 1000 is outside the component name format F6.2 (-99.99 to 999.99): it would print as ******");
+  EXPECT_EQ(error_of(1.004),
+            "deck:2:3: error: COMNAM = 1.004 has more than two decimals: it prints as 1.00 (F6.2), and names are told apart "
+            "by those two decimals");
+  EXPECT_EQ(error_of(1e-300),
+            "deck:2:3: error: COMNAM = 1e-300 has more than two decimals: it prints as 0.00 (F6.2), and names are told apart "
+            "by those two decimals");
+  // One unit in the last place off a two-decimal value is the rounding of reading it: the name 1.00.
+  EXPECT_EQ(error_of(std::nextafter(1.0, 2.0)), "no error");
+  EXPECT_EQ(error_of(1.0 + 1e-12),
+            "deck:2:3: error: COMNAM = 1.000000000001 has more than two decimals: it prints as 1.00 (F6.2), and names are "
+            "told apart by those two decimals");
+  EXPECT_EQ(error_of(std::numeric_limits<double>::quiet_NaN()), "deck:2:3: error: COMNAM is not a finite number");
+}
+
 TEST(BuildDirect, NewdatWithoutUpdateIsAnError) {
   GroupBuilder compo = sample_problem_4();
   compo.set("NEWDAT", 1);
