@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs what is missing (Debian 12 packages), then configures and builds.
 # Usage: scripts/setup.sh [extra cmake -D options]
-#   everything (the test command): every target into ${DYNALIST_BUILD_DIR:-build}, RelWithDebInfo;
+#   everything (the test command): every target into ${DYNALIST_BUILD_DIR:-build}, RelWithDebInfo
+#     with line tables only;
 #   scripts/setup.sh --main-job: only the packages and the `dynalist` target the main job runs,
 #     a Release build (no debug information) with precompiled headers in
 #     ${DYNALIST_MAIN_BUILD_DIR:-build-main}.
@@ -44,7 +45,9 @@ if ((main_job)); then
   targets=(--target dynalist)
 else
   build_dir=${DYNALIST_BUILD_DIR:-build}
-  config=(-DCMAKE_BUILD_TYPE=${DYNALIST_BUILD_TYPE:-RelWithDebInfo})
+  # Line tables only (-g1): enough for sanitizer reports and backtraces, and a third less compile
+  # time than full debug information (docs/performance.md, "Build and test time in CI").
+  config=(-DCMAKE_BUILD_TYPE=${DYNALIST_BUILD_TYPE:-RelWithDebInfo} "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG")
   targets=()
 fi
 t=$(now)

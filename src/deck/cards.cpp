@@ -44,7 +44,10 @@ std::vector<Card> split_cards(const std::string& text, const std::string& deck_n
       expanded.resize(kColumns);
     }
     expanded.resize(kColumns, ' ');
-    cards.push_back(Card{number, std::move(expanded), std::move(raw)});
+    Card& card = cards.emplace_back();
+    card.number = number;
+    card.text = std::move(expanded);
+    card.raw = std::move(raw);
   }
   return cards;
 }

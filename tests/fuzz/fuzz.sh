@@ -10,7 +10,7 @@ build="$root/build-fuzz"
 jobs="${JOBS:-2}"
 
 cmake -S "$root" -B "$build" -DDYNALIST_FUZZ=ON -DDYNALIST_BENCHMARKS=OFF \
-  -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG" \
   "-DCMAKE_CXX_FLAGS=-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer" >/dev/null
 cmake --build "$build" --target deck_fuzz cdf_fuzz mdf_fuzz fuzz_seed_tapes -j"$jobs"
 

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "dynalist/deckgen/train_deck.hpp"
+#include "support/build_kind.hpp"
 #include "run_support.hpp"
 
 namespace dynalist::testing {
@@ -68,11 +69,17 @@ void expect_rightmost_found(int cars, double coupler) {
 }
 
 TEST(LeastDampedTrains, FindTheRightmostModesOverLengthsAndCouplers) {
-  for (int cars : {1, 3, 8})
-    for (double coupler : {1e4, 1e5, 1e6, 1e7}) expect_rightmost_found(cars, coupler);
+  // Under the sanitizers: the shortest and longest trains at the softest and stiffest couplers.
+  const std::vector<int> lengths = kSanitizedBuild ? std::vector<int>{1, 8} : std::vector<int>{1, 3, 8};
+  const std::vector<double> couplers = kSanitizedBuild ? std::vector<double>{1e4, 1e7} : std::vector<double>{1e4, 1e5, 1e6, 1e7};
+  for (int cars : lengths)
+    for (double coupler : couplers) expect_rightmost_found(cars, coupler);
 }
 
-TEST(LeastDampedTrains, TwentyFiveCarsWithSoftCouplersAgreeWithTheDenseSolution) { expect_rightmost_found(25, 1e5); }
+TEST(LeastDampedTrains, TwentyFiveCarsWithSoftCouplersAgreeWithTheDenseSolution) {
+  if (kSanitizedBuild) GTEST_SKIP() << "too slow under the sanitizers; the 1- and 8-car cases and the ten-car sparse-path tests run the same code there";
+  expect_rightmost_found(25, 1e5);
+}
 
 }  // namespace
 }  // namespace dynalist::testing

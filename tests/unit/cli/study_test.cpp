@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "dynalist/core/format.hpp"
+#include "support/build_kind.hpp"
 #include "support/golden.hpp"
 #include "support/temp_folder.hpp"
 
@@ -97,6 +98,9 @@ TEST(StudyCommand, Sample1CriticalSpeedsMatchASweepOfTheEditedDeck) {
       EXPECT_EQ(p["values"][1].get<double>(), stiffness[k]);
       ASSERT_EQ(p["kind"], "critical");
       EXPECT_FALSE(p["sensitivities"].empty());
+      // The sanitized build checks the grid's two corners against their own sweeps; the plain
+      // build checks every point.
+      if (dynalist::testing::kSanitizedBuild && !((i == 0 && k == 0) || (i == 3 && k == 2))) continue;
       const std::string deck = (tmp / ("point" + std::to_string(3 * i + k) + ".dat")).string();
       std::ofstream(deck) << edited_sample1(cones[i], stiffness[k]);
       const std::string json = deck + ".json";
