@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <vector>
 
+#include <Eigen/LU>
 #include <Eigen/SparseCore>
 
 #include "dynalist/core/linalg.hpp"
@@ -88,20 +89,20 @@ inline ComplexPencil complex_first_order(const Chain& ch) {
   return c;
 }
 
-// The dynamic (state) matrices D = E^-1 F, exact since M is diagonal: the same bits solve_real and
-// solve_complex form from first_order (they divide a diagonal M's rows too), so the raw baselines
-// decompose the very matrix the whole solves do.
-inline Mat state_matrix(const Chain& ch) {
-  Pencil p = first_order(ch);
-  const Eigen::Index n = ch.m.rows();
-  for (Eigen::Index i = 0; i < n; ++i) p.f.row(n + i) /= ch.m.coeff(i, i);
-  return p.f;
+// The dynamic (state) matrices D = E^-1 F as the Eigen backend forms them: F's lower rows solved
+// with FullPivLU of M (E = blockdiag(I, M)). A baseline must decompose the very bits the whole
+// solve does: one ulp of difference changes the QR iteration's path and its time by several per
+// cent. The LAPACK baselines form D with getrf/getrs as the LAPACK backend does (eigen_bench.cpp).
+template <class MatS>
+MatS eigen_state_matrix(const MatS& m, MatS f) {
+  const Eigen::Index n = m.rows();
+  const MatS lower = f.bottomRows(n);
+  f.bottomRows(n) = Eigen::FullPivLU<MatS>(m).solve(lower);
+  return f;
 }
+inline Mat state_matrix(const Chain& ch) { return eigen_state_matrix(Mat(ch.m), first_order(ch).f); }
 inline CMat complex_state_matrix(const Chain& ch) {
-  ComplexPencil p = complex_first_order(ch);
-  const Eigen::Index n = ch.m.rows();
-  for (Eigen::Index i = 0; i < n; ++i) p.f.row(n + i) /= ch.m.coeff(i, i);
-  return p.f;
+  return eigen_state_matrix(CMat(Mat(ch.m).cast<cplx>()), complex_first_order(ch).f);
 }
 
 }  // namespace dynalist::bench

@@ -17,7 +17,10 @@
 #include <cstdlib>
 #include <map>
 #include <memory>
+#include <stdexcept>
 #include <string>
+#include <type_traits>
+#include <vector>
 
 #include "bench_matrices.hpp"
 #include "dynalist/solve/eigen.hpp"
@@ -38,6 +41,28 @@ const bench::Chain& chain(int masses) {
   auto& slot = cache[masses];
   if (!slot) slot = std::make_unique<bench::Chain>(bench::damped_chain(masses));
   return *slot;
+}
+
+// D = E^-1 F as the LAPACK backend forms it: getrf of M, getrs on F's lower rows (the same bits).
+template <class MatS>
+MatS lapack_state_matrix(MatS m, MatS f) {
+  const lapack_int n = static_cast<lapack_int>(m.rows()), cols = static_cast<lapack_int>(f.cols()),
+                   ld = static_cast<lapack_int>(f.rows());
+  std::vector<lapack_int> p(static_cast<std::size_t>(n));
+  lapack_int info = 0;
+  if constexpr (std::is_same_v<typename MatS::Scalar, double>) {
+    info = LAPACKE_dgetrf(LAPACK_COL_MAJOR, n, n, m.data(), n, p.data());
+    if (info == 0) info = LAPACKE_dgetrs(LAPACK_COL_MAJOR, 'N', n, cols, m.data(), n, p.data(), f.data() + n, ld);
+  } else {
+    info = LAPACKE_zgetrf(LAPACK_COL_MAJOR, n, n, m.data(), n, p.data());
+    if (info == 0) info = LAPACKE_zgetrs(LAPACK_COL_MAJOR, 'N', n, cols, m.data(), n, p.data(), f.data() + n, ld);
+  }
+  if (info != 0) throw std::runtime_error("getrf/getrs failed on the chain's mass matrix");
+  return f;
+}
+Mat lapack_state_matrix(const bench::Chain& ch) { return lapack_state_matrix(Mat(ch.m), bench::first_order(ch).f); }
+CMat lapack_complex_state_matrix(const bench::Chain& ch) {
+  return lapack_state_matrix(CMat(Mat(ch.m).cast<cplx>()), bench::complex_first_order(ch).f);
 }
 
 void set_size(benchmark::State& state, int masses) {
@@ -75,12 +100,13 @@ void eigen_real_both(benchmark::State& state) {
 // solve_real delivers, so the fair baseline for its overhead.
 void lapack_dgeev(benchmark::State& state, char jobvl) {
   const int masses = static_cast<int>(state.range(0));
-  const Mat d = bench::state_matrix(chain(masses));
+  const Mat d = lapack_state_matrix(chain(masses));
   const lapack_int n = static_cast<lapack_int>(d.rows());
-  Vec wr(n), wi(n);
-  Mat vl(jobvl == 'V' ? n : 1, jobvl == 'V' ? n : 1), vr(n, n), a(n, n);
   for (auto _ : state) {
-    a = d;
+    // Arrays allocated per solve, as numpy.linalg.eig and the whole solve do (and Eigen's solvers
+    // above): first touches of fresh memory are part of a one-off solve's cost.
+    Mat a = d, vl(jobvl == 'V' ? n : 1, jobvl == 'V' ? n : 1), vr(n, n);
+    Vec wr(n), wi(n);
     const lapack_int info =
         LAPACKE_dgeev(LAPACK_COL_MAJOR, jobvl, 'V', n, a.data(), n, wr.data(), wi.data(), vl.data(), n, vr.data(), n);
     if (info != 0) state.SkipWithError("dgeev failed");
@@ -129,12 +155,11 @@ void eigen_complex_both(benchmark::State& state) {
 
 void lapack_zgeev(benchmark::State& state, char jobvl) {
   const int masses = static_cast<int>(state.range(0));
-  const CMat d = bench::complex_state_matrix(chain(masses));
+  const CMat d = lapack_complex_state_matrix(chain(masses));
   const lapack_int n = static_cast<lapack_int>(d.rows());
-  CVec w(n);
-  CMat vl(jobvl == 'V' ? n : 1, jobvl == 'V' ? n : 1), vr(n, n), a(n, n);
   for (auto _ : state) {
-    a = d;
+    CMat a = d, vl(jobvl == 'V' ? n : 1, jobvl == 'V' ? n : 1), vr(n, n);
+    CVec w(n);
     const lapack_int info =
         LAPACKE_zgeev(LAPACK_COL_MAJOR, jobvl, 'V', n, a.data(), n, w.data(), vl.data(), n, vr.data(), n);
     if (info != 0) state.SkipWithError("zgeev failed");

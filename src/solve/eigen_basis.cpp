@@ -53,16 +53,30 @@ std::vector<int> real_mode_order(const CVec& lam) {
   return raw;
 }
 
+// Puts raw mode order[k] at position k, in place: one cycle of the permutation at a time through
+// one spare column, since two fresh n x n complex copies cost more than the moves (page faults).
 void apply_order(ModalBasis& modes, const std::vector<int>& order) {
-  CVec values(modes.eigenvalues.size());
-  CMat right(modes.right.rows(), modes.right.cols()), left(modes.left.rows(), modes.left.cols());
-  for (Eigen::Index k = 0; k < values.size(); ++k) {
-    const int from = order[static_cast<std::size_t>(k)];
-    values(k) = modes.eigenvalues(from);
-    right.col(k) = modes.right.col(from);
-    left.col(k) = modes.left.col(from);
+  const auto m = static_cast<Eigen::Index>(order.size());
+  std::vector<char> placed(order.size(), 0);
+  CVec right_spare, left_spare;
+  for (Eigen::Index start = 0; start < m; ++start) {
+    if (placed[static_cast<std::size_t>(start)] || order[static_cast<std::size_t>(start)] == start) continue;
+    const cplx value = modes.eigenvalues(start);
+    right_spare = modes.right.col(start);
+    left_spare = modes.left.col(start);
+    Eigen::Index k = start;
+    for (Eigen::Index from = order[static_cast<std::size_t>(k)]; from != start; from = order[static_cast<std::size_t>(k)]) {
+      modes.eigenvalues(k) = modes.eigenvalues(from);
+      modes.right.col(k) = modes.right.col(from);
+      modes.left.col(k) = modes.left.col(from);
+      placed[static_cast<std::size_t>(k)] = 1;
+      k = from;
+    }
+    modes.eigenvalues(k) = value;
+    modes.right.col(k) = right_spare;
+    modes.left.col(k) = left_spare;
+    placed[static_cast<std::size_t>(k)] = 1;
   }
-  modes = {std::move(values), std::move(right), std::move(left)};
 }
 
 // Makes the members of each conjugate pair of a real D exact conjugates (eigenvalue and right
