@@ -53,30 +53,14 @@ std::vector<int> real_mode_order(const CVec& lam) {
   return raw;
 }
 
-// Puts raw mode order[k] at position k, in place: one cycle of the permutation at a time through
-// one spare column, since two fresh n x n complex copies cost more than the moves (page faults).
+// Puts raw mode order[k] at position k. Eigen applies a permutation to its own operand in place
+// (cycle by cycle), which two fresh n x n complex copies cannot match (page faults).
 void apply_order(ModalBasis& modes, const std::vector<int>& order) {
-  const auto m = static_cast<Eigen::Index>(order.size());
-  std::vector<char> placed(order.size(), 0);
-  CVec right_spare, left_spare;
-  for (Eigen::Index start = 0; start < m; ++start) {
-    if (placed[static_cast<std::size_t>(start)] || order[static_cast<std::size_t>(start)] == start) continue;
-    const cplx value = modes.eigenvalues(start);
-    right_spare = modes.right.col(start);
-    left_spare = modes.left.col(start);
-    Eigen::Index k = start;
-    for (Eigen::Index from = order[static_cast<std::size_t>(k)]; from != start; from = order[static_cast<std::size_t>(k)]) {
-      modes.eigenvalues(k) = modes.eigenvalues(from);
-      modes.right.col(k) = modes.right.col(from);
-      modes.left.col(k) = modes.left.col(from);
-      placed[static_cast<std::size_t>(k)] = 1;
-      k = from;
-    }
-    modes.eigenvalues(k) = value;
-    modes.right.col(k) = right_spare;
-    modes.left.col(k) = left_spare;
-    placed[static_cast<std::size_t>(k)] = 1;
-  }
+  Eigen::PermutationMatrix<Eigen::Dynamic> p(static_cast<Eigen::Index>(order.size()));
+  for (std::size_t k = 0; k < order.size(); ++k) p.indices()(static_cast<Eigen::Index>(k)) = order[k];
+  modes.right = modes.right * p;  // column k <- column order[k]
+  modes.left = modes.left * p;
+  modes.eigenvalues = p.transpose() * modes.eigenvalues;  // entry k <- entry order[k]
 }
 
 // Makes the members of each conjugate pair of a real D exact conjugates (eigenvalue and right
