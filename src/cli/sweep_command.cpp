@@ -13,6 +13,7 @@
 #include "dynalist/cli/sweep.hpp"
 #include "dynalist/cli/text_file.hpp"
 #include "dynalist/plot/root_locus.hpp"
+#include "dynalist/report/sweep_summary.hpp"
 
 namespace dynalist::cli {
 namespace detail {
@@ -32,10 +33,13 @@ std::string check_sweep_range(double from, double to, double tolerance) {
 
 std::string sweep_usage() {
   return "usage: dynalist sweep [--from V0 --to V1 --steps N] [--tolerance T] [--threads N]\n"
-         "                      [--json F] [--csv F] [--plots P] [--no-sensitivities] [--quiet] DECK\n"
+         "                      [--length-unit ft|m|in] [--json F] [--csv F] [--plots P]\n"
+         "                      [--no-sensitivities] [--quiet] DECK\n"
          "Runs the deck's Segment 1-3 cases in memory at each velocity (every wheelset element),\n"
          "tracks the system modes by eigenvector correlation and reports the critical speed.\n"
          "Defaults: 0.1x to 2x the deck's wheelset velocity, 50 steps, tolerance 1e-6 relative.\n"
+         "Velocities are in the deck's length unit per second: --length-unit names it (the 1976\n"
+         "decks carry none; the sample decks are in feet), else \"length units/s\".\n"
          "Progress (sweep speed k of N, bisection, sensitivities) goes to standard error; --quiet: none.\n";
 }
 
@@ -50,6 +54,7 @@ ParsedSweep parse_sweep_options(const std::vector<std::string>& args) {
           text({"--json"}, o.json),
           text({"--csv"}, o.csv),
           text({"--plots"}, o.plots),
+          choice<std::string>({"--length-unit"}, o.length_unit, {{"ft", "ft"}, {"m", "m"}, {"in", "in"}}),
           flag({"--no-sensitivities"}, o.sensitivities, false),
           flag({"--quiet"}, o.quiet),
       },
@@ -101,28 +106,14 @@ int run_sweep_command(const std::vector<std::string>& args, std::ostream& out, s
     progress.reset();
 
     // Summary.
-    out << " DYNALIST SWEEP  " << deck.title << '\n';
-    out << " VELOCITY " << format_double("%.9g", o.from) << " TO " << format_double("%.9g", o.to) << " IN " << o.steps << " STEPS, " << sweep.modes()
-        << " SYSTEM MODES TRACKED\n";
+    report::SweepSummary summary{deck.title, o.from, o.to, o.steps, sweep.modes(), report::velocity_unit(o.length_unit), crit, {}};
+    for (const Sensitivity& s : sens) summary.sensitivities.push_back({s.parameter.name, s.parameter.value, s.relative});
+    out << report::sweep_summary(summary);
     nlohmann::json jc;
-    auto principal = [&] {
-      std::string s;
-      for (std::size_t k = 0; k < crit.principal_u.size(); ++k) s += (k ? ", " : "") + std::to_string(crit.principal_u[k]);
-      return s;
-    };
     if (crit.kind == solve::CriticalSpeed::Kind::stable) {
-      out << " STABLE OVER THE WHOLE RANGE " << format_double("%.9g", o.from) << " TO " << format_double("%.9g", o.to) << '\n';
       jc = {{"kind", "stable"}};
     } else {
       const bool everywhere = crit.kind == solve::CriticalSpeed::Kind::unstable_everywhere;
-      if (everywhere)
-        out << " UNSTABLE AT EVERY SPEED: MODE " << crit.mode + 1 << " HAS A POSITIVE REAL PART AT " << format_double("%.9g", o.from);
-      else
-        out << " CRITICAL SPEED " << format_double("%.9g", crit.velocity) << " (MODE " << crit.mode + 1 << ", BRACKET " << format_double("%.9g", crit.bracket_lo)
-            << " - " << format_double("%.9g", crit.bracket_hi) << ")";
-      out << "\n   EIGENVALUE " << format_double("%.9g", crit.eigenvalue.real()) << (crit.eigenvalue.imag() < 0 ? " - " : " + ")
-          << format_double("%.9g", std::abs(crit.eigenvalue.imag())) << "i, FREQUENCY " << format_double("%.9g", crit.frequency_hz)
-          << " HZ, PRINCIPAL U-COORDINATES " << principal() << '\n';
       jc = {{"kind", everywhere ? "unstable_everywhere" : "critical"},
             {"mode", crit.mode + 1},
             {"velocity", crit.velocity},
@@ -133,19 +124,12 @@ int run_sweep_command(const std::vector<std::string>& args, std::ostream& out, s
       if (!everywhere) jc["bracket"] = {crit.bracket_lo, crit.bracket_hi};
     }
     nlohmann::json js = nlohmann::json::array();
-    if (!sens.empty()) {
-      out << " SENSITIVITY OF THE CRITICAL MODE (D RE(LAMBDA)/DP * P, LARGEST FIRST)\n";
-      for (std::size_t k = 0; k < sens.size(); ++k) {
-        const auto& s = sens[k];
-        if (k < 20)
-          out << "   " << format_double("%.9g", s.relative) << "   " << s.parameter.name << " = " << format_double("%.9g", s.parameter.value) << '\n';
-        js.push_back({{"parameter", s.parameter.name},
-                      {"value", s.parameter.value},
-                      {"d_re", s.derivative.real()},
-                      {"d_im", s.derivative.imag()},
-                      {"relative", s.relative}});
-      }
-    }
+    for (const Sensitivity& s : sens)
+      js.push_back({{"parameter", s.parameter.name},
+                    {"value", s.parameter.value},
+                    {"d_re", s.derivative.real()},
+                    {"d_im", s.derivative.imag()},
+                    {"relative", s.relative}});
 
     // Tables.
     nlohmann::json rows = nlohmann::json::array();
@@ -153,6 +137,7 @@ int run_sweep_command(const std::vector<std::string>& args, std::ostream& out, s
     csv << "velocity,mode,re,im,frequency_hz,damping_ratio\n";
     plot::LocusJob job;
     job.title = deck.title;
+    job.velocity_unit = summary.velocity_unit;
     if (crit.kind == solve::CriticalSpeed::Kind::critical) job.critical_velocity = crit.velocity;
     for (std::size_t k = 0; k < sweep.samples.size(); ++k)
       for (int j = 0; j < sweep.modes(); ++j) {
@@ -173,7 +158,7 @@ int run_sweep_command(const std::vector<std::string>& args, std::ostream& out, s
     }
     if (!o.json.empty()) {
       nlohmann::json j = {{"program", "dynalist"}, {"command", "sweep"}, {"deck", o.deck}, {"title", deck.title},
-                          {"from", o.from}, {"to", o.to}, {"steps", o.steps}, {"tolerance", o.tolerance},
+                          {"velocity_unit", summary.velocity_unit}, {"from", o.from}, {"to", o.to}, {"steps", o.steps}, {"tolerance", o.tolerance},
                           {"critical", jc}, {"sensitivities", js}, {"modes", rows}, {"plots", files}};
       write_text_atomic(o.json, j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
     }

@@ -12,7 +12,8 @@
 namespace dynalist::plot {
 namespace {
 
-void colour_bar(Canvas& c, double x, double y, double w, double h, double lo, double hi, double fs) {
+void colour_bar(Canvas& c, double x, double y, double w, double h, double lo, double hi, double fs,
+                const std::string& label) {
   const int n = 100;
   for (int i = 0; i < n; ++i) {
     const double v = lo + (hi - lo) * (i + 0.5) / n;
@@ -29,7 +30,7 @@ void colour_bar(Canvas& c, double x, double y, double w, double h, double lo, do
     c.line(x + w, Y, x + w + 0.06, Y);
     c.text(x + w + 0.1, Y, t.label, fs, 0, 0.5);
   }
-  c.text(x + w / 2, y - 0.12, "velocity", fs, 0.5, 0);
+  c.text(x + w / 2, y - 0.12, label, fs, 0.5, 0);
 }
 
 void dot(Canvas& c, double x, double y, double r, Colour col) {
@@ -78,7 +79,7 @@ int render_sweep_plots(const LocusJob& job, PlotSink& sink) {
     c.line(f.px(0), f.y, f.px(0), f.y + f.h);
     for (const auto& p : job.points) dot(c, f.px(p.re), f.py(p.im), 0.025, velocity_colour(p.velocity, vlo, vhi));
     c.restore();
-    colour_bar(c, W - 1.5, f.y + 0.3, 0.25, f.h - 0.6, vlo, vhi, fs);
+    colour_bar(c, W - 1.5, f.y + 0.3, 0.25, f.h - 0.6, vlo, vhi, fs, "velocity (" + job.velocity_unit + ")");
   });
 
   sink.page("sweep_damping", W, H, [&](Canvas& c) {
@@ -89,7 +90,7 @@ int render_sweep_plots(const LocusJob& job, PlotSink& sink) {
     std::vector<double> zr = zeta;
     zr.push_back(0.0);
     Frame f{1.3, 1.3, W - 2.3, H - 2.5, {vlo, vhi > vlo ? vhi : vlo + 1}, auto_linear_range(zr)};
-    draw_axes(c, f, "velocity", "damping ratio", fs);
+    draw_axes(c, f, "velocity (" + job.velocity_unit + ")", "damping ratio", fs);
     c.save();
     c.clip_to(f.x, f.y, f.w, f.h);
     c.pen({0.6, 0, 0}, 0.015, 0.08);

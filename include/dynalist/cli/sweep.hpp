@@ -47,6 +47,7 @@ struct SweepOptions {
   double tolerance = 1e-6;
   unsigned threads = 0;
   std::string json, csv, plots;
+  std::string length_unit;  // --length-unit: "ft", "m", "in", or "" (unnamed: "length units/s")
   bool sensitivities = true;
   bool quiet = false;  // --quiet: no progress on standard error
 };

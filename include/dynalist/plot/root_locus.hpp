@@ -18,6 +18,7 @@ struct LocusJob {
   std::string title;
   std::vector<LocusPoint> points;
   std::optional<double> critical_velocity;  // marked on the damping plot
+  std::string velocity_unit = "length units/s";  // the velocity axes' unit
   double size_in = 8.5;                     // page height in inches
 };
 

@@ -270,13 +270,24 @@ TEST(SweepCommand, WritesTablesAndPlotsAndNoTapes) {
   const int steps = 12;
   const int rc = run_sweep_command({"--from", "20", "--to", "200", "--steps", std::to_string(steps), "--tolerance", "1e-8",
                                     "--json", (dir / "s.json").string(), "--csv", (dir / "s.csv").string(), "--plots",
-                                    (dir / "p.pdf").string(), (dir / "ws.dat").string()},
+                                    (dir / "p.pdf").string(), "--length-unit", "m", (dir / "ws.dat").string()},
                                    out, err);
   ASSERT_EQ(rc, 0) << err.str();
-  EXPECT_NE(out.str().find("CRITICAL SPEED"), std::string::npos) << out.str();
   std::ifstream jf(dir / "s.json");
   const nlohmann::json j = nlohmann::json::parse(jf);
   EXPECT_EQ(j.at("critical").at("kind"), "critical");
+  EXPECT_EQ(j.at("velocity_unit"), "m/s");
+  const auto& bracket = j.at("critical").at("bracket");
+  auto g9 = [](double v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.9g", v);
+    return std::string(b);
+  };
+  const std::string critical_line = " CRITICAL SPEED " + g9(j.at("critical").at("velocity").get<double>()) + " M/S (MODE " +
+                           std::to_string(j.at("critical").at("mode").get<int>()) + ", BRACKET " + g9(bracket.at(0)) +
+                           " - " + g9(bracket.at(1)) + " M/S)\n";
+  EXPECT_NE(out.str().find(" VELOCITY 20 TO 200 M/S IN 12 STEPS, 4 SYSTEM MODES TRACKED\n"), std::string::npos) << out.str();
+  EXPECT_NE(out.str().find(critical_line), std::string::npos) << critical_line << out.str();
   EXPECT_NEAR(j.at("critical").at("velocity").get<double>() / hurwitz_critical(w, 20, 200), 1.0, 1e-6);
   EXPECT_EQ(j.at("modes").size(), static_cast<std::size_t>((steps + 1) * 4));
   std::ifstream cf(dir / "s.csv");
@@ -288,6 +299,27 @@ TEST(SweepCommand, WritesTablesAndPlotsAndNoTapes) {
     EXPECT_EQ(e.path().filename().string().rfind("TAPE", 0), std::string::npos) << e.path();
   fs::remove_all(dir);
   EXPECT_EQ(run_sweep_command({"--from", "-1", "--to", "5", "x.dat"}, out, err), 1);
+}
+
+// Without --length-unit the 1976 decks' unit is unnamed; a unit not offered is a usage error.
+TEST(SweepCommand, DefaultVelocityUnitIsUnnamed) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("dynalist_sweep_unit_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  { std::ofstream(dir / "ws.dat") << wheelset_deck(Wheelset{}); }
+  std::ostringstream out, err;
+  ASSERT_EQ(run_sweep_command({"--from", "20", "--to", "40", "--steps", "2", "--json", (dir / "s.json").string(),
+                               (dir / "ws.dat").string()},
+                              out, err),
+            0)
+      << err.str();
+  std::ifstream jf(dir / "s.json");
+  EXPECT_EQ(nlohmann::json::parse(jf).at("velocity_unit"), "length units/s");
+  fs::remove_all(dir);
+  EXPECT_NE(out.str().find(" VELOCITY 20 TO 40 LENGTH UNITS/S IN 2 STEPS"), std::string::npos) << out.str();
+  EXPECT_NE(out.str().find(" STABLE OVER THE WHOLE RANGE 20 TO 40 LENGTH UNITS/S\n"), std::string::npos) << out.str();
+  EXPECT_EQ(parse_sweep_options({"--length-unit", "yd", "d"}).error, "--length-unit must be 'ft', 'm' or 'in', not 'yd'");
+  EXPECT_EQ(parse_sweep_options({"--length-unit=in", "d"}).options.length_unit, "in");
 }
 
 TEST(SweepPlots, PointsAreColouredByVelocity) {
