@@ -131,7 +131,7 @@ int run_compare_command(const std::vector<std::string>& args, std::ostream& out,
                           {"text_differences", s.text_differences}, {"unmatched_sections", s.unmatched_sections},
                           {"unmatched_rows", s.unmatched_rows}, {"extra_sections", s.extra_sections},
                           {"extra_rows", s.extra_rows}, {"unreadable", s.unreadable}}}};
-    out << j.dump(2) << '\n';
+    out << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
   } else {
     for (const auto& f : r.findings) out << format_finding(f, p.old_path, p.new_path) << '\n';
     out << s.compared << " numbers compared: " << s.equal << " equal, " << s.different << " different; "

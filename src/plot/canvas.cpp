@@ -1,6 +1,8 @@
 // Drawing primitives over cairo (inches); superscripts for "10^-3" labels.
 #include "canvas.hpp"
 
+#include "dynalist/core/utf8.hpp"
+
 namespace dynalist::plot {
 namespace {
 
@@ -9,7 +11,9 @@ constexpr double kSupRaise = 0.45;  // raise, in base text sizes
 constexpr double kCapHeight = 0.72; // DejaVu Sans capital height, in font sizes
 
 struct Split { std::string base, sup; };
-Split split_exponent(const std::string& s) {
+// cairo refuses text that is not UTF-8 (a deck's Latin-1 title): invalid bytes are drawn as U+FFFD.
+Split split_exponent(const std::string& text) {
+  const std::string s = core::valid_utf8(text);
   const auto p = s.find('^');
   if (p == std::string::npos) return {s, {}};
   return {s.substr(0, p), s.substr(p + 1)};

@@ -120,7 +120,7 @@ std::vector<double> Plan::values(std::size_t index) const {
 
 std::string Plan::fingerprint() const {
   // FNV-1a 64 over the canonical JSON of the result-deciding fields.
-  const std::string text = results_part(*this).dump();
+  const std::string text = results_part(*this).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
   std::uint64_t h = 1469598103934665603ull;
   for (unsigned char c : text) {
     h ^= c;
@@ -139,7 +139,7 @@ std::string plan_json(const Plan& plan) {
   j["points"] = plan.points();
   j["tasks"] = plan.tasks();
   j["fingerprint"] = plan.fingerprint();
-  return j.dump(2) + "\n";
+  return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 
 Plan read_plan_json(const std::string& text, const std::string& file) {

@@ -121,7 +121,10 @@ std::string Study::point_path(std::size_t index) const {
   return (std::filesystem::path(folder_) / "points" / name).string();
 }
 
-void Study::write_point(const PointResult& r) const { write_file(point_path(r.index), point_json(r, plan_.fingerprint(), plan_.look).dump(1) + "\n"); }
+void Study::write_point(const PointResult& r) const {
+  const nlohmann::json j = point_json(r, plan_.fingerprint(), plan_.look);
+  write_file(point_path(r.index), j.dump(1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+}
 
 std::optional<PointResult> Study::read_point(std::size_t index) const {
   std::ifstream in(point_path(index), std::ios::binary);
@@ -221,7 +224,7 @@ std::string results_json(const Plan& plan, const std::string& title, const std::
     for (int u : plan.look) columns.push_back(rms_column(u));
     j["response"] = {{"look", plan.look}, {"at_speed", plan.at_speed}, {"rms_of", rms_of}, {"columns", columns}};
   }
-  return j.dump(2) + "\n";
+  return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 
 }  // namespace dynalist::study

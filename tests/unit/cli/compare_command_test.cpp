@@ -49,6 +49,17 @@ TEST(CompareCommand, ReportsEachDifferenceWithBothLinesAndASummary) {
   EXPECT_EQ(run_compare("--digits 1 '" + old_path + "' '" + new_path + "'", out), 0) << out;
 }
 
+// A Latin-1 file name (or any invalid UTF-8 in what the JSON holds) is shown as U+FFFD, never an
+// abort of the JSON writer.
+TEST(CompareCommand, JsonOfALatinOneFileNameIsValid) {
+  TempFolder dir("compare_cli_latin1");
+  const auto listing = write(dir, "caf\xC9.lst", " X = 1.0\n");
+  std::string out;
+  EXPECT_EQ(run_compare("--json '" + listing + "' '" + listing + "'", out), 0) << out;
+  const auto j = nlohmann::json::parse(out);
+  EXPECT_EQ(j["old"].get<std::string>(), (dir.path() / "caf\xEF\xBF\xBD.lst").string());
+}
+
 TEST(CompareCommand, UnreadableFileAndUsageErrorsExitTwo) {
   TempFolder dir("compare_cli_errors");
   const auto listing = write(dir, "a.lst", " X = 1.0\n");

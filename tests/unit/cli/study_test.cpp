@@ -166,6 +166,31 @@ TEST(StudyCommand, ATaskSolvesItsChunkAndAssemblyNeedsEveryPoint) {
   EXPECT_NE(out.find("--task: error: the plan has 3 tasks (0 to 2)"), std::string::npos) << out;
 }
 
+// A Latin-1 title: the plan, the points and the results are JSON, so the title is kept there
+// with U+FFFD (docs/json.md); a task run from the plan verifies against the same fingerprint.
+TEST(StudyCommand, ALatinOneTitleIsWrittenWithAReplacementCharacter) {
+  dynalist::testing::TempFolder tmp("study_latin1");
+  std::string deck = dynalist::testing::read_file(kSample1);
+  deck.replace(0, deck.find('\n'), " CAF\xC9 TITLE");
+  std::ofstream((tmp / "latin1.dat").string(), std::ios::binary) << deck;
+  const std::string dir = (tmp / "t").string();
+  int status = -1;
+  std::string out = run("study --from 100 --to 3000 --steps 12 --no-sensitivities --quiet --vary "
+                        "'case 2 wheelset * cone=0.02:0.05:2' --out " + dir + " " + (tmp / "latin1.dat").string(), status);
+  ASSERT_EQ(status, 0) << out;
+  const auto results = nlohmann::json::parse(dynalist::testing::read_file(dir + "/results.json"));
+  EXPECT_EQ(results.at("title").get<std::string>(), "CAF\xEF\xBF\xBD TITLE");
+  const std::string csv = dynalist::testing::read_file(dir + "/results.csv");
+  fs::remove_all(dir + "/points");
+  for (const char* t : {"0", "1"}) {
+    out = run(std::string("study --task ") + t + " " + dir, status);
+    ASSERT_EQ(status, 0) << out;
+  }
+  out = run("study --assemble " + dir, status);
+  ASSERT_EQ(status, 0) << out;
+  EXPECT_EQ(dynalist::testing::read_file(dir + "/results.csv"), csv);
+}
+
 TEST(StudyCommand, UnknownNamesAndOptionsAreInputErrors) {
   int status = -1;
   std::string out = run("study --vary 'case 2 wheelset 9 cone=0.02:0.05:4' --out /nonexistent/x " + kSample1, status);
