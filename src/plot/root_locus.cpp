@@ -1,4 +1,4 @@
-// Root locus and damping-ratio-vs-speed pages of a speed sweep (root_locus.hpp).
+// Drawing the speed-sweep pages (root_locus.hpp) from plan_sweep_plots.
 #include "dynalist/plot/root_locus.hpp"
 
 #include <algorithm>
@@ -11,6 +11,8 @@
 
 namespace dynalist::plot {
 namespace {
+
+using Track = std::vector<const LocusPoint*>;
 
 void colour_bar(Canvas& c, double x, double y, double w, double h, double lo, double hi, double fs,
                 const std::string& label) {
@@ -40,6 +42,42 @@ void dot(Canvas& c, double x, double y, double r, Colour col) {
   cairo_fill(c.cr());
 }
 
+Rgb rgb(Colour c) { return {c.r, c.g, c.b}; }
+
+// A polyline through (x(p), y(p)) of a track, in the frame (the caller clips).
+template <class X, class Y>
+void track_line(Canvas& c, const Frame& f, const Track& pts, Colour col, double width, X x, Y y) {
+  if (pts.empty()) return;
+  c.pen(rgb(col), width);
+  for (std::size_t k = 0; k < pts.size(); ++k) {
+    const double X0 = f.px(x(*pts[k])), Y0 = f.py(y(*pts[k]));
+    if (k == 0) cairo_move_to(c.cr(), X0, Y0);
+    else cairo_line_to(c.cr(), X0, Y0);
+  }
+  cairo_stroke(c.cr());
+}
+
+void header(Canvas& c, double W, double H, double fs, const std::string& title, const std::string& heading) {
+  c.fill_background(W, H, {1, 1, 1});
+  c.pen({0, 0, 0}, 0.01);  // text takes the current source
+  c.text(W / 2, 0.5, title, fs * 1.3, 0.5, 1, true);
+  c.text(W / 2, 0.85, heading, fs, 0.5, 1);
+}
+
+// The legend entries in columns of three rows from (x, y).
+void legend(Canvas& c, double x, double y, double column_w, double fs, const std::vector<SweepCurve>& curves) {
+  int k = 0;
+  for (const SweepCurve& s : curves) {
+    if (!s.highlighted) continue;
+    const double X = x + column_w * (k / 3), Y = y + 1.6 * fs * (k % 3);
+    c.pen(rgb(s.colour), 0.03);
+    c.line(X, Y, X + 0.4, Y);
+    c.pen({0, 0, 0}, 0.01);
+    c.text(X + 0.5, Y, s.label, fs, 0, 0.5);
+    ++k;
+  }
+}
+
 }  // namespace
 
 Colour velocity_colour(double v, double lo, double hi) {
@@ -54,70 +92,77 @@ Colour velocity_colour(double v, double lo, double hi) {
 }
 
 int render_sweep_plots(const LocusJob& job, PlotSink& sink) {
+  const SweepPlotPlan plan = plan_sweep_plots(job);
   const double H = job.size_in, W = page_width_in(H), fs = 0.018 * H;
-  std::vector<double> re, im, vel, zeta;
-  for (const auto& p : job.points) {
-    re.push_back(p.re);
-    im.push_back(p.im);
-    vel.push_back(p.velocity);
-    zeta.push_back(p.damping_ratio);
+  std::map<int, Track> tracks;
+  for (const LocusPoint& p : job.points) tracks[p.mode].push_back(&p);
+  double vlo = 0, vhi = 1;
+  if (!job.points.empty()) {
+    const auto [lo, hi] = std::minmax_element(job.points.begin(), job.points.end(),
+                                              [](const LocusPoint& a, const LocusPoint& b) { return a.velocity < b.velocity; });
+    vlo = lo->velocity;
+    vhi = hi->velocity;
   }
-  re.push_back(0.0);  // the imaginary axis is always in view
-  const double vlo = vel.empty() ? 0 : *std::min_element(vel.begin(), vel.end());
-  const double vhi = vel.empty() ? 1 : *std::max_element(vel.begin(), vel.end());
+  const std::string bar = "velocity (" + job.velocity_unit + ")";
 
-  sink.page("sweep_root_locus", W, H, [&](Canvas& c) {
-    c.fill_background(W, H, {1, 1, 1});
-    c.pen({0, 0, 0}, 0.01);  // text takes the current source
-    c.text(W / 2, 0.5, job.title, fs * 1.3, 0.5, 1, true);
-    c.text(W / 2, 0.85, "ROOT LOCUS OF THE SYSTEM MODES OVER THE SPEED SWEEP", fs, 0.5, 1);
-    Frame f{1.3, 1.3, W - 3.2, H - 2.5, auto_linear_range(re), auto_linear_range(im)};
-    draw_axes(c, f, "real part (1/s)", "imaginary part (rad/s)", fs);
-    c.save();
-    c.clip_to(f.x, f.y, f.w, f.h);
-    c.pen({0.6, 0, 0}, 0.02, 0.08);  // the stability boundary
-    c.line(f.px(0), f.y, f.px(0), f.y + f.h);
-    for (const auto& p : job.points) dot(c, f.px(p.re), f.py(p.im), 0.025, velocity_colour(p.velocity, vlo, vhi));
-    c.restore();
-    colour_bar(c, W - 1.5, f.y + 0.3, 0.25, f.h - 0.6, vlo, vhi, fs, "velocity (" + job.velocity_unit + ")");
-  });
+  // The two root-locus pages: the zoomed one plots |Im| (the locus is symmetric about the real axis).
+  for (int zoomed = 1; zoomed >= 0; --zoomed) {
+    const SweepPage& page = plan.pages[zoomed ? 0 : 1];
+    const SweepPanel& panel = page.panels.front();
+    sink.page(page.stem, W, H, [&](Canvas& c) {
+      header(c, W, H, fs, job.title, page.heading);
+      const double legend_h = zoomed ? 3 * 1.6 * fs + 0.2 : 0.0;
+      Frame f{1.3, 1.3, W - 3.2, H - 2.5 - legend_h, panel.x, panel.y};
+      draw_axes(c, f, panel.x_title, panel.y_title, fs);
+      c.save();
+      c.clip_to(f.x, f.y, f.w, f.h);
+      c.pen({0.6, 0, 0}, 0.02, 0.08);  // the stability boundary
+      c.line(f.px(0), f.y, f.px(0), f.y + f.h);
+      const auto im = [&](const LocusPoint& p) { return zoomed ? std::abs(p.im) : p.im; };
+      if (zoomed)
+        for (const SweepCurve& s : plan.curves)
+          if (s.highlighted) track_line(c, f, tracks[s.mode], s.colour, 0.012, [](const LocusPoint& p) { return p.re; }, im);
+      for (const auto& p : job.points) dot(c, f.px(p.re), f.py(im(p)), 0.025, velocity_colour(p.velocity, vlo, vhi));
+      c.restore();
+      colour_bar(c, W - 1.5, f.y + 0.3, 0.25, f.h - 0.6, vlo, vhi, fs, bar);
+      if (zoomed) legend(c, f.x, f.y + f.h + 0.85, 0.5 * f.w, fs, plan.curves);
+    });
+  }
 
-  sink.page("sweep_damping", W, H, [&](Canvas& c) {
-    c.fill_background(W, H, {1, 1, 1});
-    c.pen({0, 0, 0}, 0.01);  // text takes the current source
-    c.text(W / 2, 0.5, job.title, fs * 1.3, 0.5, 1, true);
-    c.text(W / 2, 0.85, "DAMPING RATIO OF EACH TRACKED MODE VS SPEED", fs, 0.5, 1);
-    std::vector<double> zr = zeta;
-    zr.push_back(0.0);
-    Frame f{1.3, 1.3, W - 2.3, H - 2.5, {vlo, vhi > vlo ? vhi : vlo + 1}, auto_linear_range(zr)};
-    draw_axes(c, f, "velocity (" + job.velocity_unit + ")", "damping ratio", fs);
-    c.save();
-    c.clip_to(f.x, f.y, f.w, f.h);
-    c.pen({0.6, 0, 0}, 0.015, 0.08);
-    c.line(f.x, f.py(0), f.x + f.w, f.py(0));
-    if (job.critical_velocity) {
-      c.pen({0.8, 0, 0}, 0.02);
-      c.line(f.px(*job.critical_velocity), f.y, f.px(*job.critical_velocity), f.y + f.h);
-    }
-    std::map<int, std::vector<const LocusPoint*>> by_mode;
-    for (const auto& p : job.points) by_mode[p.mode].push_back(&p);
-    for (const auto& [mode, pts] : by_mode) {
-      const double hue = std::fmod(0.618034 * mode, 1.0);
-      const Colour col = velocity_colour(hue, 0, 1);
-      cairo_set_source_rgb(c.cr(), 0.8 * col.r, 0.8 * col.g, 0.8 * col.b);
-      cairo_set_line_width(c.cr(), 0.015);
-      cairo_set_dash(c.cr(), nullptr, 0, 0);
-      for (std::size_t k = 0; k < pts.size(); ++k) {
-        const double X = f.px(pts[k]->velocity), Y = f.py(pts[k]->damping_ratio);
-        if (k == 0) cairo_move_to(c.cr(), X, Y); else cairo_line_to(c.cr(), X, Y);
+  // Damping ratio (left) and Campbell diagram (right) against speed, one legend below both.
+  const SweepPage& page = plan.pages[2];
+  sink.page(page.stem, W, H, [&](Canvas& c) {
+    header(c, W, H, fs, job.title, page.heading);
+    const double gap = 1.1, x0 = 1.1, w = (W - x0 - 0.4 - gap) / 2, h = H - 3.3;
+    for (std::size_t k = 0; k < page.panels.size(); ++k) {
+      const SweepPanel& panel = page.panels[k];
+      const Frame f{x0 + static_cast<double>(k) * (w + gap), 1.3, w, h, panel.x, panel.y};
+      draw_axes(c, f, panel.x_title, panel.y_title, fs);
+      c.save();
+      c.clip_to(f.x, f.y, f.w, f.h);
+      c.pen({0.6, 0, 0}, 0.015, 0.08);
+      c.line(f.x, f.py(0), f.x + f.w, f.py(0));
+      if (job.critical_velocity) {
+        c.pen({0.8, 0, 0}, 0.02);
+        c.line(f.px(*job.critical_velocity), f.y, f.px(*job.critical_velocity), f.y + f.h);
       }
-      cairo_stroke(c.cr());
+      const auto v = [](const LocusPoint& p) { return p.velocity; };
+      const auto y = [&](const LocusPoint& p) {
+        return k == 0 ? p.damping_ratio : std::abs(p.im) / (2 * std::numbers::pi);
+      };
+      for (const SweepCurve& s : plan.curves)  // muted first, the highlighted on top
+        track_line(c, f, tracks[s.mode], s.colour, s.highlighted ? 0.03 : 0.01, v, y);
+      c.restore();
+      if (job.critical_velocity) {
+        c.pen({0.8, 0, 0}, 0.01);
+        // Centred over the line, or ending at it near the panel's right edge.
+        const double X = f.px(*job.critical_velocity), half = 0.5 * c.text_width(plan.critical_label, fs);
+        c.text(X, f.y - 0.08, plan.critical_label, fs, X + half > f.x + f.w ? 1.0 : 0.5, 0);
+      }
     }
-    c.restore();
-    if (job.critical_velocity)
-      c.text(f.px(*job.critical_velocity), f.y - 0.1, "critical speed", fs, 0.5, 0);
+    legend(c, x0, 1.3 + h + 0.85, 0.5 * (W - x0 - 0.4), fs, plan.curves);
   });
-  return 2;
+  return static_cast<int>(plan.pages.size());
 }
 
 }  // namespace dynalist::plot

@@ -1,5 +1,11 @@
-// Plots of a speed sweep (`dynalist sweep`): root locus (Re vs Im, points coloured by velocity, colour
-// bar, imaginary axis marked) and damping ratio vs speed, one page each, into a PlotSink.
+// Plots of a speed sweep (`dynalist sweep`), into a PlotSink:
+// 1. "sweep_root_locus": the root locus (Re vs |Im|, points coloured by velocity, colour bar,
+//    imaginary axis marked) zoomed on the least-damped modes, whose tracks are drawn in colour;
+// 2. "sweep_root_locus_full": the same over the full extent of every pole (Re vs Im);
+// 3. "sweep_damping": damping ratio against speed (left) and the Campbell diagram, frequency
+//    against speed (right): the critical mode and the few least-damped modes in colour with a
+//    legend, every other mode in light grey, the critical speed marked and labelled.
+// plan_sweep_plots() says what the pages show before anything is drawn (tests check it).
 #pragma once
 #include <optional>
 #include <string>
@@ -17,7 +23,8 @@ struct LocusPoint {
 struct LocusJob {
   std::string title;
   std::vector<LocusPoint> points;
-  std::optional<double> critical_velocity;  // marked on the damping plot
+  std::optional<double> critical_velocity;  // marked on the damping and Campbell panels
+  std::optional<int> critical_mode;         // the critical (or unstable-throughout) mode's id
   std::string velocity_unit = "length units/s";  // the velocity axes' unit
   double size_in = 8.5;                     // page height in inches
 };
@@ -26,7 +33,47 @@ struct LocusJob {
 struct Colour { double r, g, b; };
 Colour velocity_colour(double v, double lo, double hi);
 
-// Draws the two pages (PNG stems "sweep_root_locus", "sweep_damping"); returns 2.
+// How many modes are drawn in colour: the critical mode and the least-damped others.
+inline constexpr std::size_t kHighlightedModes = 5;
+// The colour of every other mode's curve.
+inline constexpr Colour kMutedMode{0.82, 0.82, 0.82};
+
+// One tracked mode's curve on the damping and Campbell panels.
+struct SweepCurve {
+  int mode = 0;              // tracked mode id (0-based)
+  bool highlighted = false;  // in colour and in the legend
+  Colour colour = kMutedMode;
+  std::string label;         // the legend entry ("mode 1 (critical), min damping -0.0151"); "" when muted
+  double min_damping = 0;    // the smallest damping ratio over the sweep
+};
+
+struct SweepPanel {
+  AxisRange x, y;
+  std::string x_title, y_title;
+};
+struct SweepPage {
+  std::string stem, heading;
+  std::vector<SweepPanel> panels;  // the damping page has two: damping ratio, then frequency
+};
+
+struct SweepPlotPlan {
+  std::vector<SweepPage> pages;    // in drawing order (the stems of the header comment)
+  // Every tracked mode once: the muted ones first, then the highlighted ones in legend order
+  // (critical first, then by increasing minimum damping), so colour is drawn over grey.
+  std::vector<SweepCurve> curves;
+  std::string critical_label;      // "critical speed 632.85 ft/s"; "" without a critical speed
+  std::vector<std::string> legend() const;  // the highlighted curves' labels, in order
+};
+
+// The pages, ranges and curve styles. Highlighted: the critical mode, then the modes of least
+// minimum damping ratio, at most kHighlightedModes in all; a mode that is the complex conjugate
+// of one already chosen (the same curves) is passed over. The zoomed locus spans the highlighted
+// modes' points (Im as |Im|: the locus is symmetric about the real axis) and the imaginary axis;
+// the damping panel spans the highlighted modes' damping ratios and zero; the Campbell panel
+// every mode's frequency |Im|/2pi and zero.
+SweepPlotPlan plan_sweep_plots(const LocusJob& job);
+
+// Draws the pages of plan_sweep_plots(job); returns how many (3).
 int render_sweep_plots(const LocusJob& job, PlotSink& sink);
 
 }  // namespace dynalist::plot

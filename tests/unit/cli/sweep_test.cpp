@@ -333,16 +333,18 @@ TEST(SweepPlots, PointsAreColouredByVelocity) {
   for (int k = 0; k <= 10; ++k) job.points.push_back({10.0 + k, 0, -1.0 + 0.1 * k, 5.0, 0.1});
   std::vector<plot::Raster> pages;
   auto sink = plot::open_raster_sink(pages);
-  EXPECT_EQ(plot::render_sweep_plots(job, *sink), 2);
+  EXPECT_EQ(plot::render_sweep_plots(job, *sink), 3);
   sink->close();
-  ASSERT_EQ(pages.size(), 2u);
-  int red = 0, blue = 0;
-  for (std::uint32_t px : pages[0].pixels) {
-    if (px == 0xFF0000u) ++red;
-    if (px == 0x0000FFu) ++blue;
+  ASSERT_EQ(pages.size(), 3u);
+  for (std::size_t page : {0u, 1u}) {  // the zoomed root locus and the full one
+    int red = 0, blue = 0;
+    for (std::uint32_t px : pages[page].pixels) {
+      if (px == 0xFF0000u) ++red;
+      if (px == 0x0000FFu) ++blue;
+    }
+    EXPECT_GE(red, 10) << page;   // the fastest point
+    EXPECT_GE(blue, 10) << page;  // the slowest point
   }
-  EXPECT_GT(red, 10);   // the fastest point and the top of the colour bar
-  EXPECT_GT(blue, 10);  // the slowest point and the bottom of the bar
 }
 
 TEST(SweepOptions, ParsesAndRejects) {

@@ -3,17 +3,12 @@
 
 #include <gtest/gtest.h>
 
-#include <sstream>
+#include "support/golden.hpp"
 
 namespace dynalist::report {
 namespace {
 
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> out;
-  std::istringstream in(text);
-  for (std::string l; std::getline(in, l);) out.push_back(l);
-  return out;
-}
+using testing::text_lines;
 
 TEST(SweepSummary, VelocityUnits) {
   EXPECT_EQ(velocity_unit("ft"), "ft/s");
@@ -64,7 +59,7 @@ TEST(SweepSummary, SensitivityColumnsLineUp) {
             "          -0.451722784   case 12 spring 1 damping       1550\n"
             "          0.0765012166   case 2 spring 1 stiffness     17500\n");
   // Every line: the first number ends, the name starts and the value ends in the same column.
-  const auto lines = lines_of(table);
+  const auto lines = text_lines(table);
   ASSERT_EQ(lines.size(), rows.size() + 1);
   const std::size_t name_at = lines[0].find("PARAMETER"), end = lines[0].size();
   for (std::size_t k = 1; k < lines.size(); ++k) {
@@ -80,7 +75,7 @@ TEST(SweepSummary, PrintsTheFirstTwentySensitivities) {
   s.velocity_unit = "m/s";
   s.critical.kind = solve::CriticalSpeed::Kind::critical;
   for (int k = 0; k < 25; ++k) s.sensitivities.push_back({"p" + std::to_string(k), 1.0 + k, 25.0 - k});
-  const auto lines = lines_of(sweep_summary(s));
+  const auto lines = text_lines(sweep_summary(s));
   std::size_t head = 0;
   while (head < lines.size() && lines[head].rfind(" SENSITIVITY", 0) != 0) ++head;
   ASSERT_LT(head, lines.size());
