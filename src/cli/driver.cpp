@@ -3,7 +3,6 @@
 #include "dynalist/cli/size_guards.hpp"
 #include "dynalist/cli/stage_times.hpp"
 #include "dynalist/cli/strict_limits.hpp"
-#include "dynalist/report/fortran_format.hpp"
 
 namespace dynalist::cli {
 
@@ -22,13 +21,6 @@ void progress_stage(RunContext& ctx, int segment, std::string_view step) {
   ctx.progress.stage(text);
 }
 
-void echo_cards(const deck::Deck& deck, report::Listing& listing) {
-  listing.line(" DYNALIST II  -  PROGRAM CARD INPUT");
-  listing.line(" CARD   " + std::string("----+----1----+----2----+----3----+----4----+----5----+----6----+----7----+----8"));
-  for (const auto& card : deck.cards) listing.line(" " + report::fmt_i(card.number, 4) + "   " + card.text);
-  listing.blank();
-}
-
 datafile::Tapes::FolderUse tape_use(const deck::Deck& deck) {
   datafile::Tapes::FolderUse use;
   bool cdf_written = false, mdf_written = false;
@@ -43,7 +35,7 @@ datafile::Tapes::FolderUse tape_use(const deck::Deck& deck) {
   return use;
 }
 
-void run_cases(RunContext& ctx) {
+void run_cases(RunContext& ctx, const std::function<void()>& after_case) {
   for (const auto& c : ctx.deck.cases) {
     ++ctx.case_number;
     if (c.ntype >= 1 && c.ntype <= 4) progress_stage(ctx, static_cast<int>(c.ntype));
@@ -64,6 +56,7 @@ void run_cases(RunContext& ctx) {
       }
       default: return;  // NTYPE=5: normal termination
     }
+    if (after_case) after_case();
   }
 }
 

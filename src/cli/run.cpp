@@ -13,6 +13,7 @@
 #include "dynalist/cli/compare_command.hpp"
 #include "dynalist/cli/deck_check.hpp"
 #include "dynalist/cli/driver.hpp"
+#include "dynalist/cli/listed_diagnostics.hpp"
 #include "dynalist/cli/listing_file.hpp"
 #include "dynalist/cli/stage_times.hpp"
 #include "dynalist/cli/options.hpp"
@@ -75,6 +76,24 @@ int run(int argc, char** argv, std::ostream& out, std::ostream& err) {
   std::unique_ptr<ListingFile> listing_file;
   std::unique_ptr<std::ostream> listing_file_stream;
   std::ostream* listing_stream = &out;
+  // The listing, once the run is allowed to write one: a run refused by a command-line error, an
+  // output-path check or the tapes lock leaves the previous listing alone; a deck or run error
+  // is the run's record, and its listing, ending with the error, replaces the previous one.
+  std::optional<report::Listing> listing;
+  deck::Deck deck;                     // read in the try below; its cards outlive it for the listing
+  std::vector<deck::Card> cards_read;  // the cards of a deck with an error, for its echo
+  std::optional<ListedDiagnostics> listed;
+  bool error_listed = false;
+  std::optional<SourceLoc> error_loc;  // an input error's card
+  std::string listing_error;           // the listing could not be created
+  auto open_listing = [&] {
+    if (!options.output.empty() && options.output != kStandardOutput) {
+      listing_file = std::make_unique<ListingFile>(options.output);
+      listing_file_stream = std::make_unique<std::ostream>(listing_file.get());
+      listing_stream = listing_file_stream.get();
+    }
+    listing.emplace(*listing_stream);
+  };
   // Tapes are fsynced and renamed in the background while the run goes on; a failed write is
   // reported (and stops the run) at the next tape call, or at the latest below.
   const auto fs = datafile::write_behind(datafile::real_file_system());
@@ -85,7 +104,31 @@ int run(int argc, char** argv, std::ostream& out, std::ostream& err) {
     read_options.limits = options.limits;
     stage_times().clear();
     std::optional<StageTimes::Scope> parse_time(std::in_place, stage_times(), "parse");
-    deck::Deck deck = deck::read_deck(options.deck, diags, read_options);
+    const std::string deck_text = deck::read_deck_text(options.deck);  // an unreadable deck: no listing
+    const std::string name = deck::deck_name(options.deck);
+    try {
+      deck = deck::parse_deck(deck_text, name, diags, read_options);
+    } catch (const InputError& e) {
+      // A listing of the cards up to the error, unless --check (which writes none) or the listing
+      // may not be written (over the deck, the JSON's folder missing): then only the message.
+      if (!options.check && output_over_deck_error(options, false).empty()) {
+        try {
+          check_outputs_writable(options, false);
+          open_listing();
+          Diagnostics again;  // the cards' own warnings are in diags already
+          cards_read = deck::split_cards(deck_text, name, again);
+          listed.emplace(cards_read, name, diags);
+          if (options.no_echo)
+            listed->list_error(*listing, &e.loc(), e.formatted());
+          else
+            listed->echo_to_error(*listing, e);
+          error_listed = true;
+        } catch (const DataFileError& refused) {
+          listing_error = refused.formatted();
+        }
+      }
+      throw;
+    }
     parse_time.reset();
     results["title"] = deck.title;
     print_diagnostics(diags, err, printed);
@@ -108,19 +151,18 @@ int run(int argc, char** argv, std::ostream& out, std::ostream& err) {
     // The lock first: a run refused by it has not touched the listing.
     datafile::Tapes tapes(options.tapes, *fs);
     tapes.lock(tape_use(deck));
-    if (!options.output.empty() && options.output != kStandardOutput) {
-      listing_file = std::make_unique<ListingFile>(options.output);
-      listing_file_stream = std::make_unique<std::ostream>(listing_file.get());
-      listing_stream = listing_file_stream.get();
-    }
-    report::Listing listing(*listing_stream);
+    open_listing();
+    listed.emplace(deck.cards, name, diags);
 
-    RunContext ctx{options, deck, listing, diags, tapes, cases, nullptr, 0, *progress};
-    if (!options.no_echo) {
+    RunContext ctx{options, deck, *listing, diags, tapes, cases, nullptr, 0, *progress};
+    {
       const StageTimes::Scope t(stage_times(), "listing");
-      echo_cards(deck, listing);
+      if (options.no_echo)
+        listed->list_new(*listing);
+      else
+        listed->echo(*listing);
     }
-    run_cases(ctx);
+    run_cases(ctx, [&] { listed->list_new(*listing); });
     if (ctx.plots) {
       ctx.plots->close();
       nlohmann::json files = nlohmann::json::array();
@@ -130,6 +172,7 @@ int run(int argc, char** argv, std::ostream& out, std::ostream& err) {
   } catch (const InputError& e) {
     status = ExitStatus::input_error;
     error_text = e.formatted();
+    error_loc = e.loc();
   } catch (const DataFileError& e) {
     status = ExitStatus::datafile_error;
     error_text = e.formatted();
@@ -154,7 +197,18 @@ int run(int argc, char** argv, std::ostream& out, std::ostream& err) {
     also(ExitStatus::numerical_failure,
          deck::deck_name(options.deck) + ": error: out of memory (the model is too large for this machine)");
   }
+  if (!listing_error.empty()) also(ExitStatus::datafile_error, listing_error);
   std::optional<StageTimes::Scope> close_time(std::in_place, stage_times(), "listing");
+  if (listing && listed) {
+    // The diagnostics not listed yet and the error, the listing's last lines.
+    listed->list_new(*listing);
+    if (!error_listed && !error_text.empty()) {
+      std::istringstream lines(error_text);
+      bool first = true;
+      for (std::string line; std::getline(lines, line); first = false)
+        listed->list_error(*listing, first && error_loc ? &*error_loc : nullptr, line);
+    }
+  }
   listing_stream->flush();
   if (listing_file) {
     try {

@@ -1,6 +1,7 @@
 // The segment driver: runs a parsed deck's stacked cases in order (Section 3.1), keeping the
 // tapes, the listing, the JSON results and the plots of one run.
 #pragma once
+#include <functional>
 #include <memory>
 #include <ostream>
 #include <string_view>
@@ -45,10 +46,8 @@ void run_segment4(RunContext& ctx, const deck::Case& c);
 // before this run's own write of that file reads a saved tape.
 datafile::Tapes::FolderUse tape_use(const deck::Deck& deck);
 
-// Runs every case; exceptions propagate (the caller maps them to exit statuses).
-void run_cases(RunContext& ctx);
-
-// Echo of the card input (Section 4.1) at the top of the listing.
-void echo_cards(const deck::Deck& deck, report::Listing& listing);
+// Runs every case, calling after_case (when given) after each; exceptions propagate (the caller
+// maps them to exit statuses).
+void run_cases(RunContext& ctx, const std::function<void()>& after_case = {});
 
 }  // namespace dynalist::cli
