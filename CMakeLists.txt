@@ -18,7 +18,7 @@ option(DYNALIST_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 
 find_package(PkgConfig REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-ft)
 find_package(nlohmann_json 3 REQUIRED)
 if(DYNALIST_TESTS)
   find_package(GTest REQUIRED)
@@ -143,9 +143,12 @@ set(CPACK_PACKAGE_DESCRIPTION_SUMMARY
   "DYNALIST II (FRA 1976): stability and dynamic response of linear rail vehicle systems")
 set(CPACK_RESOURCE_FILE_LICENSE ${CMAKE_SOURCE_DIR}/LICENSE)
 set(CPACK_GENERATOR DEB)
+set(CPACK_STRIP_FILES ON)  # the package holds no debug information, whatever the build type
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)  # Depends: from the libraries the binary links
+# The plot fonts are read from their files; without them fontconfig finds a substitute.
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS fonts-dejavu-core)
 include(CPack)
 
 # Shared test helpers (golden listing comparison, running the executable).
@@ -205,6 +208,15 @@ if(DYNALIST_TESTS)
       -DSTAGE=${CMAKE_BINARY_DIR}/install-test -DPREFIX=${CMAKE_INSTALL_PREFIX}
       -DBINDIR=${CMAKE_INSTALL_BINDIR} -DMANDIR=${CMAKE_INSTALL_MANDIR} -DDOCDIR=${CMAKE_INSTALL_DOCDIR}
       -DBUILT=$<TARGET_FILE:dynalist> -P ${CMAKE_SOURCE_DIR}/tests/install/install_test.cmake)
+
+  # CPack's .deb of the same install, unpacked and run (needs dpkg-deb and dpkg-shlibdeps, from
+  # dpkg-dev; the sanitized build is not packaged).
+  find_program(DPKG_DEB dpkg-deb)
+  find_program(DPKG_SHLIBDEPS dpkg-shlibdeps)
+  if(DPKG_DEB AND DPKG_SHLIBDEPS AND NOT DYNALIST_SANITIZE)
+    add_test(NAME install.deb_package_runs_sample1
+      COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DOUT=${CMAKE_BINARY_DIR}/deb-test -P ${CMAKE_SOURCE_DIR}/tests/install/deb_test.cmake)
+  endif()
 
   # `dynalist study --slurm` on a real one-node Slurm cluster the test starts and stops (needs root and
   # the slurm-wlm and munge packages; skipped without them, failed under CI=true).

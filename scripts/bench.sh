@@ -3,8 +3,8 @@
 #   1. builds Release with DYNALIST_BENCHMARKS=ON in build-bench (dynalist, dynalist_bench);
 #   2. runs dynalist_bench -> out/bench.json (DYNALIST_BENCH_LARGE=1 adds the dense 50/100 cars);
 #   3. runs scripts/numpy_eig.py (numpy.linalg.eig on the eigen benchmark's matrices) when it exists;
-#   4. Sample Problem 1 end to end (parse to listing and JSON, no plots) against
-#      `dynalist --version` (process start-up), with hyperfine when installed;
+#   4. Sample Problem 1 end to end against `dynalist --version` (process start-up), with hyperfine
+#      when installed: listing and JSON without plots, and the main job's run with its PDF;
 #   5. whole-deck time and peak RSS (/usr/bin/time -v) of train decks N = 1, 10, 50, 100 by the
 #      sparse path (`--system-method sparse`; the dense path when the option does not exist yet,
 #      and then N = 50, 100 only with DYNALIST_BENCH_LARGE=1).
@@ -83,17 +83,22 @@ median_seconds() {
   fi
 }
 
-# 4. Sample Problem 1 end to end vs process start-up (issue 9 goal: within 3x).
+# 4. Sample Problem 1 end to end vs process start-up.
 sp1_cmd=("$bin" --no-plots --tapes "$out/tapes" -o "$out/sp1.lst" --json "$out/sp1.json" decks/sample1.dat)
 t_version=$(median_seconds 30 version "$bin" --version)
 t_sp1=$(median_seconds 30 sp1 "${sp1_cmd[@]}")
 ratio=$(python3 -c "print('%.2f' % ($t_sp1 / $t_version))")
+pdf_cmd=("$bin" --tapes "$out/tapes" -o "$out/sp1.lst" --json "$out/sp1.json" --plots "$out/sp1.pdf" decks/sample1.dat)
+t_pdf=$(median_seconds 30 sp1_pdf "${pdf_cmd[@]}")
+pdf_ratio=$(python3 -c "print('%.2f' % ($t_pdf / $t_version))")
 {
   echo "| run | median (ms) |"
   echo "|---|---|"
   echo "| dynalist --version | $(python3 -c "print('%.2f' % ($t_version*1e3))") |"
   echo "| Sample Problem 1, listing + JSON, no plots | $(python3 -c "print('%.2f' % ($t_sp1*1e3))") |"
-  echo "| ratio | $ratio |"
+  echo "| ratio (goal: within 3x) | $ratio |"
+  echo "| Sample Problem 1, listing + JSON + PDF (the main job) | $(python3 -c "print('%.2f' % ($t_pdf*1e3))") |"
+  echo "| ratio (goal: within 2.5x) | $pdf_ratio |"
 } >"$out/startup.md"
 cat "$out/startup.md" | tee -a "$summary"
 

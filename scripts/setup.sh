@@ -21,7 +21,7 @@ took() { awk -v a="$1" -v b="$(now)" 'BEGIN { printf "%.1f s", b - a }'; }
 
 # What the program needs to build and run; the tests and benchmarks need two more.
 packages=(build-essential cmake pkg-config libeigen3-dev libsuitesparse-dev libcairo2-dev
-          nlohmann-json3-dev libopenblas-dev liblapacke-dev libarpack2-dev)
+          nlohmann-json3-dev libopenblas-dev liblapacke-dev libarpack2-dev fonts-dejavu-core)
 ((main_job)) || packages+=(libgtest-dev libbenchmark-dev slurm-wlm munge)
 t=$(now)
 missing=()

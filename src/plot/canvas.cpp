@@ -2,6 +2,7 @@
 #include "canvas.hpp"
 
 #include "dynalist/core/utf8.hpp"
+#include "fonts.hpp"
 
 namespace dynalist::plot {
 namespace {
@@ -20,6 +21,14 @@ Split split_exponent(const std::string& text) {
 }
 
 }  // namespace
+
+Canvas::Canvas(cairo_t* cr) : cr_(cr) {
+  cairo_font_options_t* opts = cairo_font_options_create();
+  cairo_font_options_set_hint_metrics(opts, CAIRO_HINT_METRICS_OFF);
+  cairo_font_options_set_hint_style(opts, CAIRO_HINT_STYLE_SLIGHT);  // Debian's fontconfig default
+  cairo_set_font_options(cr_, opts);
+  cairo_font_options_destroy(opts);
+}
 
 void Canvas::fill_background(double w, double h, Rgb c) {
   cairo_set_source_rgb(cr_, c.r, c.g, c.b);
@@ -41,9 +50,13 @@ void Canvas::pen(Rgb c, double width_in, double dash_in) {
 }
 
 void Canvas::line(double x0, double y0, double x1, double y1) {
+  segment(x0, y0, x1, y1);
+  cairo_stroke(cr_);
+}
+
+void Canvas::segment(double x0, double y0, double x1, double y1) {
   cairo_move_to(cr_, x0, y0);
   cairo_line_to(cr_, x1, y1);
-  cairo_stroke(cr_);
 }
 
 void Canvas::rect(double x, double y, double w, double h) {
@@ -57,8 +70,7 @@ void Canvas::clip_to(double x, double y, double w, double h) {
 }
 
 void Canvas::font(double size_in, bool bold) {
-  cairo_select_font_face(cr_, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL,
-                         bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_set_font_face(cr_, plot_font(bold));
   cairo_set_font_size(cr_, size_in);
 }
 

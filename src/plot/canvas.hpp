@@ -11,12 +11,16 @@ struct Rgb { double r, g, b; };
 class Canvas {
  public:
   // `cr` is already scaled so that one user unit is one inch.
-  explicit Canvas(cairo_t* cr) : cr_(cr) {}
+  // Text is laid out with unhinted metrics, so a PNG page places every label where the PDF does.
+  explicit Canvas(cairo_t* cr);
   cairo_t* cr() const { return cr_; }
 
   void fill_background(double w, double h, Rgb c);
   void pen(Rgb c, double width_in, double dash_in = 0);  // dash 0 = solid
   void line(double x0, double y0, double x1, double y1);
+  // Many lines of one pen: segment() adds each to the path, stroke() draws them all at once.
+  void segment(double x0, double y0, double x1, double y1);
+  void stroke() { cairo_stroke(cr_); }
   void rect(double x, double y, double w, double h);
   void clip_to(double x, double y, double w, double h);
   void save() { cairo_save(cr_); }

@@ -122,33 +122,37 @@ class Page {
     // Minor ticks and their grid only when a decade is long enough to hold them.
     const bool x_minor = !xr.log || decade_len(ax) > 0.35 * s_.f;
     const bool y_minor = !yr.log || decade_len(ay) > 0.35 * s_.f;
-    // Grid first, under everything.
-    for (const auto& t : xt) {
-      if (!t.major && !x_minor) continue;
-      c_.pen(t.major ? kGrid : kMinorGrid, s_.grid());
-      const double x = ax.map(t.value);
-      c_.line(x, a.y, x, a.y + a.h);
-    }
-    for (const auto& t : yt) {
-      if (!t.major && !y_minor) continue;
-      c_.pen(t.major ? kGrid : kMinorGrid, s_.grid());
-      const double y = ay.map(t.value);
-      c_.line(a.x, y, a.x + a.w, y);
+    // Grid first, under everything: minor lines, then major lines over them. Each group and the
+    // ticks are one path and one stroke (a stroke per line multiplied the PDF's size and time).
+    for (const bool major : {false, true}) {
+      for (const auto& t : xt)
+        if (t.major == major && (major || x_minor)) {
+          const double x = ax.map(t.value);
+          c_.segment(x, a.y, x, a.y + a.h);
+        }
+      for (const auto& t : yt)
+        if (t.major == major && (major || y_minor)) {
+          const double y = ay.map(t.value);
+          c_.segment(a.x, y, a.x + a.w, y);
+        }
+      c_.pen(major ? kGrid : kMinorGrid, s_.grid());
+      c_.stroke();
     }
     c_.pen(kBlack, s_.frame());
     c_.rect(a.x, a.y, a.w, a.h);
     for (const auto& t : xt) {
       if (!t.major && !x_minor) continue;
       const double x = ax.map(t.value), len = t.major ? s_.major_tick() : s_.minor_tick();
-      c_.line(x, a.y + a.h, x, a.y + a.h - len);
-      c_.line(x, a.y, x, a.y + len);
+      c_.segment(x, a.y + a.h, x, a.y + a.h - len);
+      c_.segment(x, a.y, x, a.y + len);
     }
     for (const auto& t : yt) {
       if (!t.major && !y_minor) continue;
       const double y = ay.map(t.value), len = t.major ? s_.major_tick() : s_.minor_tick();
-      c_.line(a.x, y, a.x + len, y);
-      c_.line(a.x + a.w, y, a.x + a.w - len, y);
+      c_.segment(a.x, y, a.x + len, y);
+      c_.segment(a.x + a.w, y, a.x + a.w - len, y);
     }
+    c_.stroke();
     // Labels: majors first, then minors where they fit; never two overlapping.
     const double ts = s_.tick_label();
     const double gap = 0.4 * ts;

@@ -1,8 +1,13 @@
 // Hand-made Segment 4 results for the plot tests: a 1-DOF oscillator under a unit force.
 #pragma once
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <numbers>
+#include <string>
 
+#include "dynalist/plot/plots.hpp"
 #include "dynalist/solve/response.hpp"
 
 namespace dynalist::plot::testing {
@@ -79,6 +84,27 @@ inline solve::ResponseResult oscillator_result(const std::vector<int>& u0s, int 
     r.periodic.push_back(per);
   }
   return r;
+}
+
+// The oscillator's frequency and PSD pages of coordinates 1 and 2 as PDF bytes (through a
+// temporary file named after `name`, removed again).
+inline std::string oscillator_pdf(const std::string& title, const std::string& name) {
+  namespace fs = std::filesystem;
+  const fs::path path = fs::temp_directory_path() / ("dynalist_" + name + ".pdf");
+  fs::remove(path);
+  PlotJob job;
+  job.title = title;
+  job.case_label = "case 1 (Segment 4)";
+  job.case_number = 1;
+  job.look = {1, 2};
+  job.nplot = {1, 1};
+  auto sink = PlotSink::open(path.string());
+  if (render_response(oscillator_result({0, 1}), job, *sink) <= 0) return {};
+  sink->close();
+  std::ifstream in(path, std::ios::binary);
+  std::string bytes{std::istreambuf_iterator<char>(in), {}};
+  fs::remove(path);
+  return bytes;
 }
 
 }  // namespace dynalist::plot::testing
