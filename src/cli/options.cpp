@@ -23,6 +23,9 @@ options:
                            created by a run that writes tapes before reading any)
   --json FILE              write machine-readable results (docs/json.md); --json - writes them
                            to standard output (the listing then needs -o FILE)
+  --csv DIR                write each table as a CSV file in DIR (created when missing;
+                           docs/csv.md): eigenvalues, response curves, PSD statistics,
+                           periodic extremes; the numbers are the JSON's
   --plots PATH             plots: PATH.pdf (one multi-page PDF) or DIR/ (one PNG per plot)
                            (default: beside the listing as <listing>.pdf, or <deck>.pdf)
   --no-plots               draw no plots even when IPLOT=1
@@ -75,6 +78,7 @@ ParsedOptions parse_options(const std::vector<std::string>& args) {
           text({"--output", "-o"}, o.output),
           text({"--tapes"}, o.tapes),
           text({"--json"}, o.json),
+          text({"--csv"}, o.csv),
           text({"--plots"}, o.plots),
           flag({"--no-plots"}, o.no_plots),
           flag({"--check"}, o.check),
@@ -105,6 +109,8 @@ ParsedOptions parse_options(const std::vector<std::string>& args) {
     return r;
   }
   if (o.deck.empty() && !o.show_help && !o.show_version) r.error = "no deck given (see --help)";
+  if (r.error.empty() && o.csv == kStandardOutput)
+    r.error = "--csv - : the CSV tables are one file per table and need a folder (--csv DIR)";
   const bool listing_on_stdout = o.output.empty() || o.output == kStandardOutput;
   if (r.error.empty() && o.json == kStandardOutput && listing_on_stdout && !o.check)
     r.error = "--json - and the listing would both go to standard output: give the listing a file with -o FILE";

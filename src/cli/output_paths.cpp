@@ -3,11 +3,15 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <cstring>
+#include <filesystem>
+#include <system_error>
 #include <utility>
 #include <vector>
 
 #include "dynalist/core/output_file.hpp"
 #include "dynalist/plot/plots.hpp"
+#include "dynalist/report/csv_tables.hpp"
 
 namespace dynalist::cli {
 namespace {
@@ -66,7 +70,22 @@ std::string output_over_deck_error(const Options& options, bool with_plots) {
 
 void check_outputs_writable(const Options& options, bool with_plots) {
   if (is_file(options.json)) core::check_output_path(options.json);
+  if (!options.csv.empty()) {
+    bool exists = false;
+    if (const int err = core::output_folder_error(options.csv, exists); err != 0)
+      throw DataFileError(options.csv, std::string(exists ? "cannot write the CSV files: " : "cannot create the CSV folder: ") +
+                                           std::strerror(err));
+  }
   if (with_plots) plot::check_plot_path(plot_path(options));
+}
+
+void write_csv_tables(const std::string& dir, const nlohmann::json& cases) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (!std::filesystem::is_directory(dir, ec))
+    throw DataFileError(dir, "cannot create the CSV folder" + (ec ? ": " + ec.message() : std::string()));
+  for (const report::CsvTable& t : report::csv_tables(cases))
+    core::write_output_file((std::filesystem::path(dir) / t.name).string(), t.text);
 }
 
 }  // namespace dynalist::cli

@@ -218,6 +218,15 @@ int run(int argc, char** argv, std::ostream& out, std::ostream& err) {
     }
   }
   close_time.reset();
+  if (!options.csv.empty()) {
+    // The tables of the cases run, as in the JSON (a run stopped by an error has those before it).
+    const StageTimes::Scope t(stage_times(), "CSV");
+    try {
+      write_csv_tables(options.csv, cases);
+    } catch (const DataFileError& e) {
+      also(ExitStatus::datafile_error, e.formatted());
+    }
+  }
   progress.reset();  // a progress line on a terminal is cleared before the messages
   print_diagnostics(diags, err, printed);
   if (!error_text.empty()) err << error_text << '\n';

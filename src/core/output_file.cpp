@@ -10,6 +10,7 @@
 #include <climits>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <utility>
 
 #include "dynalist/core/error.hpp"
@@ -170,6 +171,17 @@ void OutputFile::commit() {
     if (failed)
       throw DataFileError(path_, "written, but cannot fsync the folder " + folder + ": " + std::strerror(fsync_err));
   }
+}
+
+int output_folder_error(const std::string& path, bool& exists) {
+  namespace fs = std::filesystem;
+  fs::path at = path;
+  std::error_code ec;
+  while (!fs::exists(at, ec) && at.has_relative_path() && at != at.parent_path()) at = at.parent_path();
+  if (at.empty()) at = ".";
+  const bool is_folder = fs::is_directory(at, ec);
+  exists = is_folder && at == fs::path(path);
+  return !is_folder ? ENOTDIR : ::access(at.c_str(), W_OK | X_OK) != 0 ? errno : 0;
 }
 
 void check_output_path(const std::string& path) {

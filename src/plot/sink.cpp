@@ -201,15 +201,10 @@ void check_plot_path(const std::string& path) {
     case PlotTarget::pdf: core::check_output_path(path); return;
     case PlotTarget::png_folder: break;
   }
-  // The folder itself when it exists, else the nearest folder above it, where it would be created.
-  fs::path at = path;
-  std::error_code ec;
-  while (!fs::exists(at, ec) && at.has_relative_path() && at != at.parent_path()) at = at.parent_path();
-  if (at.empty()) at = ".";
-  const bool is_folder = fs::is_directory(at, ec);
-  const int err = !is_folder ? ENOTDIR : ::access(at.c_str(), W_OK | X_OK) != 0 ? errno : 0;
+  bool exists = false;
+  const int err = core::output_folder_error(path, exists);
   if (err == 0) return;
-  if (is_folder && at == fs::path(path)) throw DataFileError(path, std::string("cannot write plots: ") + std::strerror(err));
+  if (exists) throw DataFileError(path, std::string("cannot write plots: ") + std::strerror(err));
   throw DataFileError(path, std::string("cannot create the plot folder: ") + std::strerror(err));
 }
 

@@ -25,6 +25,7 @@ struct Options {
   std::string output;            // -o/--output listing file; empty or "-" = stdout
   std::string tapes = ".";       // --tapes folder with TAPE10, TAPE11, TAPE12
   std::string json;              // --json FILE; "-" = stdout
+  std::string csv;               // --csv DIR: one CSV file per table (docs/csv.md); empty = none
   std::string plots;             // --plots FILE.pdf | DIR/ ; empty = default beside the listing
   bool no_plots = false;         // --no-plots
   bool check = false;            // --check: read and validate only

@@ -4,6 +4,8 @@
 #pragma once
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "dynalist/cli/options.hpp"
 #include "dynalist/deck/deck.hpp"
 
@@ -20,8 +22,13 @@ std::string plot_path_error(const Options& options);
 // followed), not by name; a deck read from standard input is compared when that is a file.
 std::string output_over_deck_error(const Options& options, bool with_plots);
 
-// Throws the DataFileError (exit 2) that writing the JSON or the plots (when drawn) would meet at
-// the end of the run: a missing or read-only folder, a folder in the way. Leaves nothing behind.
+// Throws the DataFileError (exit 2) that writing the JSON, the CSV folder or the plots (when
+// drawn) would meet at the end of the run: a missing or read-only folder, a folder or a file in
+// the way. Leaves nothing behind.
 void check_outputs_writable(const Options& options, bool with_plots);
+
+// --csv DIR: the run's tables (report::csv_tables of the JSON cases) written in DIR, created when
+// missing, each file through core::OutputFile. Throws DataFileError(DIR or the file, reason).
+void write_csv_tables(const std::string& dir, const nlohmann::json& cases);
 
 }  // namespace dynalist::cli
