@@ -161,7 +161,7 @@ class DeckParser {
   void paired(Case& k) {
     const std::string after = "$START NTYPE=" + std::to_string(k.ntype) + " at card " + std::to_string(k.loc.card);
     k.group = expect_group(paired_group(k.ntype), after);
-    detail::CardStream in(d_.cards, i_, d_.name);
+    detail::CardStream in(d_.cards, i_, d_.name, diags_);
     if (k.ntype == 1) {
       compo_ = *k.group;
       if (k.group->integer("NEWDAT") == 1) {

@@ -34,7 +34,7 @@ NodeDofs read_dofs(CardStream& in, const std::string& what, long remaining, cons
   const Card& c = in.take(what, remaining);
   const std::vector<std::string> names = {"N", prefix + "X", prefix + "Y", prefix + "Z",
                                           prefix + "THX", prefix + "THY", prefix + "THZ"};
-  const auto f = decode_fields(c, "(7I5)", in.deck(), names, kind);
+  const auto f = decode_fields(c, "(7I5)", in.deck(), names, kind, in.diags());
   NodeDofs d;
   d.node = as_int(f[0]);
   for (int k = 0; k < 6; ++k) d.dof[static_cast<std::size_t>(k)] = as_int(f[static_cast<std::size_t>(k) + 1]);
@@ -74,7 +74,7 @@ ComgenInput read_comgen(CardStream& in, const SizeLimits& limits) {
   {
     const Card& c = in.take("COMGEN control", 1);
     const auto f = decode_fields(c, "(6I5)", in.deck(), {"NNOD", "NMOD", "NRIG", "NWL", "NSPRN", "NMAS"},
-                                 "COMGEN control card");
+                                 "COMGEN control card", in.diags());
     const std::string k = "COMGEN control card";
     g.control.nnod = static_cast<int>(checked_count(in, c, f[0], k, "NNOD", limits));
     g.control.nmod = static_cast<int>(checked_count(in, c, f[1], k, "NMOD", limits));
@@ -87,7 +87,8 @@ ComgenInput read_comgen(CardStream& in, const SizeLimits& limits) {
   const ComgenControl& n = g.control;
   for (int k = 0; k < n.nnod; ++k) {
     const Card& c = in.take("COMGEN nodal geometry", n.nnod - k);
-    const auto f = decode_fields(c, "(I5,3F15.0)", in.deck(), {"N", "X", "Y", "Z"}, "COMGEN nodal geometry card");
+    const auto f =
+        decode_fields(c, "(I5,3F15.0)", in.deck(), {"N", "X", "Y", "Z"}, "COMGEN nodal geometry card", in.diags());
     g.geometry.push_back(NodeGeometry{as_int(f[0]), f[1].value, f[2].value, f[3].value, card_loc(in, c)});
   }
   for (int k = 0; k < n.nnod; ++k)
@@ -98,13 +99,13 @@ ComgenInput read_comgen(CardStream& in, const SizeLimits& limits) {
         read_dofs(in, "COMGEN nodal p-coordinate", n.nnod - k, "COMGEN nodal p-coordinate card", "P"));
   for (int k = 0; k < n.nmod; ++k) {
     const Card& c = in.take("COMGEN modal p-coordinate", n.nmod - k);
-    const auto f = decode_fields(c, "(2I5)", in.deck(), {"M", "PM"}, "COMGEN modal p-coordinate card");
+    const auto f = decode_fields(c, "(2I5)", in.deck(), {"M", "PM"}, "COMGEN modal p-coordinate card", in.diags());
     g.modal_p.push_back(ModalPCoordinate{as_int(f[0]), as_int(f[1]), card_loc(in, c)});
   }
   for (int k = 0; k < n.nmod; ++k) {
     const Card& c = in.take("COMGEN mode", n.nmod - k);
     const auto f = decode_fields(c, "(2I5,3F15.0)", in.deck(), {"M", "NENOD", "MASS", "DAMPING", "STIFFNESS"},
-                                 "COMGEN mode card");
+                                 "COMGEN mode card", in.diags());
     FlexibleMode m;
     m.mode = as_int(f[0]);
     m.nenod = static_cast<int>(checked_count(in, c, f[1], "COMGEN mode card", "NENOD", limits));
@@ -115,7 +116,7 @@ ComgenInput read_comgen(CardStream& in, const SizeLimits& limits) {
     for (int s = 0; s < m.nenod; ++s) {
       const Card& sc = in.take("COMGEN mode shape", m.nenod - s);
       const auto sf = decode_fields(sc, "(I5,6F10.0)", in.deck(), {"N", "DX", "DY", "DZ", "THX", "THY", "THZ"},
-                                    "COMGEN mode shape card");
+                                    "COMGEN mode shape card", in.diags());
       ModeShape shape;
       shape.node = as_int(sf[0]);
       for (std::size_t q = 0; q < 6; ++q) shape.value[q] = sf[q + 1].value;
@@ -128,7 +129,7 @@ ComgenInput read_comgen(CardStream& in, const SizeLimits& limits) {
     const Card& c = in.take("COMGEN rigid body", n.nrig - k);
     std::vector<std::string> names = {"BODY", "MASTER", "NENOD"};
     for (int s = 1; s <= 13; ++s) names.push_back("SLAVE" + std::to_string(s));
-    const auto f = decode_fields(c, "(16I5)", in.deck(), names, "COMGEN rigid body card");
+    const auto f = decode_fields(c, "(16I5)", in.deck(), names, "COMGEN rigid body card", in.diags());
     RigidBody r;
     r.body = as_int(f[0]);
     r.master = as_int(f[1]);
@@ -141,7 +142,7 @@ ComgenInput read_comgen(CardStream& in, const SizeLimits& limits) {
       const Card& cc = in.take("COMGEN rigid body continuation", (left + 15) / 16);
       std::vector<std::string> more;
       for (int s = 1; s <= 16; ++s) more.push_back("SLAVE" + std::to_string(static_cast<int>(r.slaves.size()) + s));
-      const auto cf = decode_fields(cc, "(16I5)", in.deck(), more, "COMGEN rigid body continuation card");
+      const auto cf = decode_fields(cc, "(16I5)", in.deck(), more, "COMGEN rigid body continuation card", in.diags());
       for (std::size_t s = 0; s < 16 && static_cast<int>(r.slaves.size()) < r.nenod; ++s)
         r.slaves.push_back(as_int(cf[s]));
     }
@@ -151,7 +152,7 @@ ComgenInput read_comgen(CardStream& in, const SizeLimits& limits) {
     const Card& c = in.take("COMGEN wheelset", n.nwl - k);
     const auto f = decode_fields(c, "(I5,5F10.0,24X,I1)", in.deck(),
                                  {"N", "GAUGE", "RADIUS", "CONE", "CREEP", "VELOCITY", "UPDATE"},
-                                 "COMGEN wheelset card");
+                                 "COMGEN wheelset card", in.diags());
     WheelsetElement w = wheelset_from(f, 1, f[6]);
     w.node = as_int(f[0]);
     w.loc = card_loc(in, c);
@@ -159,16 +160,17 @@ ComgenInput read_comgen(CardStream& in, const SizeLimits& limits) {
   }
   for (int k = 0; k < n.nsprn; ++k) {
     const Card& c = in.take("COMGEN spring-damper", n.nsprn - k);
-    const auto f = decode_fields(c, "(5I5,2F15.0,24X,I1)", in.deck(),
-                                 {"ELEMENT", "N1", "N2", "NR", "NDIR", "SP", "DA", "UPDATE"},
-                                 "spring-damper card");
+    const auto f =
+        decode_fields(c, "(5I5,2F15.0,24X,I1)", in.deck(), {"ELEMENT", "N1", "N2", "NR", "NDIR", "SP", "DA", "UPDATE"},
+                      "spring-damper card", in.diags());
     g.springs.push_back(SpringDamper{as_int(f[0]), as_int(f[1]), as_int(f[2]), as_int(f[3]), as_int(f[4]),
                                      f[5].value, f[6].value, update_code(f[7]), card_loc(in, c)});
   }
   for (int k = 0; k < n.nmas; ++k) {
     const Card& c = in.take("COMGEN nodal mass", n.nmas - k);
-    const auto f = decode_fields(c, "(I5,6F10.0,14X,I1)", in.deck(),
-                                 {"N", "MX", "MY", "MZ", "IXX", "IYY", "IZZ", "UPDATE"}, "COMGEN nodal mass card");
+    const auto f =
+        decode_fields(c, "(I5,6F10.0,14X,I1)", in.deck(), {"N", "MX", "MY", "MZ", "IXX", "IYY", "IZZ", "UPDATE"},
+                      "COMGEN nodal mass card", in.diags());
     NodalMass m;
     m.node = as_int(f[0]);
     for (std::size_t q = 0; q < 6; ++q) m.value[q] = f[q + 1].value;
@@ -204,7 +206,7 @@ TrainInput read_train(CardStream& in, bool car) {
     const Card& c = in.take(std::string("TRAIN ") + s.name, total);
     --total;
     const auto f = decode_fields(c, "(F15.0,64X,I1)", in.deck(), {"VALUE", "UPDATE"},
-                                 std::string("TRAIN ") + s.name + " card");
+                                 std::string("TRAIN ") + s.name + " card", in.diags());
     got.push_back(TrainParameter{f[0].value, update_code(f[1]), card_loc(in, c)});
   }
   std::size_t k = 0;
@@ -227,8 +229,9 @@ TrainInput read_train(CardStream& in, bool car) {
   t.wheelset_lateral_damping = got[k++];
   t.wheelset_yaw_damping = got[k++];
   const Card& c = in.take("TRAIN wheelset", 1);
-  const auto f = decode_fields(c, "(5X,5F10.0,24X,I1)", in.deck(),
-                               {"GAUGE", "RADIUS", "CONE", "CREEP", "VELOCITY", "UPDATE"}, "TRAIN wheelset card");
+  const auto f =
+      decode_fields(c, "(5X,5F10.0,24X,I1)", in.deck(), {"GAUGE", "RADIUS", "CONE", "CREEP", "VELOCITY", "UPDATE"},
+                    "TRAIN wheelset card", in.diags());
   t.wheelset = wheelset_from(f, 0, f[5]);
   t.wheelset.loc = card_loc(in, c);
   return t;
@@ -238,9 +241,9 @@ std::vector<WheelsetForceCard> read_wheelset_forces(CardStream& in, long count) 
   std::vector<WheelsetForceCard> out;
   for (long k = 0; k < count; ++k) {
     const Card& c = in.take("SHAKE wheelset", count - k);
-    const auto f = decode_fields(c, "(I5,6F10.0)", in.deck(),
-                                 {"U", "GAUGE", "RADIUS", "CONE", "CREEP", "VELOCITY", "DISTANCE"},
-                                 "SHAKE wheelset card");
+    const auto f =
+        decode_fields(c, "(I5,6F10.0)", in.deck(), {"U", "GAUGE", "RADIUS", "CONE", "CREEP", "VELOCITY", "DISTANCE"},
+                      "SHAKE wheelset card", in.diags());
     WheelsetForceCard w;
     w.u = as_int(f[0]);
     w.gauge = f[1].value;

@@ -14,16 +14,19 @@ namespace dynalist::deck::detail {
 // Hands out the next cards of the deck; running out is an InputError that says what was expected.
 class CardStream {
  public:
-  CardStream(const std::vector<Card>& cards, std::size_t& index, const std::string& deck_name)
-      : cards_(cards), index_(index), deck_(deck_name) {}
+  // `diags` receives the cards' warnings (text outside the fields, blanks inside a number).
+  CardStream(const std::vector<Card>& cards, std::size_t& index, const std::string& deck_name, Diagnostics& diags)
+      : cards_(cards), index_(index), deck_(deck_name), diags_(diags) {}
   // `what` e.g. "COMGEN nodal u-coordinate"; `remaining` = cards still expected, this one included.
   const Card& take(const std::string& what, long remaining);
   const std::string& deck() const { return deck_; }
+  Diagnostics* diags() const { return &diags_; }
 
  private:
   const std::vector<Card>& cards_;
   std::size_t& index_;
   const std::string& deck_;
+  Diagnostics& diags_;
 };
 
 ComgenInput read_comgen(CardStream& in, const SizeLimits& limits);

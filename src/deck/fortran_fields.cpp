@@ -3,8 +3,10 @@
 // implied decimals, and an exponent may be written without its letter ("1.5+03").
 #include "dynalist/deck/fortran_fields.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
 
@@ -99,6 +101,60 @@ std::string trimmed(const std::string& text) {
   return text.substr(b, e - b + 1);
 }
 
+std::string columns(std::size_t first, std::size_t last) {  // 1-based, inclusive
+  return first == last ? "column " + std::to_string(first)
+                       : "columns " + std::to_string(first) + "-" + std::to_string(last);
+}
+
+std::string shown(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.10G", v == 0.0 ? 0.0 : v);
+  return buf;
+}
+
+// Non-blank text in the columns no I or F field reads (`read` per column, 0-based).
+void warn_unread(const Card& card, const std::vector<bool>& read, const std::string& deck_name,
+                 const std::string& card_kind, Diagnostics& diags) {
+  const std::size_t n = card.text.size();
+  for (std::size_t a = 0; a < n;) {
+    if (read[a]) {
+      ++a;
+      continue;
+    }
+    std::size_t b = a;
+    while (b + 1 < n && !read[b + 1]) ++b;
+    const std::string region = card.text.substr(a, b - a + 1);
+    const auto p = region.find_first_not_of(' ');
+    if (p != std::string::npos) {
+      const auto q = region.find_last_not_of(' ');
+      diags.warn(SourceLoc{deck_name, card.number, static_cast<int>(a + p) + 1},
+                 card_kind + ": '" + region.substr(p, q - p + 1) + "' in " + columns(a + p + 1, a + q + 1) +
+                     " is ignored: " + columns(a + 1, b + 1) + (a == b ? " is" : " are") + " not read");
+    }
+    a = b + 1;
+  }
+}
+
+// A field with blanks after its first character, read as the 1976 reader did: every such blank a
+// zero (leading blanks are insignificant either way). Warns when that gives another value.
+void warn_blanks_as_zeros(const Card& card, const Edit& e, std::size_t col, const Field& f, const std::string& name,
+                          const std::string& deck_name, const std::string& card_kind, Diagnostics& diags) {
+  const std::string text = card.text.substr(col, static_cast<std::size_t>(e.width));
+  const auto first = text.find_first_not_of(' ');
+  if (first == std::string::npos || text.find(' ', first) == std::string::npos) return;
+  std::string zeros = text;
+  for (std::size_t k = first; k < zeros.size(); ++k)
+    if (zeros[k] == ' ') zeros[k] = '0';
+  FieldText old;
+  const bool ok = e.kind == 'I' ? read_integer_field(zeros, old) : read_real_field(zeros, e.decimals, old);
+  if (ok && old.value == f.value) return;
+  const std::string then = ok ? "the 1976 reader read it as " + shown(old.value) + " (blanks as zeros)"
+                              : "the 1976 reader (blanks as zeros) could not read it ('" + trimmed(zeros) + "')";
+  diags.warn(SourceLoc{deck_name, card.number, static_cast<int>(col + first) + 1},
+             card_kind + ": field " + name + " '" + text + "' (" + columns(col + 1, col + text.size()) +
+                 ") has blanks inside the number: read as " + shown(f.value) + " (blanks ignored); " + then);
+}
+
 }  // namespace
 
 bool read_integer_field(const std::string& text, FieldText& out) {
@@ -166,9 +222,11 @@ bool read_real_field(const std::string& text, int implied_decimals, FieldText& o
 }
 
 std::vector<Field> decode_fields(const Card& card, const std::string& format, const std::string& deck_name,
-                                 const std::vector<std::string>& names, const std::string& card_kind) {
+                                 const std::vector<std::string>& names, const std::string& card_kind,
+                                 Diagnostics* diags) {
   const std::vector<Edit> edits = FormatParser(format).parse();
   std::vector<Field> fields;
+  std::vector<bool> read(card.text.size(), false);  // the columns an I or F field reads
   std::size_t col = 0;  // 0-based
   for (const Edit& e : edits) {
     const std::size_t w = static_cast<std::size_t>(e.width);
@@ -180,17 +238,21 @@ std::vector<Field> decode_fields(const Card& card, const std::string& format, co
     const std::string text = card.text.substr(col, w);
     FieldText ft;
     const bool ok = e.kind == 'I' ? read_integer_field(text, ft) : read_real_field(text, e.decimals, ft);
+    const std::size_t index = fields.size();
+    const std::string name = index < names.size() ? names[index] : std::to_string(index + 1);
     if (!ok) {
-      const std::size_t index = fields.size();
-      const std::string name = index < names.size() ? names[index] : std::to_string(index + 1);
       const int first = static_cast<int>(col + text.find_first_not_of(' ')) + 1;
       const std::string what = e.kind == 'I' ? "is not an integer" : "is not a number";
       throw InputError(SourceLoc{deck_name, card.number, first},
                        card_kind + ": field " + name + " " + what + ": '" + trimmed(text) + "'");
     }
     fields.push_back(Field{e.kind, ft.value, ft.blank, static_cast<int>(col) + 1, e.width});
+    std::fill(read.begin() + static_cast<std::ptrdiff_t>(col), read.begin() + static_cast<std::ptrdiff_t>(col + w),
+              true);
+    if (diags) warn_blanks_as_zeros(card, e, col, fields.back(), name, deck_name, card_kind, *diags);
     col += w;
   }
+  if (diags) warn_unread(card, read, deck_name, card_kind, *diags);
   return fields;
 }
 

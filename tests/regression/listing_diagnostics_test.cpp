@@ -81,6 +81,21 @@ TEST(ListingDiagnostics, TheColumnOneWarningStandsUnderItsCardInTheEcho) {
   EXPECT_NE(r.output.find(deck.string() + ":1:1: warning: column 1 should be blank"), std::string::npos);
 }
 
+TEST(ListingDiagnostics, AFixedFormatCardWarningStandsUnderItsCardInTheEcho) {
+  TempFolder dir("listing_fixed_card");
+  const DeckRun r = run_deck("tests/bad/shake/spring_card_as_wheelset.dat", dir / "t", dir.path());
+  EXPECT_EQ(r.status, 0) << r.output;
+  const std::string block =
+      "    9   "
+      "    1    1    2    0    6        17500.0         1550.0\n"
+      "                 ^\n"
+      " tests/bad/shake/spring_card_as_wheelset.dat:9:10: warning: SHAKE wheelset card: field GAUGE '    1    2' "
+      "(columns 6-15) has blanks inside the number: read as 12 (blanks ignored); the 1976 reader read it as 100002 "
+      "(blanks as zeros)\n"
+      "   10    $START NTYPE=5,$END\n";
+  EXPECT_NE(r.listing.find(block), std::string::npos) << r.listing;
+}
+
 // Segment 1 runs, Segment 4's periodic input overflows: the listing holds Segment 1's printout as
 // a deck of that case alone prints it, then the error.
 TEST(ListingDiagnostics, ANumericalErrorMidRunLeavesTheEarlierSegmentsAndEndsWithTheError) {

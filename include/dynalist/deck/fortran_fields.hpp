@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "dynalist/core/error.hpp"
 #include "dynalist/core/location.hpp"
 #include "dynalist/deck/cards.hpp"
 
@@ -23,9 +24,13 @@ struct Field {
 // `names` (optional) gives the field names for messages, in order of the value fields.
 // Also accepts Dw.d (read like F). A format wider than 80 columns is a programming error
 // (std::invalid_argument), as is a malformed format.
+// With `diags`, two warnings at the card (docs/errors.md): non-blank text in columns the format
+// does not read (nX, or past its last field) names its columns and is ignored; a field with
+// blanks after its first character whose value changes when those blanks are read as zeros (as
+// the 1976 reader read them) says how it was read and how the 1976 reader read it.
 std::vector<Field> decode_fields(const Card& card, const std::string& format, const std::string& deck_name,
-                                 const std::vector<std::string>& names = {},
-                                 const std::string& card_kind = "card");
+                                 const std::vector<std::string>& names = {}, const std::string& card_kind = "card",
+                                 Diagnostics* diags = nullptr);
 
 // One field's text (already cut out of the card) read as Iw or Fw.d; false when it is not a
 // number (the functions return false). Exposed for tests and for the namelist reader's error messages.

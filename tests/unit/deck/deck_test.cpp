@@ -44,17 +44,24 @@ TEST(Deck, NoNtype5IsAWarningAndBlankCardsAreSkipped) {
   EXPECT_DOUBLE_EQ(d.cases.at(0).group->real("DELETE"), 1.0);
 }
 
+// A TRAIN deck (IGEN=2 or 3): parameter card k holds 10 k, the second an update code in
+// `update_column` (80 is the card's update field).
+std::string train_deck(int igen, int update_column) {
+  std::string text = " T\n $START NTYPE=1,$END\n $COMPO COMNAM=3.00,IGEN=" + std::to_string(igen) + ",$END\n";
+  const int params = igen == 3 ? 16 : 13;
+  for (int k = 1; k <= params; ++k) {
+    std::string c = f15(k * 10.0);
+    c.resize(static_cast<std::size_t>(update_column - 1), ' ');
+    c += k == 2 ? "1" : " ";
+    text += c + "\n";
+  }
+  return text + "            5.01.33333333      .025   3.0E+06   4.5E+02\n $START NTYPE=5,$END\n";
+}
+
 TEST(Deck, TrainTruckAndCarCardOrder) {
   for (int igen = 2; igen <= 3; ++igen) {
-    std::string text = " T\n $START NTYPE=1,$END\n $COMPO COMNAM=3.00,IGEN=" + std::to_string(igen) + ",$END\n";
+    const std::string text = train_deck(igen, 80);
     const int params = igen == 3 ? 16 : 13;
-    for (int k = 1; k <= params; ++k) {
-      std::string c = f15(k * 10.0);
-      c.resize(79, ' ');
-      c += k == 2 ? "1" : " ";
-      text += c + "\n";
-    }
-    text += "            5.01.33333333      .025   3.0E+06   4.5E+02\n $START NTYPE=5,$END\n";
     Diagnostics diags;
     const Deck d = parse_deck(text, "x.dat", diags);
     const TrainInput& t = *d.cases.at(0).train;
@@ -77,6 +84,17 @@ TEST(Deck, TrainTruckAndCarCardOrder) {
     EXPECT_EQ(t.wheelset.loc.card, 4 + params);
     EXPECT_TRUE(d.ended);
   }
+}
+
+// The readers of the fixed-format cards give their cards' warnings: an update code punched in
+// column 79 of a TRAIN parameter card is outside its fields (F15.0,64X,I1) and is no update.
+TEST(Deck, FixedFormatCardsWarnOfTextOutsideTheirFields) {
+  Diagnostics diags;
+  const Deck d = parse_deck(train_deck(2, 79), "x.dat", diags);
+  EXPECT_FALSE(d.cases.at(0).train->truck_mass.update);
+  ASSERT_EQ(diags.items().size(), 1u);
+  EXPECT_EQ(format(diags.items()[0]),
+            "x.dat:5:79: warning: TRAIN truck mass card: '1' in column 79 is ignored: columns 16-79 are not read");
 }
 
 TEST(Deck, RigidBodyWithMoreThan13SlavesContinues) {
