@@ -51,7 +51,7 @@ TEST(CsvTables, ResponseCurvesStatisticsAndARepeatedCoordinate) {
                             {"u": 10, "freq_hz": [0.1], "amplitude": [1.5], "phase_lag_deg": [3.0]}],
      "psd": [{"u": 7, "freq_hz": [1.0], "input": [0.25], "response": [0.5], "rms": 0.1,
               "median_frequency_hz": 2.0, "input_rms": 0.3, "input_median_frequency_hz": 1.5}],
-     "sine": [],
+     "sine": [{"u": 2, "freq_hz": [4.0, 8.0], "input": [1.0, 1.0], "response": [0.5, null]}],
      "periodic": {"period": 0.2,
                   "input": {"time": [0.0, 0.1], "input": [1.0, 2.0], "max": 2.0, "t_max": 0.1, "min": 1.0, "t_min": 0.0, "rms": 1.5},
                   "response": [{"u": 3, "time": [0.0, 0.1], "response": [5.0, 6.0], "max": 6.0, "t_max": 0.1,
@@ -60,14 +60,16 @@ TEST(CsvTables, ResponseCurvesStatisticsAndARepeatedCoordinate) {
   std::vector<std::string> names;
   for (const auto& t : tables) names.push_back(t.name);
   EXPECT_EQ(names, (std::vector<std::string>{"case04_u010_freq.csv", "case04_u010_freq_2.csv", "case04_u007_psd.csv",
-                                             "case04_psd_statistics.csv", "case04_periodic_input.csv",
+                                             "case04_u002_sine.csv", "case04_psd_statistics.csv", "case04_periodic_input.csv",
                                              "case04_u003_periodic.csv", "case04_periodic_extremes.csv"}));
   EXPECT_EQ(tables[0].text, "freq_hz,amplitude,phase_lag_deg\n0.1,1.5,3.0\n0.2,2.5,-4.0\n");
   EXPECT_EQ(tables[2].text, "freq_hz,input,response\n1.0,0.25,0.5\n");
-  EXPECT_EQ(tables[3].text, "u,rms,median_frequency_hz,input_rms,input_median_frequency_hz\n7,0.1,2.0,0.3,1.5\n");
-  EXPECT_EQ(tables[4].text, "time,input\n0.0,1.0\n0.1,2.0\n");
-  EXPECT_EQ(tables[5].text, "time,response\n0.0,5.0\n0.1,6.0\n");
-  EXPECT_EQ(tables[6].text, "signal,max,t_max,min,t_min,rms\ninput,2.0,0.1,1.0,0.0,1.5\nu3,6.0,0.1,5.0,0.0,5.5\n");
+  EXPECT_EQ(tables[1].text, "freq_hz,amplitude,phase_lag_deg\n0.1,1.5,3.0\n");
+  EXPECT_EQ(tables[3].text, "freq_hz,input,response\n4.0,1.0,0.5\n8.0,1.0,\n");
+  EXPECT_EQ(tables[4].text, "u,rms,median_frequency_hz,input_rms,input_median_frequency_hz\n7,0.1,2.0,0.3,1.5\n");
+  EXPECT_EQ(tables[5].text, "time,input\n0.0,1.0\n0.1,2.0\n");
+  EXPECT_EQ(tables[6].text, "time,response\n0.0,5.0\n0.1,6.0\n");
+  EXPECT_EQ(tables[7].text, "signal,max,t_max,min,t_min,rms\ninput,2.0,0.1,1.0,0.0,1.5\nu3,6.0,0.1,5.0,0.0,5.5\n");
 }
 
 TEST(CsvTables, ACaseWithoutTablesGivesNone) {
