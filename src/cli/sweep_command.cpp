@@ -140,6 +140,9 @@ int run_sweep_command(const std::vector<std::string>& args, std::ostream& out, s
     job.velocity_unit = summary.velocity_unit;
     if (crit.kind == solve::CriticalSpeed::Kind::critical) job.critical_velocity = crit.velocity;
     if (crit.kind != solve::CriticalSpeed::Kind::stable) job.critical_mode = crit.mode;
+    if (crit.kind == solve::CriticalSpeed::Kind::critical)
+      job.critical_point = plot::LocusPoint{crit.velocity, crit.mode, crit.eigenvalue.real(), crit.eigenvalue.imag(),
+                                            solve::damping_ratio(crit.eigenvalue)};
     for (std::size_t k = 0; k < sweep.samples.size(); ++k)
       for (int j = 0; j < sweep.modes(); ++j) {
         const cplx l = sweep.eigenvalue(static_cast<int>(k), j);

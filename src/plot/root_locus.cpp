@@ -123,6 +123,20 @@ int render_sweep_plots(const LocusJob& job, PlotSink& sink) {
         for (const SweepCurve& s : plan.curves)
           if (s.highlighted) track_line(c, f, tracks[s.mode], s.colour, 0.012, [](const LocusPoint& p) { return p.re; }, im);
       for (const auto& p : job.points) dot(c, f.px(p.re), f.py(im(p)), 0.025, velocity_colour(p.velocity, vlo, vhi));
+      if (job.critical_point && !plan.critical_label.empty()) {
+        // A ring round the critical point, its label to the left (the unstable side is to the right).
+        const double X = f.px(job.critical_point->re), Y = f.py(im(*job.critical_point));
+        c.pen({0.8, 0, 0}, 0.02);
+        cairo_new_sub_path(c.cr());
+        cairo_arc(c.cr(), X, Y, 0.09, 0, 2 * std::numbers::pi);
+        cairo_stroke(c.cr());
+        const double w = c.text_width(plan.critical_label, fs);
+        cairo_set_source_rgb(c.cr(), 1, 1, 1);  // on a white patch: the label stays readable over points
+        cairo_rectangle(c.cr(), X - 0.14 - w - 0.04, Y - 0.12 - 1.1 * fs, w + 0.08, 1.4 * fs);
+        cairo_fill(c.cr());
+        c.pen({0.8, 0, 0}, 0.01);
+        c.text(X - 0.14, Y - 0.12, plan.critical_label, fs, 1.0, 0);
+      }
       c.restore();
       colour_bar(c, W - 1.5, f.y + 0.3, 0.25, f.h - 0.6, vlo, vhi, fs, bar);
       if (zoomed) legend(c, f.x, f.y + f.h + 0.85, 0.5 * f.w, fs, plan.curves);

@@ -103,6 +103,10 @@ SweepPlotPlan plan_sweep_plots(const LocusJob& job) {
       im_zoom.push_back(std::abs(p->im));
       zeta_zoom.push_back(p->damping_ratio);
     }
+  if (job.critical_point) {
+    re_zoom.push_back(job.critical_point->re);
+    im_zoom.push_back(std::abs(job.critical_point->im));
+  }
   AxisRange v = range_of(vel);
   if (!vel.empty()) {  // the sweep's own range, exactly
     v.lo = *std::min_element(vel.begin(), vel.end());

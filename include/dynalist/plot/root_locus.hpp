@@ -1,6 +1,7 @@
 // Plots of a speed sweep (`dynalist sweep`), into a PlotSink:
 // 1. "sweep_root_locus": the root locus (Re vs |Im|, points coloured by velocity, colour bar,
-//    imaginary axis marked) zoomed on the least-damped modes, whose tracks are drawn in colour;
+//    imaginary axis marked) zoomed on the least-damped modes, whose tracks are drawn in colour,
+//    the critical point ringed and labelled with the critical speed;
 // 2. "sweep_root_locus_full": the same over the full extent of every pole (Re vs Im);
 // 3. "sweep_damping": damping ratio against speed (left) and the Campbell diagram, frequency
 //    against speed (right): the critical mode and the few least-damped modes in colour with a
@@ -25,6 +26,8 @@ struct LocusJob {
   std::vector<LocusPoint> points;
   std::optional<double> critical_velocity;  // marked on the damping and Campbell panels
   std::optional<int> critical_mode;         // the critical (or unstable-throughout) mode's id
+  std::optional<LocusPoint> critical_point; // the critical mode at the critical speed: ringed and
+                                            // labelled on the root locus pages
   std::string velocity_unit = "length units/s";  // the velocity axes' unit
   double size_in = 8.5;                     // page height in inches
 };
@@ -68,7 +71,8 @@ struct SweepPlotPlan {
 // The pages, ranges and curve styles. Highlighted: the critical mode, then the modes of least
 // minimum damping ratio, at most kHighlightedModes in all; a mode that is the complex conjugate
 // of one already chosen (the same curves) is passed over. The zoomed locus spans the highlighted
-// modes' points (Im as |Im|: the locus is symmetric about the real axis) and the imaginary axis;
+// modes' points and the critical point (Im as |Im|: the locus is symmetric about the real axis)
+// and the imaginary axis;
 // the damping panel spans the highlighted modes' damping ratios and zero; the Campbell panel
 // every mode's frequency |Im|/2pi and zero.
 SweepPlotPlan plan_sweep_plots(const LocusJob& job);

@@ -111,6 +111,13 @@ TEST(SweepPlan, RootLocusZoomedOnTheLeastDampedModesWithTheFullExtentSecond) {
   EXPECT_LE(full.y.lo, -60);
   EXPECT_GE(full.y.hi, 60);
   EXPECT_EQ(full.x_title, "real part (1/s)");
+  // The critical point (ringed and labelled) is always in the zoomed view.
+  LocusJob job = job_of_poles();
+  job.critical_point = LocusPoint{16.7, 1, 0.0, -75.0, 0.0};
+  const SweepPanel zoom2 = plan_sweep_plots(job).pages[0].panels.at(0);
+  EXPECT_GE(zoom2.y.hi, 75);
+  EXPECT_LT(zoom2.y.hi, 90);
+  EXPECT_EQ(zoom2.x.lo, zoom.x.lo);
 }
 
 TEST(SweepPlan, DampingBesideTheCampbellDiagram) {
