@@ -31,12 +31,6 @@ bool conjugates(const Track& a, const Track& b) {
   return true;
 }
 
-AxisRange range_of(std::vector<double> v) {
-  std::erase_if(v, [](double x) { return !std::isfinite(x); });
-  if (v.empty()) v = {0.0, 1.0};
-  return auto_linear_range(v);
-}
-
 std::string g3(double v) { return format_double("%.3g", v); }
 
 }  // namespace
@@ -107,7 +101,7 @@ SweepPlotPlan plan_sweep_plots(const LocusJob& job) {
     re_zoom.push_back(job.critical_point->re);
     im_zoom.push_back(std::abs(job.critical_point->im));
   }
-  AxisRange v = range_of(vel);
+  AxisRange v{0, 1, false};
   if (!vel.empty()) {  // the sweep's own range, exactly
     v.lo = *std::min_element(vel.begin(), vel.end());
     v.hi = *std::max_element(vel.begin(), vel.end());
@@ -116,13 +110,13 @@ SweepPlotPlan plan_sweep_plots(const LocusJob& job) {
   const std::string velocity = "velocity (" + job.velocity_unit + ")";
   plan.pages.push_back({"sweep_root_locus",
                         "ROOT LOCUS ZOOMED ON THE LEAST-DAMPED MODES (UPPER HALF-PLANE)",
-                        {{range_of(re_zoom), range_of(im_zoom), "real part (1/s)", "|imaginary part| (rad/s)"}}});
+                        {{auto_linear_range(re_zoom), auto_linear_range(im_zoom), "real part (1/s)", "|imaginary part| (rad/s)"}}});
   plan.pages.push_back({"sweep_root_locus_full",
                         "ROOT LOCUS OF THE SYSTEM MODES OVER THE SPEED SWEEP (FULL EXTENT)",
-                        {{range_of(re_all), range_of(im_all), "real part (1/s)", "imaginary part (rad/s)"}}});
+                        {{auto_linear_range(re_all), auto_linear_range(im_all), "real part (1/s)", "imaginary part (rad/s)"}}});
   plan.pages.push_back({"sweep_damping",
                         "DAMPING RATIO AND FREQUENCY (CAMPBELL DIAGRAM) OF EACH TRACKED MODE VS SPEED",
-                        {{v, range_of(zeta_zoom), velocity, "damping ratio"}, {v, range_of(freq), velocity, "frequency (Hz)"}}});
+                        {{v, auto_linear_range(zeta_zoom), velocity, "damping ratio"}, {v, auto_linear_range(freq), velocity, "frequency (Hz)"}}});
   return plan;
 }
 

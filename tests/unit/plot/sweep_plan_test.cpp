@@ -158,5 +158,17 @@ TEST(SweepPlan, StableSweepHasNoCriticalLabelAndNoCriticalMode) {
   EXPECT_EQ(plan_sweep_plots(job).legend().front(), "mode 5 (unstable), min damping " + g3(zeta(pole(4, 10))));
 }
 
+TEST(SweepPlan, ASweepWithoutPointsStillHasItsPages) {
+  const SweepPlotPlan plan = plan_sweep_plots(LocusJob{});
+  ASSERT_EQ(plan.pages.size(), 3u);
+  EXPECT_TRUE(plan.curves.empty());
+  EXPECT_TRUE(plan.legend().empty());
+  EXPECT_EQ(plan.pages[2].panels.at(0).x.lo, 0);
+  EXPECT_EQ(plan.pages[2].panels.at(0).x.hi, 1);
+  std::vector<Raster> pages;
+  auto sink = open_raster_sink(pages);
+  EXPECT_EQ(render_sweep_plots(LocusJob{}, *sink), 3);
+}
+
 }  // namespace
 }  // namespace dynalist::plot
