@@ -18,19 +18,35 @@
 namespace dynalist::cli {
 namespace {
 
-// The C.D.F. as the cases leave it: every component's name, and its model when a Segment 1 case
-// of this deck built it (a component read from TAPE10 is known by its name only).
+// The C.D.F. as the cases leave it: every component's model (a component read from TAPE10 has
+// its modes too) and the number of modes it has on the file (2 NFREE when Segment 1 made it, as
+// many as an EDITT kept), which --check counts without solving.
 struct KnownFile {
   std::vector<solve::ComponentData> components;
-  std::vector<bool> built;
-  bool all_built() const { return std::all_of(built.begin(), built.end(), [](bool b) { return b; }); }
-  std::vector<double> names() const {
-    std::vector<double> out;
-    for (const auto& c : components) out.push_back(c.model.name);
-    return out;
-  }
+  std::vector<int> modes;
 };
 
+// The sizes Segment 3 holds to the 1976 limits (--strict-limits), from the sizes of the
+// components SYN assembles (the request checked already): NCTOTS, NUNCOT and NCOLT, the
+// synthesised system's eigenvalues, 2 NCON + the modes of each component less 2 NROWG (the
+// sparse path: twice its independent p-coordinates, NCTOTS - NROWG).
+struct SystemSizes {
+  int nctots = 0, nuncot = 0, ncolt = 0;
+};
+SystemSizes system_sizes(const KnownFile& cdf, const deck::GroupValues& syn, bool sparse) {
+  SystemSizes s;
+  int states = 0;
+  for (long k = 1; k <= syn.integer("NCOMP"); ++k) {
+    const auto i = static_cast<std::size_t>(solve::find_component(cdf.components, syn.real("PRENAM", k)));
+    const model::ComponentModel& m = cdf.components[i].model;
+    s.nctots += m.n();
+    s.nuncot += m.nu;
+    states += 2 * m.ncon + cdf.modes[i];
+  }
+  const int nrowg = static_cast<int>(syn.integer("NROWG"));
+  s.ncolt = sparse ? 2 * (s.nctots - nrowg) : states - 2 * nrowg;
+  return s;
+}
 
 }  // namespace
 
@@ -42,18 +58,25 @@ void check_deck(const deck::Deck& deck, const Options& options, datafile::FileSy
   if (fs.exists(tapes.path(10))) {
     have_cdf = true;
     try {
-      for (const auto& c : tapes.read_cdf().components) {
-        solve::ComponentData named;
-        named.model.name = c.model.name;  // only the names are looked at
-        cdf->components.push_back(std::move(named));
-        cdf->built.push_back(false);
-      }
+      cdf->components = tapes.read_cdf().components;
+      for (const auto& c : cdf->components) cdf->modes.push_back(static_cast<int>(c.modes.eigenvalues.size()));
     } catch (const DataFileError&) {
       cdf.reset();
     }
   }
   bool have_mdf = fs.exists(tapes.path(12));
-  std::optional<int> mdf_nu;  // NUNCOT of the M.D.F. the cases leave, when the deck made it
+  // NUNCOT and the number of modes of the M.D.F. the cases leave, when known: made by the deck,
+  // or TAPE12 of the tapes folder until the deck writes one (unknown when it does not read).
+  std::optional<int> mdf_nu;
+  int mdf_modes = -1;  // -1: unknown
+  if (have_mdf) {
+    try {
+      const solve::ModalData md = tapes.read_mdf();
+      mdf_nu = md.nu;
+      mdf_modes = static_cast<int>(md.eigenvalues.size());
+    } catch (const DataFileError&) {
+    }
+  }
   int input_tape = 10;        // INT: each C.D.F. written swaps TAPE10 and TAPE11 (Section 2.5)
 
   int number = 0;
@@ -68,6 +91,7 @@ void check_deck(const deck::Deck& deck, const Options& options, datafile::FileSy
       model::CaseComponent built = model::build_component(c, ignored, options.limits);
       if (c.start.integer("NEWTAP") == 0) cdf = KnownFile{};
       const double name = built.model.name;
+      const int nu = built.model.nu, nfree = built.model.nfree;
       if (cdf) {
         if (solve::find_component(cdf->components, name) >= 0)
           throw InputError(g.loc_of("COMNAM"), "component " + model::component_name(name) +
@@ -78,14 +102,15 @@ void check_deck(const deck::Deck& deck, const Options& options, datafile::FileSy
           check_legacy_cdf_size(static_cast<int>(cdf->components.size()) + 1, g.loc_of("COMNAM"));
         solve::ComponentData data;
         data.model = std::move(built.model);
-        if (data.model.nfree > 0) mdf_nu = data.model.nu;  // Segment 1 writes the component's M.D.F.
         cdf->components.push_back(std::move(data));
-        cdf->built.push_back(true);
-      } else if (built.model.nfree > 0) {
-        mdf_nu = built.model.nu;
+        cdf->modes.push_back(2 * nfree);  // the first-order eigenproblem's, all kept
+      }
+      if (nfree > 0) {  // Segment 1 writes the component's M.D.F.
+        mdf_nu = nu;
+        mdf_modes = 2 * nfree;
       }
       have_cdf = true;
-      if (built.model.nfree > 0) have_mdf = true;
+      if (nfree > 0) have_mdf = true;
       input_tape = 21 - input_tape;
       continue;
     }
@@ -95,18 +120,23 @@ void check_deck(const deck::Deck& deck, const Options& options, datafile::FileSy
                                     ") needs a modal data file: no Segment 3 case (or Segment 1 with free coordinates) "
                                     "comes before it and the tapes folder holds no TAPE12");
       request::check_shake(g, c.wheelsets, mdf_nu);
+      if (options.strict_limits && mdf_modes >= 0)
+        check_legacy_response_size(g.integer("NFREQ"), mdf_modes, g.loc_of("NFREQ"));
       continue;
     }
     if (!have_cdf)
       throw InputError(c.loc, "Segment " + std::to_string(c.ntype) + " (case " + std::to_string(number) +
                                   ") needs a component data file: no Segment 1 case comes before it and the tapes folder holds no TAPE10");
     if (c.ntype == 2) {
-      const double del = g.real("DELETE");
-      if (cdf) request::check_edit(g, cdf->components);
-      if (del != 0.0 && cdf) {
-        const int at = solve::find_component(cdf->components, del);
-        cdf->components.erase(cdf->components.begin() + at);
-        cdf->built.erase(cdf->built.begin() + at);
+      if (cdf) {
+        const request::EditRequest edit = request::check_edit(g, cdf->components, &cdf->modes);
+        if (edit.delete_component) {
+          const int at = solve::find_component(cdf->components, edit.delete_name);
+          cdf->components.erase(cdf->components.begin() + at);
+          cdf->modes.erase(cdf->modes.begin() + at);
+        } else {
+          for (std::size_t i = 0; i < edit.keep.size(); ++i) cdf->modes[i] = static_cast<int>(edit.keep[i].size());
+        }
       }
       input_tape = 21 - input_tape;  // the C.D.F. is written again (modes kept or a component deleted)
       continue;
@@ -114,14 +144,14 @@ void check_deck(const deck::Deck& deck, const Options& options, datafile::FileSy
     // Segment 3.
     request::check_syn_counts(g);
     mdf_nu.reset();
-    if (cdf && cdf->all_built()) {
-      // Every component assembled has its model: the whole request, as Segment 3 checks it.
-      const request::SynRequest syn = request::syn_request(g, cdf->components);
-      int nu = 0;
-      for (int index : syn.input.components) nu += cdf->components[static_cast<std::size_t>(index)].model.nu;
-      mdf_nu = nu;
-    } else if (cdf) {
-      request::check_syn_names(g, cdf->names());
+    mdf_modes = -1;
+    if (cdf) {
+      (void)request::syn_request(g, cdf->components);  // the whole request, as Segment 3 checks it
+      const bool sparse = options.system_method == SystemMethod::sparse;
+      const SystemSizes sizes = system_sizes(*cdf, g, sparse);
+      if (options.strict_limits) check_legacy_system_size(sizes.nctots, sizes.nuncot, sizes.ncolt, g.loc());
+      mdf_nu = sizes.nuncot;
+      mdf_modes = sparse ? 0 : sizes.ncolt;  // the sparse M.D.F. holds no modes
     }
     have_mdf = true;
   }

@@ -16,9 +16,10 @@ bool given(const deck::GroupValues& g, const std::string& name, long i, long j) 
   return it != g.arrays().end() && it->second.elements.count({i, j}) > 0;
 }
 
-// modes_known: cdf holds the components' modes, so the mode numbers are checked against them.
+// The mode numbers are checked against the modes cdf holds, or against `modes_on_file` (the
+// number of modes of each component) when given, and not at all when neither is known.
 EditRequest read_edit(const deck::GroupValues& editt, const std::vector<solve::ComponentData>& cdf, Diagnostics& diags,
-                      bool modes_known) {
+                      bool modes_known, const std::vector<int>* modes_on_file = nullptr) {
   EditRequest out;
   const double del = editt.real("DELETE");
   if (del != 0.0) {
@@ -69,8 +70,10 @@ EditRequest read_edit(const deck::GroupValues& editt, const std::vector<solve::C
       }
     }
 
-  if (!modes_known) return out;
-  for (const auto& p : solve::check_mode_selection(cdf, out.keep)) {
+  if (!modes_known && !modes_on_file) return out;
+  const auto problems = modes_on_file ? solve::check_mode_selection(cdf, *modes_on_file, out.keep)
+                                      : solve::check_mode_selection(cdf, out.keep);
+  for (const auto& p : problems) {
     const long i = p.component + 1;
     const SourceLoc loc = p.component < 0   ? editt.loc_of("NMODE2", 1)
                           : p.entry < 0     ? editt.loc_of("NMODE2", i)
@@ -87,9 +90,10 @@ EditRequest edit_request(const deck::GroupValues& editt, const std::vector<solve
   return read_edit(editt, cdf, diags, true);
 }
 
-void check_edit(const deck::GroupValues& editt, const std::vector<solve::ComponentData>& cdf) {
+EditRequest check_edit(const deck::GroupValues& editt, const std::vector<solve::ComponentData>& cdf,
+                       const std::vector<int>* modes_on_file) {
   Diagnostics ignored;  // the warnings are the run's to give
-  (void)read_edit(editt, cdf, ignored, false);
+  return read_edit(editt, cdf, ignored, false, modes_on_file);
 }
 
 }  // namespace dynalist::request

@@ -35,6 +35,14 @@ int conjugate_partner(const CVec& lambda, int k) {
 
 std::vector<EditProblem> check_mode_selection(const std::vector<ComponentData>& cdf,
                                               const std::vector<std::vector<int>>& keep) {
+  std::vector<int> on_file;
+  for (const auto& c : cdf) on_file.push_back(modes_on_file(c));
+  return check_mode_selection(cdf, on_file, keep);
+}
+
+std::vector<EditProblem> check_mode_selection(const std::vector<ComponentData>& cdf,
+                                              const std::vector<int>& modes_on_file,
+                                              const std::vector<std::vector<int>>& keep) {
   std::vector<EditProblem> problems;
   if (keep.size() != cdf.size()) {
     problems.push_back({-1, -1,
@@ -43,7 +51,7 @@ std::vector<EditProblem> check_mode_selection(const std::vector<ComponentData>& 
     return problems;
   }
   for (std::size_t i = 0; i < cdf.size(); ++i) {
-    const int on_file = modes_on_file(cdf[i]);
+    const int on_file = i < modes_on_file.size() ? modes_on_file[i] : 0;
     const int ci = static_cast<int>(i);
     if (static_cast<int>(keep[i].size()) > on_file) {
       problems.push_back({ci, -1,

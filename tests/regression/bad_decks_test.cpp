@@ -42,16 +42,15 @@ std::string trim(std::string s) {
 // NAME.expected: line 1 the message; then optional lines
 //   "status: N"        the run's exit status (default 1, an input error);
 //   "options: ..."     options the deck is run with (and checked with), e.g. --strict-limits;
-//   "check: MESSAGE"   what --check says instead (it knows less or more than a run: the order of
-//                      the segments before any tape is read);
-//   "check: passes (why)"  --check cannot see the error: it needs what only the tapes hold.
+//   "check: MESSAGE"   what --check says instead (it knows more than a run at that point: the
+//                      order of the segments before any tape is read).
 // Without a check line, --check refuses an input-error deck with the run's message and passes
 // any other (data-file and numerical errors are the run's).
 struct Expectation {
   std::string message;
   int status = 1;
   std::string options;
-  std::optional<std::string> check;  // --check's message; "" when --check passes
+  std::optional<std::string> check;  // --check's message
 };
 
 Expectation read_expectation(const fs::path& file) {
@@ -62,11 +61,7 @@ Expectation read_expectation(const fs::path& file) {
     const std::string line = trim(lines[i]);
     if (line.rfind("status:", 0) == 0) e.status = std::stoi(line.substr(7));
     if (line.rfind("options:", 0) == 0) e.options = trim(line.substr(8));
-    if (line.rfind("check: passes", 0) == 0) {
-      e.check = "";
-    } else if (line.rfind("check:", 0) == 0) {
-      e.check = line.substr(line.find_first_not_of(' ', 6));
-    }
+    if (line.rfind("check:", 0) == 0) e.check = line.substr(line.find_first_not_of(' ', 6));
   }
   return e;
 }
@@ -121,9 +116,9 @@ int check_in_process(const std::string& rel, const fs::path& tapes, const std::s
   return status;
 }
 
-// A deck that passes --check fails a run only for numerical or data-file reasons (or, where its
-// .expected says so, for what only the tapes hold): every bad deck a run refuses as input is
-// refused by --check too. In process (no executable started per deck): --check only reads.
+// A deck that passes --check fails a run only for numerical or data-file reasons: every bad deck
+// a run refuses as input (exit status 1) is refused by --check too, with the run's message or its
+// .expected's check line. In process (no executable started per deck): --check only reads.
 TEST(BadDecks, CheckRefusesWhatARunRefusesAsInput) {
   const auto decks = bad_decks();
   ASSERT_FALSE(decks.empty());
@@ -138,6 +133,7 @@ TEST(BadDecks, CheckRefusesWhatARunRefusesAsInput) {
     std::string output;
     const int status = check_in_process(rel, tapes.path(), expected.options, output);
     const std::string message = expected.check ? *expected.check : expected.status == 1 ? expected.message : "";
+    if (expected.status == 1 && message.empty()) ADD_FAILURE() << rel << ": a check line cannot let --check pass it";
     if (message.empty()) {
       EXPECT_EQ(status, 0) << rel << ": --check should pass (the run's error is not an input error the deck shows):\n"
                            << output;

@@ -162,12 +162,12 @@ std::string first_line(const std::string& text) {
   return s;
 }
 
-// The message of --check from a .expected "check: MESSAGE" line ("" when absent or "check: passes").
+// The message of --check from a .expected "check: MESSAGE" line ("" when absent).
 std::string check_line(const std::string& text) {
   std::istringstream in(text);
   std::string line;
   while (std::getline(in, line))
-    if (line.rfind("check: ", 0) == 0 && line.rfind("check: passes", 0) != 0) return first_line(line.substr(7));
+    if (line.rfind("check: ", 0) == 0) return first_line(line.substr(7));
   return "";
 }
 

@@ -19,8 +19,11 @@ struct EditRequest {
 // cdf: the latest C.D.F. the edit applies to. Warnings (ignored entries) go to diags.
 EditRequest edit_request(const deck::GroupValues& editt, const std::vector<solve::ComponentData>& cdf,
                          Diagnostics& diags);
-// The checks of edit_request that need the components' names and number only, not their modes
-// (--check, where the modes are not solved): everything but the mode numbers against the modes.
-void check_edit(const deck::GroupValues& editt, const std::vector<solve::ComponentData>& cdf);
+// The checks of edit_request without the components' modes (--check, where the modes are not
+// solved): against the names and number of the components, and, given `modes_on_file` (the
+// number of modes each has on the C.D.F.), the mode numbers against those counts. Returns the
+// request, whose keep lists say how many modes each component keeps.
+EditRequest check_edit(const deck::GroupValues& editt, const std::vector<solve::ComponentData>& cdf,
+                       const std::vector<int>* modes_on_file = nullptr);
 
 }  // namespace dynalist::request

@@ -20,6 +20,11 @@ struct EditProblem {
 };
 std::vector<EditProblem> check_mode_selection(const std::vector<ComponentData>& cdf,
                                               const std::vector<std::vector<int>>& keep);
+// The same against `modes_on_file[i]` modes of cdf[i] (--check counts them without solving; cdf
+// gives the names only).
+std::vector<EditProblem> check_mode_selection(const std::vector<ComponentData>& cdf,
+                                              const std::vector<int>& modes_on_file,
+                                              const std::vector<std::vector<int>>& keep);
 // Applies a checked selection. Returns warnings such as a split conjugate pair.
 std::vector<std::string> keep_modes(std::vector<ComponentData>& cdf, const std::vector<std::vector<int>>& keep);
 

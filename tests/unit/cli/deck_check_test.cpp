@@ -43,8 +43,9 @@ const std::string kOneDof =  // component 1.00, one free coordinate: Segment 1 w
 const std::string kEnd = " $START NTYPE=5,$END\n";
 std::string syn(const std::string& name) { return " $START NTYPE=3,$END\n $SYN NCOMP=1,PRENAM(1)=" + name + ",$END\n"; }
 
-// A tapes folder whose TAPE10 holds component 1.00, written by a real run.
-void make_tape(const dynalist::testing::TempFolder& folder) {
+// A tapes folder whose TAPE10 holds component 1.00, written by a real run (and the M.D.F. of
+// its two modes as TAPE12 when `with_mdf`).
+void make_tape(const dynalist::testing::TempFolder& folder, bool with_mdf = false) {
   // NEWTAP=0: a new C.D.F. (NEWTAP=1 adds to the one on TAPE10, which a fresh folder lacks).
   std::string first = kOneDof;
   first.replace(first.find("NEWTAP=1"), 8, "NEWTAP=0");
@@ -57,7 +58,7 @@ void make_tape(const dynalist::testing::TempFolder& folder) {
       << output;
   ASSERT_TRUE(fs::exists(folder / "TAPE11"));  // the latest C.D.F. after one Segment 1 case
   fs::rename(folder / "TAPE11", folder / "TAPE10");
-  fs::remove(folder / "TAPE12");
+  if (!with_mdf) fs::remove(folder / "TAPE12");
 }
 
 TEST(DeckCheck, ComponentsNamedAreLookedUpOnTape10) {
@@ -72,11 +73,35 @@ TEST(DeckCheck, ComponentsNamedAreLookedUpOnTape10) {
   EXPECT_EQ(check_error(kTitle + kOneDof + kEnd, folder.str()),
             "deck.dat:3:16: error: component 1.00 is already on the component data file (tape 10); delete it first "
             "with $EDITT DELETE=1.00 (Section 3.7)");
-  // A component read from the tape is known by name only; one the deck makes, by its model too.
-  EXPECT_EQ(check_error(kTitle + syn("1.00") + " $START NTYPE=4,$END\n $SHAKE NAXLE=1,LAXLE(1)=2,NLOOK=1,LOOK(1)=1,$END\n" +
-                            kEnd,
+  // A component read from the tape has its model: the system it makes has one u-coordinate.
+  EXPECT_EQ(check_error(kTitle + syn("1.00") +
+                            " $START NTYPE=4,$END\n $SHAKE NAXLE=1,LAXLE(1)=2,NLOOK=1,LOOK(1)=1,$END\n" + kEnd,
                         folder.str()),
-            "");
+            "deck.dat:5:26: error: LAXLE(1) = 2 is not a system u-coordinate (1..1)");
+  // ... and its modes: NFREE = 1 gives two on the C.D.F.
+  EXPECT_EQ(
+      check_error(kTitle + " $START NTYPE=2,$END\n $EDITT NMODE2(1)=3,MODES(1,1)=1,2,3,$END\n" + kEnd, folder.str()),
+      "deck.dat:3:19: error: NMODE2(1) = 3 but component 1.00 has only 2 modes on the component data file");
+  // An EDITT keeps one of them: a second EDITT may keep that one only.
+  const std::string keep_one = " $START NTYPE=2,$END\n $EDITT NMODE2(1)=1,MODES(1,1)=2,$END\n";
+  EXPECT_EQ(
+      check_error(kTitle + keep_one + keep_one + kEnd, folder.str()),
+      "deck.dat:5:32: error: MODES(1,1) = 2 is not a mode of component 1.00 (modes 1 to 1 are on the component data "
+      "file)");
+}
+
+// Segment 4 alone reads TAPE12 of the tapes folder: LAXLE and LOOK are checked against its NUNCOT.
+TEST(DeckCheck, Segment4AloneIsCheckedAgainstTape12) {
+  const dynalist::testing::TempFolder folder("dynalist_check");
+  make_tape(folder, true);
+  const std::string shake = " $START NTYPE=4,$END\n $SHAKE NAXLE=1,LAXLE(1)=1,NLOOK=1,LOOK(1)=2,";
+  EXPECT_EQ(check_error(kTitle + shake + "$END\n" + kEnd, folder.str()),
+            "deck.dat:3:44: error: LOOK(1) = 2 is not a system u-coordinate (1..1)");
+  // Until the deck writes an M.D.F. of its own: a component of two u-coordinates has u2.
+  const std::string two_u =
+      " $START NTYPE=1,NEWTAP=1,$END\n $COMPO COMNAM=2.00,NU=2,NCON=0,NFREE=1,\n"
+      " AMASS(1,1)=1.,STIFF(1,1)=4.,PHI(1,1)=1.,PHI(2,1)=1.,$END\n";
+  EXPECT_EQ(check_error(kTitle + two_u + shake + "$END\n" + kEnd, folder.str()), "");
 }
 
 TEST(DeckCheck, WithoutATapeTheCasesMustMakeTheFiles) {
