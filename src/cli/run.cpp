@@ -85,7 +85,7 @@ int run(int argc, char** argv, std::ostream& out, std::ostream& err) {
   std::optional<ListedDiagnostics> listed;
   bool error_listed = false;
   std::optional<SourceLoc> error_loc;  // an input error's card
-  std::string listing_error;           // the listing could not be created
+  std::string listing_error;           // why a deck error's listing could not be written
   auto open_listing = [&] {
     if (!options.output.empty() && options.output != kStandardOutput) {
       listing_file = std::make_unique<ListingFile>(options.output);
