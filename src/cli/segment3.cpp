@@ -106,6 +106,7 @@ void run_segment3(RunContext& ctx, const deck::Case& c) {
   time.emplace(stage_times(), "blocks");
   progress_stage(ctx, 3, "modal data");
   modes.modal = solve::system_modal_data(system, modes, modes.eigen.warnings);
+  modes.eigen.schur.reset();  // only the blocks need the Schur form: its memory goes now
   for (const auto& w : modes.eigen.warnings) ctx.diags.warn("system", w);
   modes.modal.title = ctx.deck.title;
   modes.modal.component_names = syn.names;

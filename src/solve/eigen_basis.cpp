@@ -185,6 +185,16 @@ EigenResult finish_basis(const PencilOps& pencil, CVec values, CMat right, CMat 
   r.condition = invertible ? one_norm(r.modes.right) * row_sums.maxCoeff() : std::numeric_limits<double>::infinity();
   if (!(r.condition < 1.0 / (static_cast<double>(m) * kEpsilon))) invertible = false;
 
+  // Eigenvalue condition numbers in O(n^2) while w still holds E^T chi: kappa_k = ||w_k|| ||psi_k|| /
+  // |w_k^T psi_k| (a defective mode's zero column: infinite). A pair's members share theirs.
+  r.conditions = Vec::Constant(m, std::numeric_limits<double>::infinity());
+  for (Eigen::Index c = 0; c < w.cols(); ++c) {
+    const Eigen::Index k = firsts[static_cast<std::size_t>(c)];
+    const double a = std::abs(cplx(w.col(c).transpose() * r.modes.right.col(k)));
+    if (a > 0) r.conditions(k) = w.col(c).norm() * r.modes.right.col(k).norm() / a;
+    if (k + 1 < m && second[static_cast<std::size_t>(k + 1)]) r.conditions(k + 1) = r.conditions(k);
+  }
+
   pencil.solve_transposed(w);
   for (Eigen::Index c = 0; c < w.cols(); ++c) r.modes.left.col(firsts[static_cast<std::size_t>(c)]) = w.col(c);
   for (Eigen::Index k = 1; k < m; ++k)

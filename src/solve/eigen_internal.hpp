@@ -2,6 +2,7 @@
 // and the tail both finish with (eigen_basis.cpp), so both give the same ordering, exact conjugate
 // pairs, left vectors, orthogonality check and warnings.
 #pragma once
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -88,6 +89,8 @@ CMat unpack_real_vectors(const Vec& wi, const Eigen::MatrixBase<Derived>& v) {
 // The LAPACK backend (eigen_lapack.cpp): dgeev/zgeev with both vector sets.
 EigenResult solve_real_lapack(const Mat& E, const Mat& F, const std::string& subject);
 EigenResult solve_complex_lapack(const CMat& E, const CMat& F, const std::string& subject);
+// The Schur form of E^-1 F as solve_real_lapack keeps it, for a system the Eigen backend solved.
+std::shared_ptr<const RealSchurForm> real_schur_form(const Mat& E, const Mat& F, const std::string& subject);
 // C = A^T B (plain transpose) by BLAS.
 CMat transpose_times(const CMat& a, const CMat& b);
 

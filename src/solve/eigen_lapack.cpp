@@ -1,7 +1,8 @@
 // The LAPACK backend of solve_real/solve_complex (the large systems), the only file of the eigen
 // module that includes LAPACKE and CBLAS: getrf/gecon/getrs for E (E = blockdiag(I, M) factors
-// only M), dgeev/zgeev with left and right vectors, BLAS gemm for the check chi^T F psi. Every
-// O(n^3) step runs at BLAS speed; nothing is inverted densely.
+// only M); for a real D dgeev's own steps (dgebal, dgehrd, dorghr, dhseqr, dtrevc3, dgebak) so that
+// the Schur form on the way is kept for the near-defective blocks; zgeev for a complex D; BLAS gemm
+// for the check chi^T F psi. Every O(n^3) step runs at BLAS speed; nothing is inverted densely.
 #include <complex>
 #define lapack_complex_float std::complex<float>
 #define lapack_complex_double std::complex<double>
@@ -9,12 +10,22 @@
 #include <lapacke.h>
 
 #include <limits>
+#include <memory>
 #include <type_traits>
 #include <vector>
 
 #include "eigen_internal.hpp"
 
-namespace dynalist::solve::detail {
+// LAPACK's blocked eigenvector routine (3.6.1 on; what dgeev calls), which LAPACKE does not wrap.
+extern "C" void dtrevc3_(const char* side, const char* howmny, lapack_logical* select, const lapack_int* n,
+                         const double* t, const lapack_int* ldt, double* vl, const lapack_int* ldvl, double* vr,
+                         const lapack_int* ldvr, const lapack_int* mm, lapack_int* m, double* work,
+                         const lapack_int* lwork, lapack_int* info, std::size_t side_len, std::size_t howmny_len);
+
+namespace dynalist::solve {
+static_assert(std::is_same_v<lapack_int, int>, "RealSchurForm stores LAPACK integers as int");
+
+namespace detail {
 namespace {
 
 lapack_int to_int(Eigen::Index v) { return static_cast<lapack_int>(v); }
@@ -99,6 +110,12 @@ class LapackPencil final : public PencilOps {
     else
       return gemm<cplx>(true, chi, gemm<cplx>(false, f_, psi));
   }
+  // Hands M's factors on (the pencil cannot solve afterwards).
+  void release_factors(RealSchurForm& s) {
+    s.m_lu = std::move(lu_);
+    s.m_pivots = std::move(pivots_);
+    s.identity_rows = h_;
+  }
 
  private:
   const MatS& f_;
@@ -122,26 +139,74 @@ void check_geev(lapack_int info, const char* routine, const std::string& subject
   if (info > 0) throw NumericalError(subject, "the QR algorithm did not converge for the dynamic matrix");
 }
 
+// The real Schur form of the balanced D, by dgeev's steps: dgebal ('B': permute and scale),
+// dgehrd, dorghr, dhseqr with Schur vectors. d becomes T and is moved into s.t.
+void schur_of_balanced(Mat& d, RealSchurForm& s, Vec& wr, Vec& wi, const std::string& subject) {
+  const lapack_int n = to_int(d.rows());
+  s.balance = Vec(n);
+  check_info(LAPACKE_dgebal(LAPACK_COL_MAJOR, 'B', n, d.data(), n, &s.ilo, &s.ihi, s.balance.data()), "dgebal",
+             subject);
+  Vec tau(std::max<lapack_int>(1, n - 1));
+  check_info(LAPACKE_dgehrd(LAPACK_COL_MAJOR, n, s.ilo, s.ihi, d.data(), n, tau.data()), "dgehrd", subject);
+  s.q = d;
+  check_info(LAPACKE_dorghr(LAPACK_COL_MAJOR, n, s.ilo, s.ihi, s.q.data(), n, tau.data()), "dorghr", subject);
+  check_geev(LAPACKE_dhseqr(LAPACK_COL_MAJOR, 'S', 'V', n, s.ilo, s.ihi, d.data(), n, wr.data(), wi.data(), s.q.data(), n),
+             "dhseqr", subject);
+  s.t = std::move(d);
+}
+
 }  // namespace
 
 CMat transpose_times(const CMat& a, const CMat& b) { return gemm<cplx>(true, a, b); }
 
 EigenResult solve_real_lapack(const Mat& E, const Mat& F, const std::string& subject) {
   check_pencil(E, F, subject);
-  const LapackPencil<double> pencil(E, F, subject);
+  LapackPencil<double> pencil(E, F, subject);
   Mat d = dynamic_matrix(pencil, F, subject);
   const lapack_int n = to_int(d.rows());
   const cplx trace(d.trace(), 0);
+  auto schur = std::make_shared<RealSchurForm>();
   Vec wr(n), wi(n);
-  Mat vl(n, n), vr(n, n);
-  check_geev(LAPACKE_dgeev(LAPACK_COL_MAJOR, 'V', 'V', n, d.data(), n, wr.data(), wi.data(), vl.data(), n, vr.data(), n),
-             "dgeev", subject);
-  d.resize(0, 0);
+  schur_of_balanced(d, *schur, wr, wi, subject);
+  // Both vector sets from T, back-transformed by Q and then by the balancing, as dgeev does.
+  Mat vl = schur->q, vr = schur->q;
+  lapack_int used = 0, info = 0, query = -1;
+  double size = 0;
+  lapack_logical unused_select = 0;
+  dtrevc3_("B", "B", &unused_select, &n, schur->t.data(), &n, vl.data(), &n, vr.data(), &n, &n, &used, &size, &query,
+           &info, 1, 1);
+  check_info(info, "dtrevc3", subject);
+  Vec work(std::max<Eigen::Index>(1, static_cast<Eigen::Index>(size)));
+  const lapack_int lwork = to_int(work.size());
+  dtrevc3_("B", "B", &unused_select, &n, schur->t.data(), &n, vl.data(), &n, vr.data(), &n, &n, &used, work.data(),
+           &lwork, &info, 1, 1);
+  check_info(info, "dtrevc3", subject);
+  schur->balance_right(vr);
+  schur->balance_left(vl);
   CVec values(n);
   values.real() = wr;
   values.imag() = wi;
-  return finish_basis(pencil, std::move(values), unpack_real_vectors(wi, vr), unpack_real_vectors(wi, vl), trace, true,
-                      EigenBackend::lapack);
+  schur->eigenvalues = values;
+  EigenResult r = finish_basis(pencil, std::move(values), unpack_real_vectors(wi, vr), unpack_real_vectors(wi, vl),
+                               trace, true, EigenBackend::lapack);
+  pencil.release_factors(*schur);
+  r.schur = std::move(schur);
+  return r;
+}
+
+std::shared_ptr<const RealSchurForm> real_schur_form(const Mat& E, const Mat& F, const std::string& subject) {
+  check_pencil(E, F, subject);
+  LapackPencil<double> pencil(E, F, subject);
+  Mat d = dynamic_matrix(pencil, F, subject);
+  auto schur = std::make_shared<RealSchurForm>();
+  const Eigen::Index n = d.rows();
+  Vec wr(n), wi(n);
+  schur_of_balanced(d, *schur, wr, wi, subject);  // d is T now
+  schur->eigenvalues = CVec(n);
+  schur->eigenvalues.real() = wr;
+  schur->eigenvalues.imag() = wi;
+  pencil.release_factors(*schur);
+  return schur;
 }
 
 EigenResult solve_complex_lapack(const CMat& E, const CMat& F, const std::string& subject) {
@@ -158,4 +223,23 @@ EigenResult solve_complex_lapack(const CMat& E, const CMat& F, const std::string
   return finish_basis(pencil, std::move(values), std::move(right), std::move(left), trace, false, EigenBackend::lapack);
 }
 
-}  // namespace dynalist::solve::detail
+}  // namespace detail
+
+void RealSchurForm::balance_right(Mat& x) const {
+  const lapack_int n = static_cast<lapack_int>(x.rows());
+  LAPACKE_dgebak(LAPACK_COL_MAJOR, 'B', 'R', n, ilo, ihi, balance.data(), static_cast<lapack_int>(x.cols()), x.data(), n);
+}
+
+void RealSchurForm::balance_left(Mat& x) const {
+  const lapack_int n = static_cast<lapack_int>(x.rows());
+  LAPACKE_dgebak(LAPACK_COL_MAJOR, 'B', 'L', n, ilo, ihi, balance.data(), static_cast<lapack_int>(x.cols()), x.data(), n);
+}
+
+void RealSchurForm::solve_e_transposed(Mat& x) const {
+  const auto b = static_cast<lapack_int>(m_lu.rows());
+  if (b == 0 || x.cols() == 0) return;
+  LAPACKE_dgetrs(LAPACK_COL_MAJOR, 'T', b, static_cast<lapack_int>(x.cols()), m_lu.data(), b, m_pivots.data(),
+                 x.data() + identity_rows, static_cast<lapack_int>(x.rows()));
+}
+
+}  // namespace dynalist::solve

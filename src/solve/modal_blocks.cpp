@@ -1,9 +1,11 @@
 // Near-defective clusters as blocks (docs/theory.md "Near-defective clusters"). The blocks come
-// from one Schur form D = Q T Q^H of D = E^-1 F (dgees for a real D, zgees otherwise), not from the
-// computed eigenvectors, whose span is itself lost: per cluster, trsen moves its eigenvalues to the
-// top left, trsyl solves T11 X - X T22 = T12, and then
-//   (iW I - D)^-1 restricted to the cluster = Q1 (iW I - T11)^-1 [I  X] Q^H,
-// all backward stable, with no vector inverted.
+// from one Schur form B^-1 D B = Q T Q^H of D = E^-1 F, not from the computed eigenvectors, whose
+// span is itself lost. For a real D it is the one the LAPACK eigen solve computed on its way
+// (RealSchurForm, B its balancing), or the same steps here after an Eigen solve; for a complex D
+// zgees (B = I). Per cluster, trsen moves its eigenvalues to the top left, trsyl solves
+// T11 X - X T22 = T12, and then
+//   (iW I - D)^-1 restricted to the cluster = V (iW I - T11)^-1 W,  V = B Q1,  W = [I  X] Q^H B^-1,
+// all backward stable, with no vector inverted; the state forcing E^-1 g enters as (W E^-1) g.
 #include "dynalist/solve/modal_blocks.hpp"
 
 #define lapack_complex_float std::complex<float>
@@ -11,8 +13,10 @@
 #include <lapacke.h>
 
 #include <Eigen/LU>
+#include <Eigen/SparseCore>
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <numeric>
 #include <string>
 
@@ -41,20 +45,9 @@ std::vector<std::vector<int>> clusters_of(const CVec& lam, const std::vector<cha
 
 lapack_int to_int(Eigen::Index v) { return static_cast<lapack_int>(v); }
 
-// The real and complex LAPACK routines behind one name, so the Schur steps are written once. A
-// real D keeps its real Schur form (dgees: a quarter of zgees' work), where a conjugate pair sits in
-// one 2 x 2 block and dtrsen moves both members together.
-lapack_int gees(Mat& t, Mat& q, CVec& w) {
-  const lapack_int n = to_int(t.rows());
-  Vec wr(n), wi(n);
-  lapack_int sdim = 0;
-  const lapack_int info =
-      LAPACKE_dgees(LAPACK_COL_MAJOR, 'V', 'N', nullptr, n, t.data(), n, &sdim, wr.data(), wi.data(), q.data(), n);
-  w = CVec(n);
-  w.real() = wr;
-  w.imag() = wi;
-  return info;
-}
+// A complex D's Schur form (zgees). The reordering and Sylvester routines below have a real and a
+// complex version behind one name, so the cluster steps are written once: a real D keeps its real
+// Schur form, where a conjugate pair sits in one 2 x 2 block and dtrsen moves both members together.
 lapack_int gees(CMat& t, CMat& q, CVec& w) {
   const lapack_int n = to_int(t.rows());
   lapack_int sdim = 0;
@@ -87,22 +80,31 @@ lapack_int trsyl(lapack_int m, lapack_int rest, const cplx* t11, const cplx* t22
   return LAPACKE_ztrsyl(LAPACK_COL_MAJOR, 'N', 'N', -1, m, rest, t11, ldt, t22, ldt, c, m, scale);
 }
 
-// The Schur form of D, computed once for all clusters.
-template <class MatT>
-struct Schur {
-  MatT t, q;
+// The complex Schur form of D (B = I), computed once for all clusters.
+struct ComplexSchur {
+  CMat t, q;
   CVec w;  // its eigenvalues
 };
 
-template <class MatT>
-Schur<MatT> schur_of(const MatT& d) {
-  Schur<MatT> s{d, MatT(d.rows(), d.rows()), CVec()};
+ComplexSchur schur_of(const CMat& d) {
+  ComplexSchur s{d, CMat(d.rows(), d.rows()), CVec()};
   const lapack_int info = gees(s.t, s.q, s.w);
   if (info != 0)
     throw NumericalError(
         "system", "the Schur form for the near-defective modes did not converge (gees " + std::to_string(info) + ")");
   return s;
 }
+
+// What the blocks need of D's Schur form B^-1 D B = Q T Q^H and of E.
+template <class MatT>
+struct SchurSource {
+  const MatT& t;
+  const MatT& q;
+  const CVec& w;                                  // T's eigenvalues in its diagonal order
+  std::function<void(MatT&)> balance_right;       // columns x <- B x
+  std::function<void(MatT&)> balance_left;        // columns x <- B^-T x
+  std::function<void(MatT&)> solve_e_transposed;  // x <- E^-T x
+};
 
 // Schur eigenvalues that belong to the cluster: those whose nearest computed eigenvalue is a member
 // (the two solvers agree on a near-defective eigenvalue only to eps times its condition number).
@@ -154,15 +156,16 @@ std::vector<std::vector<int>> with_conjugates(const CVec& lam, const std::vector
   return out;
 }
 
+template <class MatT>
 struct SchurBlock {
-  CMat b, q1, left;  // T11 (m x m), Q1 (n x m), [I X] Q^H (m x n)
+  MatT b, v, z;  // T11 (m x m), V = B Q1 (n x m), Z = W E^-1 (m x n)
   bool ok = false;
 };
 
 template <class MatT>
-SchurBlock schur_block(const Schur<MatT>& schur, const std::vector<lapack_logical>& select, Eigen::Index m) {
+SchurBlock<MatT> schur_block(const SchurSource<MatT>& schur, const std::vector<lapack_logical>& select, Eigen::Index m) {
   const lapack_int n = to_int(schur.t.rows());
-  SchurBlock out;
+  SchurBlock<MatT> out;
   MatT t = schur.t, q = schur.q;
   lapack_int selected = 0;
   if (trsen(select, t, q, selected) != 0 || selected != m) return out;
@@ -175,22 +178,56 @@ SchurBlock schur_block(const Schur<MatT>& schur, const std::vector<lapack_logica
     if (info < 0 || !(scale > 0)) return out;
     x /= scale;  // info = 1: T11 and T22 share an eigenvalue to rounding; the checks below decide
   }
-  out.b = t.topLeftCorner(m, m).template cast<cplx>();
-  out.q1 = q.leftCols(m).template cast<cplx>();
-  MatT ix(m, n);
-  ix.leftCols(m).setIdentity();
-  ix.rightCols(rest) = x;
-  out.left = (ix * q.adjoint()).template cast<cplx>();
-  out.ok = out.b.allFinite() && out.left.allFinite();
+  out.b = t.topLeftCorner(m, m);
+  out.v = q.leftCols(m);
+  schur.balance_right(out.v);
+  // Z^T = E^-T W^T = E^-T B^-T conj(Q) [I  X]^T.
+  MatT zt = q.leftCols(m).conjugate();
+  if (rest > 0) zt.noalias() += q.rightCols(rest).conjugate() * x.transpose();
+  schur.balance_left(zt);
+  schur.solve_e_transposed(zt);
+  out.z = zt.transpose();
+  out.ok = out.b.allFinite() && out.v.allFinite() && out.z.allFinite();
   return out;
 }
 
-// One block per cluster from the Schur form of D (real or complex); d is D as complex for the checks.
+// a b for a complex a and a real or complex b, in real arithmetic when both are real.
 template <class MatT>
-void blocks_from_schur(const Schur<MatT>& schur, const std::vector<std::vector<int>>& clusters, const CVec& lam,
-                       const Vec& kappa, const CMat& d, const CMat& forcing, const CMat& to_u,
+CMat complex_times(const CMat& a, const MatT& b) {
+  if constexpr (std::is_same_v<MatT, Mat>) {
+    if (a.imag().isZero(0.0)) return (a.real() * b).template cast<cplx>();
+    CMat out(a.rows(), b.cols());
+    out.real() = a.real() * b;
+    out.imag() = a.imag() * b;
+    return out;
+  } else {
+    return a * b;
+  }
+}
+// a b for a real or complex a and a complex b.
+template <class MatT>
+CMat times_complex(const MatT& a, const CMat& b) {
+  if constexpr (std::is_same_v<MatT, Mat>) {
+    CMat out(a.rows(), b.cols());
+    out.real() = a * b.real();
+    out.imag() = a * b.imag();
+    return out;
+  } else {
+    return a * b;
+  }
+}
+
+// One block per cluster. The checks are backward errors of the pencil: F V = E V T11 and
+// Z F = T11 Z E, relative to ||F|| + ||E|| ||T11||, and the block's trace against the (well
+// conditioned) sum of the cluster's eigenvalues.
+template <class MatT>
+void blocks_from_schur(const SchurSource<MatT>& schur, const std::vector<std::vector<int>>& clusters, const CVec& lam,
+                       const Vec& kappa, const MatT& e_dense, const MatT& f_dense, const CMat& forcing, const CMat& to_u,
                        std::vector<std::string>& warnings, std::vector<ModalBlock>& blocks) {
-  const double d_norm = d.norm();
+  // E and F of a long train hold a few non-zeros per row: the checks cost O(nnz m), not O(n^2 m).
+  using SpMatT = Eigen::SparseMatrix<typename MatT::Scalar>;
+  const SpMatT e = e_dense.sparseView(), f = f_dense.sparseView();
+  const double e_norm = e_dense.norm(), f_norm = f_dense.norm();
   for (const std::vector<int>& cluster : clusters) {
     const auto m = static_cast<Eigen::Index>(cluster.size());
     std::vector<char> member(static_cast<std::size_t>(lam.size()), 0);
@@ -202,15 +239,13 @@ void blocks_from_schur(const Schur<MatT>& schur, const std::vector<std::vector<i
       scale = std::max(scale, std::abs(lam(k)));
       worst = std::max(worst, kappa(k));
     }
-    const SchurBlock sb = schur_block(schur, select_cluster(schur.w, lam, member), m);
-    // Checks: the block's trace is the (well-conditioned) sum of the cluster's
-    // eigenvalues, and the left and right bases are invariant: D Q1 = Q1 B and
-    // L D = B L.
+    const SchurBlock<MatT> sb = schur_block(schur, select_cluster(schur.w, lam, member), m);
     double residual = INFINITY, trace_error = INFINITY;
     if (sb.ok) {
-      residual = std::max((d * sb.q1 - sb.q1 * sb.b).norm(), (sb.left * d - sb.b * sb.left).norm() / sb.left.norm()) /
-                 std::max(d_norm, 1e-300);
-      trace_error = std::abs(sb.b.trace() - sum) / (static_cast<double>(m) * std::max(scale, 1e-300));
+      const double size = std::max(f_norm + e_norm * sb.b.norm(), 1e-300);
+      const MatT ev = e * sb.v, ze = sb.z * e, fv = f * sb.v, zf = sb.z * f;
+      residual = std::max((fv - ev * sb.b).norm() / (size * sb.v.norm()), (zf - sb.b * ze).norm() / (size * sb.z.norm()));
+      trace_error = std::abs(cplx(sb.b.trace()) - sum) / (static_cast<double>(m) * std::max(scale, 1e-300));
     }
     if (!(residual < 1e-10) || !(trace_error < 1e-8)) {
       warnings.push_back("modes " + one_based_list(cluster) + " are nearly defective (eigenvalue condition " +
@@ -221,9 +256,9 @@ void blocks_from_schur(const Schur<MatT>& schur, const std::vector<std::vector<i
     }
     ModalBlock block;
     block.modes = cluster;
-    block.matrix = sb.b;
-    block.u_basis = to_u * sb.q1;
-    block.projection = sb.left * forcing;
+    block.matrix = sb.b.template cast<cplx>();
+    block.u_basis = complex_times(to_u, sb.v);
+    block.projection = times_complex(sb.z, forcing);
     block.condition = worst;
     blocks.push_back(std::move(block));
   }
@@ -242,11 +277,12 @@ Vec eigenvalue_conditions(const CMat& E, const ModalBasis& basis) {
   return kappa;
 }
 
-std::vector<ModalBlock> near_defective_blocks(const CMat& E, const CMat& F, const ModalBasis& basis, const CMat& to_u,
+std::vector<ModalBlock> near_defective_blocks(const CMat& E, const CMat& F, const EigenResult& eigen, const CMat& to_u,
                                               const CMat& force_to_state, std::vector<std::string>& warnings,
                                               const ModalBlockOptions& options) {
+  const ModalBasis& basis = eigen.modes;
   const CVec& lam = basis.eigenvalues;
-  const Vec kappa = eigenvalue_conditions(E, basis);
+  const Vec kappa = eigen.conditions.size() == lam.size() ? eigen.conditions : eigenvalue_conditions(E, basis);
   std::vector<char> seed(static_cast<std::size_t>(kappa.size()), 0);
   for (Eigen::Index k = 0; k < kappa.size(); ++k)
     seed[static_cast<std::size_t>(k)] = !(kappa(k) <= options.condition_threshold);
@@ -257,17 +293,17 @@ std::vector<ModalBlock> near_defective_blocks(const CMat& E, const CMat& F, cons
 
   const bool real = E.imag().isZero(0.0) && F.imag().isZero(0.0);
   if (real) {
-    clusters = with_conjugates(lam, clusters);
-    const Eigen::PartialPivLU<Mat> e_lu(E.real());
-    const Mat d = e_lu.solve(F.real());
-    CMat forcing(force_to_state.rows(), force_to_state.cols());  // y' = D y + E^-1 g
-    forcing.real() = e_lu.solve(Mat(force_to_state.real()));
-    forcing.imag() = e_lu.solve(Mat(force_to_state.imag()));
-    blocks_from_schur(schur_of(d), clusters, lam, kappa, CMat(d.cast<cplx>()), forcing, to_u, warnings, blocks);
+    const Mat e = E.real(), f = F.real();
+    const std::shared_ptr<const RealSchurForm> s = eigen.schur ? eigen.schur : detail::real_schur_form(e, f, "system");
+    const SchurSource<Mat> source{s->t, s->q, s->eigenvalues, [&](Mat& x) { s->balance_right(x); },
+                                  [&](Mat& x) { s->balance_left(x); }, [&](Mat& x) { s->solve_e_transposed(x); }};
+    blocks_from_schur(source, with_conjugates(lam, clusters), lam, kappa, e, f, force_to_state, to_u, warnings, blocks);
   } else {
     const Eigen::PartialPivLU<CMat> e_lu(E);
-    const CMat d = e_lu.solve(F);
-    blocks_from_schur(schur_of(d), clusters, lam, kappa, d, e_lu.solve(force_to_state), to_u, warnings, blocks);
+    const ComplexSchur s = schur_of(e_lu.solve(F));
+    const auto same = [](CMat&) {};
+    const SchurSource<CMat> source{s.t, s.q, s.w, same, same, [&](CMat& x) { x = e_lu.transpose().solve(x); }};
+    blocks_from_schur(source, clusters, lam, kappa, E, F, force_to_state, to_u, warnings, blocks);
   }
   return blocks;
 }

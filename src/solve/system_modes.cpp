@@ -93,13 +93,14 @@ ModalData system_modal_data(const SystemModel& system, const SystemModes& modes,
   md.eigenvalues = basis.eigenvalues;
   md.u_vectors = modes.u_vectors;
   md.force_projection = modal_projection(basis, system.E, system.force_to_state, "system");
-  md.blocks = near_defective_blocks(system.E, system.F, basis, system.to_u, system.force_to_state, warnings);
+  md.blocks = near_defective_blocks(system.E, system.F, modes.eigen, system.to_u, system.force_to_state, warnings);
   return md;
 }
 
 SystemModes solve_system(const SystemModel& system, const EigenOptions& options) {
   SystemModes out = system_modes(system, options);
   out.modal = system_modal_data(system, out, out.eigen.warnings);
+  out.eigen.schur.reset();  // only the blocks need the Schur form
   return out;
 }
 

@@ -3,6 +3,7 @@
 // by increasing |lambda| with the negative-imaginary member of a pair first, and the 1976 program's
 // orthogonality check chi^T E D psi.
 #pragma once
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -25,8 +26,31 @@ struct ModalBasis {
   CMat left;         // state dim x m  (chi), chi^T E psi = I
 };
 
+// The real Schur form of the balanced dynamic matrix, as the LAPACK backend computes it for a real
+// system on its way to the eigenvectors, kept for the near-defective blocks (modal_blocks.hpp) so
+// that they need neither a second Schur form nor a second factorisation of E:
+//   D = B Q T Q^T B^-1,  B = dgebal's permutation and diagonal scaling,
+//   E = blockdiag(I_h, M) with M's LU factors (h = 0: M is all of E).
+struct RealSchurForm {
+  Mat t, q;            // T upper quasi-triangular (2 x 2 blocks for conjugate pairs), Q orthogonal
+  CVec eigenvalues;    // T's eigenvalues in its diagonal order
+  Vec balance;         // dgebal's SCALE, with ilo and ihi (1-based) as dgebal returns them
+  int ilo = 1, ihi = 0;
+  Mat m_lu;            // getrf of M, with its pivots
+  std::vector<int> m_pivots;
+  Eigen::Index identity_rows = 0;
+
+  void balance_right(Mat& x) const;       // columns x <- B x: right vectors of B^-1 D B to D's
+  void balance_left(Mat& x) const;        // columns x <- B^-T x: left vectors likewise
+  void solve_e_transposed(Mat& x) const;  // x <- E^-T x
+};
+
 struct EigenResult {
   ModalBasis modes;
+  // kappa_k = ||E^T chi_k|| ||psi_k|| / |chi_k^T E psi_k|, each mode's eigenvalue condition number
+  // (1 for a normal D): how much of the modal sum a mode's term can cancel.
+  Vec conditions;
+  std::shared_ptr<const RealSchurForm> schur;  // the LAPACK backend's, for a real system; else empty
   cplx trace{0, 0};           // trace of D (must equal the sum of eigenvalues)
   bool diagonalizes = false;  // chi^T E D psi is diagonal within kOrthogonalityTolerance
   // max over i != j of |X_ij| / max(|lambda_i|, |lambda_j|, tolerance * max|lambda|), X = chi^T E D psi.

@@ -25,15 +25,15 @@ struct ModalBlockOptions {
 };
 
 // Eigenvalue condition numbers ||E^T chi_k|| ||psi_k|| / |chi_k^T E psi_k| (1
-// for a normal D).
+// for a normal D), by one product with E: the second method beside EigenResult::conditions.
 Vec eigenvalue_conditions(const CMat& E, const ModalBasis& basis);
 
-// The blocks for E x' = F x with modes `basis`; to_u maps the state to u and
-// force_to_state maps F_u to the state forcing. A cluster whose refined
-// subspace fails its checks (trace of the block against the sum of its
-// eigenvalues, residual of F U = E U B) is left as separate modes and named in
-// `warnings`.
-std::vector<ModalBlock> near_defective_blocks(const CMat& E, const CMat& F, const ModalBasis& basis, const CMat& to_u,
+// The blocks for E x' = F x with the modes of `eigen` (its condition numbers and, for a real system
+// the LAPACK backend solved, its Schur form: nothing of O(n^3) is computed twice); to_u maps the
+// state to u and force_to_state maps F_u to the state forcing. A cluster whose refined subspace
+// fails its checks (trace of the block against the sum of its eigenvalues, the backward errors of
+// F V = E V B and Z F = B Z E) is left as separate modes and named in `warnings`.
+std::vector<ModalBlock> near_defective_blocks(const CMat& E, const CMat& F, const EigenResult& eigen, const CMat& to_u,
                                               const CMat& force_to_state, std::vector<std::string>& warnings,
                                               const ModalBlockOptions& options = {});
 

@@ -73,7 +73,7 @@ ModalData modal_data(const Sys& sys, const EigenResult& r, bool with_blocks, std
   md.u_vectors = r.modes.right;                    // to_u = I
   md.force_projection = r.modes.left.transpose();  // chi^T E psi = I, force_to_state = I
   if (with_blocks)
-    md.blocks = near_defective_blocks(sys.e, sys.f, r.modes, CMat::Identity(n, n), CMat::Identity(n, n), warnings);
+    md.blocks = near_defective_blocks(sys.e, sys.f, r, CMat::Identity(n, n), CMat::Identity(n, n), warnings);
   return md;
 }
 
@@ -121,7 +121,7 @@ TEST(ModalBlocks, NearDefectivePairsBecomeBlocksWithTheirEigenvalueSums) {
   EXPECT_GT(kappa.maxCoeff(), 1e6);
   std::vector<std::string> warnings;
   const auto blocks =
-      near_defective_blocks(sys.e, sys.f, r.modes, CMat::Identity(8, 8), CMat::Identity(8, 8), warnings);
+      near_defective_blocks(sys.e, sys.f, r, CMat::Identity(8, 8), CMat::Identity(8, 8), warnings);
   EXPECT_TRUE(warnings.empty());
   ASSERT_EQ(blocks.size(), 2u);
   std::vector<char> seen(8, 0);
@@ -146,7 +146,7 @@ TEST(ModalBlocks, WellSeparatedModesNeedNoBlock) {
   const EigenResult r = solve_complex(sys.e, sys.f, "test");
   std::vector<std::string> warnings;
   EXPECT_TRUE(
-      near_defective_blocks(sys.e, sys.f, r.modes, CMat::Identity(8, 8), CMat::Identity(8, 8), warnings).empty());
+      near_defective_blocks(sys.e, sys.f, r, CMat::Identity(8, 8), CMat::Identity(8, 8), warnings).empty());
 }
 
 TEST(ModalBlocks, BlockedModalResponseEqualsTheResolventWhereThePlainSumDoesNot) {
@@ -193,6 +193,82 @@ TEST(ModalBlocks, RealSystemKeepsEachClusterWithItsMirrorInOneRealBlock) {
   EXPECT_LT(blocked, 1e-12) << "plain sum: " << plain;
 }
 
+// The eigen solve's condition numbers (from E^T chi before its last solve, O(n^2)) against the
+// direct product of eigenvalue_conditions, for each backend and a near-defective case.
+TEST(ModalBlocks, SolveConditionNumbersEqualTheDirectProduct) {
+  const NearDefective complex_sys(1e-14);
+  const RealNearDefective real_sys(1e-14);
+  Mat a = Mat::Random(12, 12);
+  const Mat mass = Mat(Vec::LinSpaced(12, 1.0, 4.0).asDiagonal());
+  std::vector<std::pair<EigenResult, CMat>> cases;
+  cases.emplace_back(solve_complex(complex_sys.e, complex_sys.f, "test"), complex_sys.e);
+  cases.emplace_back(solve_real(real_sys.e.real(), real_sys.f.real(), "test"), real_sys.e);
+  for (EigenBackend backend : {EigenBackend::eigen, EigenBackend::lapack}) {
+    EigenOptions o;
+    o.backend = backend;
+    cases.emplace_back(solve_real(mass, a, "test", o), mass.cast<cplx>());
+  }
+  for (const auto& [r, e] : cases) {
+    const Vec direct = eigenvalue_conditions(e, r.modes);
+    ASSERT_EQ(r.conditions.size(), direct.size());
+    for (Eigen::Index k = 0; k < direct.size(); ++k)
+      EXPECT_NEAR(r.conditions(k), direct(k), 1e-6 * direct(k)) << "mode " << k + 1;
+  }
+}
+
+// The LAPACK backend's kept Schur form: Q orthogonal, T quasi-upper-triangular with the solve's
+// eigenvalues, B Q T Q^T B^-1 = E^-1 F, and its E^-T solve undoes E^T.
+TEST(ModalBlocks, KeptSchurFormReproducesTheDynamicMatrix) {
+  const int n = 40;
+  std::mt19937 gen(11);
+  std::uniform_real_distribution<double> u(-1, 1);
+  Mat e = Mat::Identity(n, n), f(n, n);
+  for (int r = 0; r < n; ++r)
+    for (int c = 0; c < n; ++c) f(r, c) = u(gen) * std::pow(10.0, (r - c) / 10.0);  // badly scaled: dgebal scales
+  for (int r = n / 2; r < n; ++r)
+    for (int c = n / 2; c < n; ++c) e(r, c) = (r == c ? 3.0 : 0.1 * u(gen));
+  EigenOptions o;
+  o.backend = EigenBackend::lapack;
+  const EigenResult r = solve_real(e, f, "test", o);
+  ASSERT_TRUE(r.schur);
+  const RealSchurForm& s = *r.schur;
+  EXPECT_EQ(s.identity_rows, n / 2);
+  EXPECT_LT((s.q.transpose() * s.q - Mat::Identity(n, n)).norm(), 1e-12);
+  for (int c = 0; c < n; ++c)
+    for (int row = c + 2; row < n; ++row) EXPECT_EQ(s.t(row, c), 0.0);
+  Mat x = s.q * s.t * s.q.transpose();
+  Mat xt = x.transpose();
+  s.balance_left(xt);  // B^-T X^T
+  Mat d = xt.transpose();
+  s.balance_right(d);  // B X B^-1
+  const Mat exact = e.partialPivLu().solve(f);
+  EXPECT_LT((d - exact).norm(), 1e-11 * exact.norm());
+  Mat probe = Mat::Random(n, 3);
+  Mat solved = probe;
+  s.solve_e_transposed(solved);
+  EXPECT_LT((e.transpose() * solved - probe).norm(), 1e-12 * probe.norm());
+  for (Eigen::Index k = 0; k < r.modes.eigenvalues.size(); ++k)
+    EXPECT_LT((s.eigenvalues.array() - r.modes.eigenvalues(k)).abs().minCoeff(), 1e-12 * exact.norm());
+}
+
+// Without a kept Schur form (an Eigen solve) the blocks take the same steps on their own.
+TEST(ModalBlocks, BlocksWithoutAKeptSchurFormAgree) {
+  const RealNearDefective sys(1e-14);
+  const EigenResult kept = solve_real(sys.e.real(), sys.f.real(), "test");
+  ASSERT_TRUE(kept.schur);
+  EigenResult own = kept;
+  own.schur.reset();
+  std::vector<std::string> warnings;
+  const ModalData a = modal_data(sys, kept, true, warnings), b = modal_data(sys, own, true, warnings);
+  EXPECT_TRUE(warnings.empty());
+  ASSERT_EQ(a.blocks.size(), b.blocks.size());
+  for (std::size_t k = 0; k < a.blocks.size(); ++k) {
+    EXPECT_EQ(a.blocks[k].modes, b.blocks[k].modes);
+    EXPECT_LT(std::abs(a.blocks[k].matrix.trace() - b.blocks[k].matrix.trace()), 1e-12 * a.blocks[k].matrix.norm());
+  }
+  EXPECT_LT(modal_error(sys, b), 1e-12);
+}
+
 // A block must reproduce its cluster: eigenvalues that do not belong to F (a basis from another
 // model) fail the trace check, and the cluster is reported and left as separate modes (W-024).
 TEST(ModalBlocks, UnseparableClusterIsReportedAndLeftAsModes) {
@@ -203,7 +279,7 @@ TEST(ModalBlocks, UnseparableClusterIsReportedAndLeftAsModes) {
     if (kappa(k) > 1e5) r.modes.eigenvalues(k) += cplx(1e-3, 0);
   std::vector<std::string> warnings;
   EXPECT_TRUE(
-      near_defective_blocks(sys.e, sys.f, r.modes, CMat::Identity(8, 8), CMat::Identity(8, 8), warnings).empty());
+      near_defective_blocks(sys.e, sys.f, r, CMat::Identity(8, 8), CMat::Identity(8, 8), warnings).empty());
   ASSERT_EQ(warnings.size(), 2u);
   EXPECT_EQ(warnings[0].rfind("modes ", 0), 0u) << warnings[0];
   EXPECT_NE(warnings[0].find("are nearly defective (eigenvalue condition "), std::string::npos) << warnings[0];
