@@ -94,6 +94,8 @@ endfunction()
 
 find_package(Threads REQUIRED)
 dynalist_stage(core DEPS Eigen3::Eigen Threads::Threads)
+# core sets the BLAS thread count (dynalist/core/blas_threads.hpp).
+target_link_libraries(dynalist_core PRIVATE ${OPENBLAS_LIBRARY})
 dynalist_stage(deck DEPS dynalist_core)
 dynalist_stage(model DEPS dynalist_core dynalist_deck)
 dynalist_stage(solve DEPS dynalist_core dynalist_model)

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "dynalist/cli/memory_estimate.hpp"
 #include "dynalist/cli/size_guards.hpp"
 #include "dynalist/cli/strict_limits.hpp"
 #include "dynalist/datafile/tapes.hpp"
@@ -87,6 +88,9 @@ void check_deck(const deck::Deck& deck, const Options& options, datafile::FileSy
     if (c.ntype < 1 || c.ntype > 4) return;  // NTYPE=5: normal termination
     const deck::GroupValues& g = *c.group;
     if (c.ntype == 1) {
+      // Before the component is built (its matrices are allocated). Segment 3's estimate needs the
+      // components' modes, which --check does not compute: it is the run's.
+      check_memory(segment1_memory(g), memory_limit(options.max_memory));
       Diagnostics ignored;  // warnings of the model are the run's to give
       model::CaseComponent built = model::build_component(c, ignored, options.limits);
       if (c.start.integer("NEWTAP") == 0) cdf = KnownFile{};

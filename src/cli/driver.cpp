@@ -1,5 +1,9 @@
 #include "dynalist/cli/driver.hpp"
 
+#include <new>
+#include <string>
+
+#include "dynalist/cli/memory_estimate.hpp"
 #include "dynalist/cli/size_guards.hpp"
 #include "dynalist/cli/stage_times.hpp"
 #include "dynalist/cli/strict_limits.hpp"
@@ -41,20 +45,28 @@ void run_cases(RunContext& ctx, const std::function<void()>& after_case) {
     if (c.ntype >= 1 && c.ntype <= 4) progress_stage(ctx, static_cast<int>(c.ntype));
     check_size_limits(c, ctx.options.limits);
     if (ctx.options.strict_limits) check_legacy_limits(c);
-    switch (c.ntype) {
-      case 1: {
-        const StageTimes::Scope t(stage_times(), "Segment 1");
-        run_segment1(ctx, c);
-        break;
+    if (c.ntype == 1 && c.group) check_memory(segment1_memory(*c.group), memory_limit(ctx.options.max_memory));
+    if (c.ntype < 1 || c.ntype > 4) return;  // NTYPE=5: normal termination
+    try {
+      switch (c.ntype) {
+        case 1: {
+          const StageTimes::Scope t(stage_times(), "Segment 1");
+          run_segment1(ctx, c);
+          break;
+        }
+        case 2: run_segment2(ctx, c); break;
+        case 3: run_segment3(ctx, c); break;
+        default: {
+          const StageTimes::Scope t(stage_times(), "Segment 4");
+          run_segment4(ctx, c);
+          break;
+        }
       }
-      case 2: run_segment2(ctx, c); break;
-      case 3: run_segment3(ctx, c); break;
-      case 4: {
-        const StageTimes::Scope t(stage_times(), "Segment 4");
-        run_segment4(ctx, c);
-        break;
-      }
-      default: return;  // NTYPE=5: normal termination
+    } catch (const std::bad_alloc&) {
+      // The case's memory was freed by the unwinding: the message can be built.
+      throw NumericalError("case " + std::to_string(ctx.case_number),
+                           "out of memory in Segment " + std::to_string(c.ntype) +
+                               " (the model needs more memory than the machine or the process's limits give)");
     }
     if (after_case) after_case();
   }

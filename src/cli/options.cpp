@@ -1,7 +1,9 @@
 #include "dynalist/cli/options.hpp"
 
 #include <filesystem>
+#include <optional>
 
+#include "dynalist/core/memory.hpp"
 #include "option_table.hpp"
 
 namespace dynalist::cli {
@@ -42,6 +44,12 @@ options:
                            eigenvalues (default 0 = none; a conjugate pair counts as two)
   --max-size N             raise the size guards to at least N (defaults: 100000 per dimension,
                            1000000 for NFREQ and NTIME, 100000 for NFOUR)
+  --max-memory SIZE        refuse a case whose dense matrices need more than SIZE (512M, 4G,
+                           bytes; default the lower of physical memory and the address-space
+                           limit, ulimit -v); the estimate is made before anything is allocated
+  --threads N              threads for the work above the BLAS (Segment 4's frequencies;
+                           default every core); the BLAS runs on one thread, so the results
+                           are the same bytes for any N and any OPENBLAS_NUM_THREADS
   --no-echo                do not echo the input cards at the top of the listing
   --quiet                  no progress on standard error (otherwise work that takes more than
                            a second shows its segment and case and "frequency k of N")
@@ -95,6 +103,14 @@ ParsedOptions parse_options(const std::vector<std::string>& args) {
                          least_damped_given = true;
                        }),
           whole_number({"--max-size"}, 1, 1e15, "positive whole number", [&](long n) { raise_limits(o.limits, n); }),
+          whole({"--threads"}, o.threads, 1, 1e6, "positive whole number"),
+          {{"--max-memory"}, true,
+           [&](const std::string& name, const std::string& v) {
+             const std::optional<double> bytes = core::parse_size(v);
+             if (!bytes) return name + " needs a size such as 512M or 4G, not '" + v + "'";
+             o.max_memory = *bytes;
+             return std::string();
+           }},
       },
       [&](const std::string& a) {
         if (!o.deck.empty()) return "only one deck may be given ('" + o.deck + "' and '" + a + "')";

@@ -23,6 +23,7 @@
 #include "dynalist/cli/sweep.hpp"
 #include "dynalist/cli/text_file.hpp"
 #include "dynalist/cli/train_deck_command.hpp"
+#include "dynalist/core/blas_threads.hpp"
 #include "dynalist/report/check_echo.hpp"
 
 namespace dynalist::cli {
@@ -41,6 +42,8 @@ nlohmann::json diagnostics_json(const Diagnostics& diags) {
 }  // namespace
 
 int run(int argc, char** argv, std::ostream& out, std::ostream& err) {
+  // Every command's BLAS calls on one thread: the same bytes for any OPENBLAS_NUM_THREADS.
+  const core::ScopedBlasThreads blas(core::kBlasThreads);
   std::vector<std::string> args(argv + 1, argv + argc);
   if (!args.empty() && args.front() == "sweep")  // `dynalist sweep ...` (src/cli/sweep_command.cpp)
     return run_sweep_command(std::vector<std::string>(args.begin() + 1, args.end()), out, err);

@@ -3,6 +3,7 @@
 #include <optional>
 
 #include "dynalist/cli/driver.hpp"
+#include "dynalist/cli/memory_estimate.hpp"
 #include "dynalist/cli/stage_times.hpp"
 #include "dynalist/cli/strict_limits.hpp"
 #include "dynalist/request/syn_request.hpp"
@@ -94,6 +95,7 @@ void run_segment3(RunContext& ctx, const deck::Case& c) {
     run_sparse(ctx, c, syn, cdf);
     return;
   }
+  check_memory(segment3_memory(*c.group, syn, cdf.components), memory_limit(ctx.options.max_memory));
   std::optional<StageTimes::Scope> time(std::in_place, stage_times(), "synthesis");
   progress_stage(ctx, 3, "synthesis");
   solve::SystemModel system = solve::synthesize(cdf.components, syn.input);

@@ -2,6 +2,7 @@
 #include "dynalist/cli/driver.hpp"
 #include "dynalist/request/shake_request.hpp"
 #include "dynalist/cli/strict_limits.hpp"
+#include "dynalist/core/parallel.hpp"
 #include "dynalist/report/json_response.hpp"
 #include "dynalist/report/segment4_listing.hpp"
 #include "dynalist/solve/response.hpp"
@@ -53,7 +54,8 @@ void run_segment4(RunContext& ctx, const deck::Case& c) {
   // A sparse-path M.D.F. holds no modes: the direct method is the only correct one.
   const bool automatic_direct = solve::holds_assembled_only(mdf) && ctx.options.response_method != solve::ResponseMethod::direct;
   shake.request.method = solve::effective_method(mdf, shake.request.method);
-  solve::ResponseResult result = solve::compute_response(mdf, shake.request, ctx.progress);
+  solve::ResponseResult result = solve::compute_response(
+      mdf, shake.request, ctx.progress, ctx.options.threads > 0 ? ctx.options.threads : core::default_threads());
   for (const auto& w : result.warnings) ctx.diags.warn("system", w);
   solve::check_finite(result, "case " + std::to_string(ctx.case_number));
 

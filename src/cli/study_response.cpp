@@ -8,6 +8,7 @@
 
 #include "dynalist/cli/sweep.hpp"
 #include "dynalist/core/error.hpp"
+#include "dynalist/core/format.hpp"
 #include "dynalist/request/shake_request.hpp"
 #include "dynalist/request/sweep_parameters.hpp"
 #include "dynalist/solve/response.hpp"
@@ -101,6 +102,7 @@ std::vector<double> response_rms(const std::vector<deck::Case>& cases, double v,
   shake.request.look.clear();
   for (int u : look) shake.request.look.push_back(u - 1);
   const solve::ResponseResult result = solve::compute_response(mdf, shake.request);
+  solve::check_finite(result, "case " + std::to_string(k + 1) + " at velocity " + format_double("%.6g", v));
   std::vector<double> rms;
   if (rms_kind(at[k]) == "psd")
     for (const solve::PsdCurve& c : result.psd) rms.push_back(c.rms);

@@ -143,8 +143,13 @@ double read_component_name(const deck::GroupValues& compo) {
   const double name = compo.real("COMNAM");
   const SourceLoc loc = compo.loc_of("COMNAM");
   if (!std::isfinite(name)) throw InputError(loc, "COMNAM is not a finite number");
-  const std::string given = "COMNAM = " + format_double("%.15g", name);
-  // F6.2 holds -99.99 .. 999.99: in hundredths, -9999 .. 99999 after rounding.
+  check_component_name(name, loc, "COMNAM");
+  return name;
+}
+
+void check_component_name(double name, const SourceLoc& loc, const std::string& what) {
+  const std::string given = what + " = " + format_double("%.15g", name);
+  // F6.2 holds -99.99 .. 999.99: in hundredths, -9999 .. 99999 after rounding (NaN is outside).
   const double hundredths = name * 100.0;
   if (!(hundredths > -9999.5 && hundredths < 99999.5))
     throw InputError(loc, given + " is outside the component name format F6.2 (-99.99 to 999.99): it would print as ******");
@@ -154,7 +159,6 @@ double read_component_name(const deck::GroupValues& compo) {
   if (std::abs(hundredths - k) > 2 * DBL_EPSILON * std::abs(k))
     throw InputError(loc, given + " has more than two decimals: it prints as " + component_name(name) +
                               " (F6.2), and names are told apart by those two decimals");
-  return name;
 }
 
 ComponentModel build_direct(const deck::GroupValues& compo, const deck::GroupValues* update, Diagnostics& diags,

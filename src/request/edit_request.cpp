@@ -3,6 +3,8 @@
 
 #include <string>
 
+#include "dynalist/model/builders.hpp"
+
 namespace dynalist::request {
 namespace {
 
@@ -23,6 +25,7 @@ EditRequest read_edit(const deck::GroupValues& editt, const std::vector<solve::C
   EditRequest out;
   const double del = editt.real("DELETE");
   if (del != 0.0) {
+    model::check_component_name(del, editt.loc_of("DELETE"), "DELETE");
     if (const std::string why = solve::check_delete(cdf, del); !why.empty()) throw InputError(editt.loc_of("DELETE"), why);
     if (editt.has("NMODE2") || editt.has("MODES"))
       diags.warn(editt.loc_of(editt.has("NMODE2") ? "NMODE2" : "MODES"),

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "dynalist/core/error.hpp"
+#include "dynalist/model/builders.hpp"
 #include "dynalist/model/component.hpp"
 
 namespace dynalist::request {
@@ -38,6 +39,7 @@ void check_syn_counts(const deck::GroupValues& syn) {
   const long ncomp = syn.integer("NCOMP");
   if (ncomp < 1) throw InputError(syn.loc_of("NCOMP"), "NCOMP = " + std::to_string(ncomp) + ": at least one component must be assembled");
   check_count(syn, "NCOMP", ncomp, "PRENAM");
+  for (long i = 1; i <= ncomp; ++i) model::check_component_name(syn.real("PRENAM", i), syn.loc_of("PRENAM", i), sub("PRENAM", i));
   const long nrowg = syn.integer("NROWG");
   if (nrowg < 0) throw InputError(syn.loc_of("NROWG"), "NROWG = " + std::to_string(nrowg) + " must not be negative");
   check_count(syn, "NROWG", nrowg, "KDEP");

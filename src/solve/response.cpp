@@ -5,10 +5,14 @@
 #include "dynalist/solve/response.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <memory>
+#include <mutex>
 #include <numbers>
 
 #include "dynalist/core/error.hpp"
+#include "dynalist/core/parallel.hpp"
 #include "dynalist/solve/sparse_direct.hpp"
 #include "dynalist/solve/synthesis.hpp"
 
@@ -264,6 +268,49 @@ class LookResponse {
   ComplexSparseLu lu_{kSubject};
 };
 
+// The response at every omega (one column each) on up to `threads` workers. A direct solve
+// factors into its LookResponse's own members, so each worker borrows a LookResponse of its own
+// (`first`, then copies built like it); every frequency is computed whole by one worker, so the
+// columns are the same bits for any thread count. Reports each finished frequency as `what`.
+CMat responses_at(const std::vector<double>& omegas, LookResponse& first, const ModalData& mdf, const ResponseRequest& rq,
+                  int threads, core::Progress& progress, const char* what) {
+  CMat u(static_cast<Eigen::Index>(rq.look.size()), static_cast<Eigen::Index>(omegas.size()));
+  std::mutex pool_mutex;
+  std::vector<LookResponse*> idle{&first};
+  std::vector<std::unique_ptr<LookResponse>> spares;
+  std::atomic<long> done{0};
+  const auto total = static_cast<long>(omegas.size());
+  core::parallel_for(omegas.size(), threads, [&](std::size_t k) {
+    LookResponse* look = nullptr;
+    {
+      std::lock_guard<std::mutex> lock(pool_mutex);
+      if (!idle.empty()) {
+        look = idle.back();
+        idle.pop_back();
+      }
+    }
+    if (!look) {
+      ResponseResult notes;  // a copy's warnings repeat the first one's
+      auto fresh = std::make_unique<LookResponse>(mdf, rq, notes);
+      std::lock_guard<std::mutex> lock(pool_mutex);
+      spares.push_back(std::move(fresh));
+      look = spares.back().get();
+    }
+    struct GiveBack {
+      std::mutex& m;
+      std::vector<LookResponse*>& idle;
+      LookResponse* look;
+      ~GiveBack() {
+        std::lock_guard<std::mutex> lock(m);
+        idle.push_back(look);
+      }
+    } give_back{pool_mutex, idle, look};
+    u.col(static_cast<Eigen::Index>(k)) = look->at(omegas[k]);
+    progress.step(what, ++done, total);
+  });
+  return u;
+}
+
 }  // namespace
 
 Vec frequency_grid(double omin, double omax, int nfreq) {
@@ -306,7 +353,7 @@ ResponseMethod effective_method(const ModalData& mdf, ResponseMethod requested) 
   return holds_assembled_only(mdf) ? ResponseMethod::direct : requested;
 }
 
-ResponseResult compute_response(const ModalData& mdf, const ResponseRequest& rq, core::Progress& progress) {
+ResponseResult compute_response(const ModalData& mdf, const ResponseRequest& rq, core::Progress& progress, int threads) {
   check_request(mdf, rq);
   ResponseResult result;
   LookResponse look(mdf, rq, result);
@@ -315,11 +362,9 @@ ResponseResult compute_response(const ModalData& mdf, const ResponseRequest& rq,
 
   if (rq.nfreq > 0) {
     const Vec f = frequency_grid(rq.omin, rq.omax, rq.nfreq);
-    CMat u(static_cast<Eigen::Index>(nl), f.size());
-    for (Eigen::Index k = 0; k < f.size(); ++k) {
-      u.col(k) = look.at(kTwoPi * f(k));
-      progress.step("frequency", static_cast<long>(k) + 1, static_cast<long>(f.size()));
-    }
+    std::vector<double> omegas(static_cast<std::size_t>(f.size()));
+    for (Eigen::Index k = 0; k < f.size(); ++k) omegas[static_cast<std::size_t>(k)] = kTwoPi * f(k);
+    const CMat u = responses_at(omegas, look, mdf, rq, threads, progress, "frequency");
     for (std::size_t i = 0; i < nl; ++i) {
       const auto ii = static_cast<Eigen::Index>(i);
       result.frequency.push_back({rq.look[i], f, u.row(ii).transpose()});
@@ -379,10 +424,9 @@ ResponseResult compute_response(const ModalData& mdf, const ResponseRequest& rq,
             "stiffness): its static response is unbounded and is left out of "
             "the periodic response");
     }
-    for (int n = 1; n <= rq.nfour; ++n) {
-      h.col(n) = look.at(n * w0);
-      progress.step("harmonic", n, rq.nfour);
-    }
+    std::vector<double> harmonics(static_cast<std::size_t>(rq.nfour));
+    for (int n = 1; n <= rq.nfour; ++n) harmonics[static_cast<std::size_t>(n - 1)] = n * w0;
+    h.rightCols(rq.nfour) = responses_at(harmonics, look, mdf, rq, threads, progress, "harmonic");
     for (std::size_t i = 0; i < nl; ++i)
       result.periodic.push_back(
           sample_series(respond(input, h.row(static_cast<Eigen::Index>(i)).transpose()), rq.period, rq.look[i]));

@@ -36,6 +36,8 @@ struct Options {
   SystemMethod system_method = SystemMethod::dense;  // --system-method
   int least_damped = kDefaultLeastDamped;            // --least-damped K (sparse mode; 0 = none)
   SizeLimits limits;             // --max-size N raises the guards
+  int threads = 0;               // --threads N: workers above the BLAS (0 = every core)
+  double max_memory = 0;         // --max-memory SIZE in bytes (0: the machine's, core::available_memory)
   bool show_help = false, show_version = false;
 };
 

@@ -22,6 +22,11 @@ namespace dynalist::model {
 // rounding) and a non-finite one.
 double read_component_name(const deck::GroupValues& compo);
 
+// The same rule for any value that names a component (COMNAM, SYN's PRENAM(i), EDITT's DELETE):
+// throws InputError at `loc`, with the value given as `what` ("PRENAM(2) = 1e+300"), for a value
+// outside F6.2 (a non-finite one too) or with more than two decimals.
+void check_component_name(double name, const SourceLoc& loc, const std::string& what);
+
 // IGEN=0: AMASS, DAMP, STIFF, PHI from COMPO; ISYMM/ISYMC/ISYMK mirror the upper triangle;
 // NEWDAT=1 applies UPDATE (recorded in ComponentModel::updates). NU, NCON, NFREE and
 // NCON+NFREE are held to limits.max_dimension (the --max-size guard). A free mass term out of

@@ -14,8 +14,9 @@ struct SynRequest {
   std::vector<double> names;  // PRENAM, assembly order
 };
 
-// NCOMP >= 1 with NCOMP PRENAM entries, NROWG >= 0 with NROWG KDEP entries: what needs no
-// component data file (syn_request checks these first).
+// NCOMP >= 1 with NCOMP PRENAM entries, each a component name (model::check_component_name),
+// NROWG >= 0 with NROWG KDEP entries: what needs no component data file (syn_request checks
+// these first).
 void check_syn_counts(const deck::GroupValues& syn);
 // Every PRENAM entry names a component of `on_file` (the names on the C.D.F., in file order).
 void check_syn_names(const deck::GroupValues& syn, const std::vector<double>& on_file);

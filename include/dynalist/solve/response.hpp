@@ -116,11 +116,13 @@ bool holds_assembled_only(const ModalData& mdf);
 // The method compute_response uses: direct for holds_assembled_only, else the requested one.
 ResponseMethod effective_method(const ModalData& mdf, ResponseMethod requested);
 
-// Throws NumericalError for a singular direct solve; warns (in result) for a singular
-// static-correction stiffness and skips the correction. Reports each frequency of the grid and
-// each harmonic to progress.
+// Throws NumericalError for a singular direct solve (at the lowest failing frequency, whatever
+// the thread count); warns (in result) for a singular static-correction stiffness and skips the
+// correction. Reports each frequency of the grid and each harmonic to progress. The frequencies
+// and harmonics are spread over `threads` workers (core::parallel_for), each solving whole
+// frequencies: the result is the same bits for any thread count.
 ResponseResult compute_response(const ModalData& mdf, const ResponseRequest& request,
-                                core::Progress& progress = core::no_progress());
+                                core::Progress& progress = core::no_progress(), int threads = 1);
 
 // The last guard before a result is printed: throws NumericalError(subject, "the <quantity> at
 // coordinate <u> is not finite") for the first NaN or infinity among the curves, their input

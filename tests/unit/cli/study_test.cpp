@@ -191,6 +191,26 @@ TEST(StudyCommand, ALatinOneTitleIsWrittenWithAReplacementCharacter) {
   EXPECT_EQ(dynalist::testing::read_file(dir + "/results.csv"), csv);
 }
 
+// The response RMS of a point goes through the same last guard as Segment 4 (solve::check_finite):
+// a periodic input whose RMS overflows is a numerical error naming the case and speed, not a
+// NaN in the results.
+TEST(StudyCommand, ANonFiniteResponseRmsIsANumericalError) {
+  dynalist::testing::TempFolder tmp("study_nonfinite");
+  std::string deck = dynalist::testing::read_file(kSample1);
+  const std::string wave = "WAVE(1)=0.,.02,0.,";
+  ASSERT_NE(deck.find(wave), std::string::npos);
+  deck.replace(deck.find(wave), wave.size(), "WAVE(1)=0.,2E307,0.,");
+  std::ofstream((tmp / "huge.dat").string()) << deck;
+  int status = -1;
+  const std::string out = run("study --from 100 --to 3000 --steps 12 --no-sensitivities --quiet --vary "
+                              "'case 2 wheelset * cone=0.02:0.05:2' --look 10 --at-speed 300 --out " +
+                                  (tmp / "s").string() + " " + (tmp / "huge.dat").string(),
+                              status);
+  EXPECT_EQ(status, 3) << out;
+  EXPECT_NE(out.find("case 4 at velocity 300: error: the periodic input waveform is not finite"), std::string::npos) << out;
+  EXPECT_FALSE(fs::exists(tmp / "s" / "results.csv"));
+}
+
 TEST(StudyCommand, UnknownNamesAndOptionsAreInputErrors) {
   int status = -1;
   std::string out = run("study --vary 'case 2 wheelset 9 cone=0.02:0.05:4' --out /nonexistent/x " + kSample1, status);

@@ -2,6 +2,7 @@
 // automatically and gives the untruncated modal superposition's numbers for every response type.
 #include <gtest/gtest.h>
 
+#include "dynalist/core/progress.hpp"
 #include "dynalist/solve/response.hpp"
 #include "dynalist/solve/synthesis.hpp"
 #include "sp1_models.hpp"
@@ -84,6 +85,38 @@ TEST(SparseMdfResponse, SineAmplitudeMatchesModal) {
   const ResponseResult m = compute_response(s.modal, rq), d = compute_response(s.sparse, rq);
   ASSERT_EQ(d.sine.size(), 3u);
   for (std::size_t i = 0; i < 3; ++i) EXPECT_LT(rel(m.sine[i].response, d.sine[i].response), 1e-9);
+}
+
+}  // namespace
+}  // namespace dynalist::solve
+
+namespace dynalist::solve {
+namespace {
+
+// The frequencies and harmonics spread over workers, each solving whole frequencies with a
+// LookResponse of its own: the same bits as one thread, by the modal and the direct method.
+TEST(ResponseThreads, AnyThreadCountGivesTheSameBits) {
+  const Sp1Both s;
+  for (const ModalData* mdf : {&s.modal, &s.sparse})
+    for (ResponseMethod method : {ResponseMethod::modal, ResponseMethod::direct}) {
+      ResponseRequest rq = every_type();
+      rq.method = method;
+      const ResponseResult one = compute_response(*mdf, rq, core::no_progress(), 1);
+      for (int threads : {2, 3, 8}) {
+        const ResponseResult many = compute_response(*mdf, rq, core::no_progress(), threads);
+        ASSERT_EQ(many.frequency.size(), one.frequency.size());
+        for (std::size_t i = 0; i < one.frequency.size(); ++i)
+          EXPECT_TRUE(many.frequency[i].response == one.frequency[i].response) << "threads " << threads << " look " << i;
+        ASSERT_EQ(many.periodic.size(), one.periodic.size());
+        for (std::size_t i = 0; i < one.periodic.size(); ++i) {
+          EXPECT_TRUE(many.periodic[i].series.a == one.periodic[i].series.a) << "threads " << threads;
+          EXPECT_TRUE(many.periodic[i].series.b == one.periodic[i].series.b) << "threads " << threads;
+          EXPECT_TRUE(many.periodic[i].value == one.periodic[i].value) << "threads " << threads;
+        }
+        ASSERT_EQ(many.psd.size(), one.psd.size());
+        for (std::size_t i = 0; i < one.psd.size(); ++i) EXPECT_EQ(many.psd[i].rms, one.psd[i].rms);
+      }
+    }
 }
 
 }  // namespace
