@@ -234,7 +234,9 @@ int run(int argc, char** argv, std::ostream& out, std::ostream& err) {
   print_diagnostics(diags, err, printed);
   if (!error_text.empty()) err << error_text << '\n';
 
-  if (!options.json.empty()) {
+  // The JSON follows the listing's rule: a run refused before it starts (no listing opened: the
+  // tapes lock, an output-path check, an unreadable deck) leaves the previous JSON as it was.
+  if (!options.json.empty() && listing) {
     const StageTimes::Scope t(stage_times(), "JSON");
     results["cases"] = cases;
     results["diagnostics"] = diagnostics_json(diags);

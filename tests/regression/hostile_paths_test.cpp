@@ -132,7 +132,7 @@ TEST(HostilePaths, AFullDiskLeavesThePreviousListingJsonAndPdf) {
   }
 }
 
-TEST(HostilePaths, ARunRefusedByTheLockLeavesTheListing) {
+TEST(HostilePaths, ARunRefusedByTheLockLeavesTheListingAndTheJson) {
   TempFolder dir("hostile_lock");
   const fs::path tapes = dir / "tapes";
   const DeckRun first = run_deck(kSample1, tapes, dir.path());
@@ -145,6 +145,7 @@ TEST(HostilePaths, ARunRefusedByTheLockLeavesTheListing) {
   EXPECT_EQ(refused.status, 2) << refused.output;
   EXPECT_NE(refused.output.find("in use by another dynalist run"), std::string::npos) << refused.output;
   EXPECT_EQ(refused.listing, first.listing);
+  EXPECT_EQ(refused.json, first.json) << "the refused run replaced the JSON";
 }
 
 TEST(HostilePaths, StandardOutputOnDevFullIsAWriteError) {
