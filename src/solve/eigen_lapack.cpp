@@ -155,6 +155,23 @@ void schur_of_balanced(Mat& d, RealSchurForm& s, Vec& wr, Vec& wi, const std::st
   s.t = std::move(d);
 }
 
+
+// D = E^-1 F's trace and the balanced Schur form with T's eigenvalues (real and imaginary parts in
+// wr, wi as dgeev gives them); the pencil keeps M's factors until release_factors.
+std::shared_ptr<RealSchurForm> schur_of_pencil(const LapackPencil<double>& pencil, const Mat& F,
+                                               const std::string& subject, cplx& trace, Vec& wr, Vec& wi) {
+  Mat d = dynamic_matrix(pencil, F, subject);
+  trace = cplx(d.trace(), 0);
+  auto schur = std::make_shared<RealSchurForm>();
+  wr = Vec(d.rows());
+  wi = Vec(d.rows());
+  schur_of_balanced(d, *schur, wr, wi, subject);
+  schur->eigenvalues = CVec(wr.size());
+  schur->eigenvalues.real() = wr;
+  schur->eigenvalues.imag() = wi;
+  return schur;
+}
+
 }  // namespace
 
 CMat transpose_times(const CMat& a, const CMat& b) { return gemm<cplx>(true, a, b); }
@@ -162,12 +179,10 @@ CMat transpose_times(const CMat& a, const CMat& b) { return gemm<cplx>(true, a, 
 EigenResult solve_real_lapack(const Mat& E, const Mat& F, const std::string& subject) {
   check_pencil(E, F, subject);
   LapackPencil<double> pencil(E, F, subject);
-  Mat d = dynamic_matrix(pencil, F, subject);
-  const lapack_int n = to_int(d.rows());
-  const cplx trace(d.trace(), 0);
-  auto schur = std::make_shared<RealSchurForm>();
-  Vec wr(n), wi(n);
-  schur_of_balanced(d, *schur, wr, wi, subject);
+  cplx trace;
+  Vec wr, wi;
+  std::shared_ptr<RealSchurForm> schur = schur_of_pencil(pencil, F, subject, trace, wr, wi);
+  const lapack_int n = to_int(wr.size());
   // Both vector sets from T, back-transformed by Q and then by the balancing, as dgeev does.
   Mat vl = schur->q, vr = schur->q;
   lapack_int used = 0, info = 0, query = -1;
@@ -183,11 +198,7 @@ EigenResult solve_real_lapack(const Mat& E, const Mat& F, const std::string& sub
   check_info(info, "dtrevc3", subject);
   schur->balance_right(vr);
   schur->balance_left(vl);
-  CVec values(n);
-  values.real() = wr;
-  values.imag() = wi;
-  schur->eigenvalues = values;
-  EigenResult r = finish_basis(pencil, std::move(values), unpack_real_vectors(wi, vr), unpack_real_vectors(wi, vl),
+  EigenResult r = finish_basis(pencil, schur->eigenvalues, unpack_real_vectors(wi, vr), unpack_real_vectors(wi, vl),
                                trace, true, EigenBackend::lapack);
   pencil.release_factors(*schur);
   r.schur = std::move(schur);
@@ -197,14 +208,9 @@ EigenResult solve_real_lapack(const Mat& E, const Mat& F, const std::string& sub
 std::shared_ptr<const RealSchurForm> real_schur_form(const Mat& E, const Mat& F, const std::string& subject) {
   check_pencil(E, F, subject);
   LapackPencil<double> pencil(E, F, subject);
-  Mat d = dynamic_matrix(pencil, F, subject);
-  auto schur = std::make_shared<RealSchurForm>();
-  const Eigen::Index n = d.rows();
-  Vec wr(n), wi(n);
-  schur_of_balanced(d, *schur, wr, wi, subject);  // d is T now
-  schur->eigenvalues = CVec(n);
-  schur->eigenvalues.real() = wr;
-  schur->eigenvalues.imag() = wi;
+  cplx trace;
+  Vec wr, wi;
+  std::shared_ptr<RealSchurForm> schur = schur_of_pencil(pencil, F, subject, trace, wr, wi);
   pencil.release_factors(*schur);
   return schur;
 }
