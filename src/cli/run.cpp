@@ -9,6 +9,8 @@
 #include <new>
 #include <optional>
 #include <sstream>
+#include <string_view>
+#include <utility>
 
 #include "dynalist/cli/compare_command.hpp"
 #include "dynalist/cli/deck_check.hpp"
@@ -21,10 +23,11 @@
 #include "dynalist/cli/progress_line.hpp"
 #include "dynalist/cli/study.hpp"
 #include "dynalist/cli/sweep.hpp"
-#include "dynalist/cli/text_file.hpp"
 #include "dynalist/cli/train_deck_command.hpp"
 #include "dynalist/core/blas_threads.hpp"
+#include "dynalist/core/output_file.hpp"
 #include "dynalist/report/check_echo.hpp"
+#include "dynalist/report/json_text.hpp"
 
 namespace dynalist::cli {
 namespace {
@@ -238,16 +241,21 @@ int run(int argc, char** argv, std::ostream& out, std::ostream& err) {
   // tapes lock, an output-path check, an unreadable deck) leaves the previous JSON as it was.
   if (!options.json.empty() && listing) {
     const StageTimes::Scope t(stage_times(), "JSON");
-    results["cases"] = cases;
+    results["cases"] = std::move(cases);  // the last use: a long train's cases are tens of megabytes
     results["diagnostics"] = diagnostics_json(diags);
     results["status"] = static_cast<int>(status);
     if (!error_text.empty()) results["error"] = error_text;
-    const std::string text = results.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
     try {
-      if (options.json == kStandardOutput)
-        out << text << std::flush;  // the caller's standard output writer reports a failed write
-      else
-        write_text_atomic(options.json, text);
+      // Written as it is formed: a long train's JSON is tens of megabytes.
+      if (options.json == kStandardOutput) {
+        report::write_json_text(results, 2, [&](std::string_view piece) { out << piece; });
+        out << '\n' << std::flush;  // the caller's standard output writer reports a failed write
+      } else {
+        core::OutputFile file(options.json);
+        report::write_json_text(results, 2, [&](std::string_view piece) { file.write(piece); });
+        file.write("\n");
+        file.commit();
+      }
     } catch (const DataFileError& e) {
       if (error_text.find(e.formatted()) == std::string::npos) err << e.formatted() << '\n';  // not twice
       if (status == ExitStatus::ok) status = ExitStatus::datafile_error;

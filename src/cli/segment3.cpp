@@ -41,6 +41,8 @@ FoundModes least_damped(const solve::ModalData& md, const solve::ReducedSystem& 
 }
 
 void run_sparse(RunContext& ctx, const deck::Case& c, const request::SynRequest& syn, const datafile::ComponentDataFile& cdf) {
+  // Timed in the dense path's stages: the assembly as synthesis, the least-damped modes as eigen.
+  std::optional<StageTimes::Scope> time(std::in_place, stage_times(), "synthesis");
   progress_stage(ctx, 3, "sparse assembly");
   solve::ModalData md = solve::assemble_sparse(cdf.components, syn.input);
   const int np = static_cast<int>(md.beta.rows()), dof = static_cast<int>(md.beta.cols());
@@ -59,6 +61,7 @@ void run_sparse(RunContext& ctx, const deck::Case& c, const request::SynRequest&
   FoundModes found;
   report::LeastDampedTable table;
   if (sizes.least_damped_requested > 0) {
+    time.emplace(stage_times(), "eigen");
     progress_stage(ctx, 3, "least-damped eigenvalues");
     found = least_damped(md, reduced, sizes.least_damped_requested);
     for (const auto& w : found.modes.warnings) ctx.diags.warn("system", w);
@@ -73,16 +76,21 @@ void run_sparse(RunContext& ctx, const deck::Case& c, const request::SynRequest&
   md.eigenvalues = CVec(0);
   md.u_vectors = CMat(md.nu, 0);
   md.force_projection = CMat(0, md.nu);
+  time.emplace(stage_times(), "M.D.F.");
   ctx.tapes.write_mdf(md);
 
+  time.emplace(stage_times(), "listing");
   const report::SystemSummary summary = summary_of(syn, md.nu);
   ctx.listing.blank();
   ctx.listing.line(" " + ctx.deck.title);
   report::print_segment3_sparse(ctx.listing, summary, solve::constraint_matrix(syn.input, md.nu), sizes, table,
                                 print_flags(c.start));
 
-  nlohmann::json j = {{"case", ctx.case_number}, {"ntype", 3}, {"mdf_tape", 12}};
-  j.update(report::sparse_system_json(summary, sizes, table));
+  time.emplace(stage_times(), "JSON");
+  nlohmann::json j = report::sparse_system_json(summary, sizes, table);
+  j["case"] = ctx.case_number;
+  j["ntype"] = 3;
+  j["mdf_tape"] = 12;
   ctx.json_cases.push_back(std::move(j));
 }
 
@@ -109,6 +117,8 @@ void run_segment3(RunContext& ctx, const deck::Case& c) {
   progress_stage(ctx, 3, "modal data");
   modes.modal = solve::system_modal_data(system, modes, modes.eigen.warnings);
   modes.eigen.schur.reset();  // only the blocks need the Schur form: its memory goes now
+  const int nu = system.nu;
+  system = solve::SystemModel();  // nor are E, F, to_u and force_to_state needed past the modal data
   for (const auto& w : modes.eigen.warnings) ctx.diags.warn("system", w);
   modes.modal.title = ctx.deck.title;
   modes.modal.component_names = syn.names;
@@ -117,15 +127,19 @@ void run_segment3(RunContext& ctx, const deck::Case& c) {
 
   time.emplace(stage_times(), "listing");
   progress_stage(ctx, 3, "listing");
-  const report::SystemSummary summary = summary_of(syn, system.nu);
+  const report::SystemSummary summary = summary_of(syn, nu);
   ctx.listing.blank();
   ctx.listing.line(" " + ctx.deck.title);
-  report::print_segment3(ctx.listing, summary, Mat(solve::constraint_matrix(syn.input, system.nu)), modes,
+  report::print_segment3(ctx.listing, summary, Mat(solve::constraint_matrix(syn.input, nu)), modes,
                          print_flags(c.start));
 
   time.emplace(stage_times(), "JSON");
-  nlohmann::json j = {{"case", ctx.case_number}, {"ntype", 3}, {"mdf_tape", 12}};
-  j.update(report::system_json(summary, modes));
+  // The case's keys are added to the system's object, not the other way round: update() would copy
+  // every u-vector of a long train.
+  nlohmann::json j = report::system_json(summary, modes);
+  j["case"] = ctx.case_number;
+  j["ntype"] = 3;
+  j["mdf_tape"] = 12;
   ctx.json_cases.push_back(std::move(j));
 }
 

@@ -74,12 +74,14 @@ void run_segment4(RunContext& ctx, const deck::Case& c) {
   }
   report::print_segment4(ctx.listing, what);
 
-  nlohmann::json j = {{"case", ctx.case_number}, {"ntype", 4}, {"segment", 4},
-                      {"method", shake.request.method == solve::ResponseMethod::direct ? "direct" : "modal"},
-                      {"method_reason", automatic_direct ? "sparse M.D.F. (no modes)"
-                                        : shake.request.method == solve::ResponseMethod::direct ? "--response-method direct"
-                                                                                               : "default"}};
-  j.update(report::response_json(shake.request, result));
+  nlohmann::json j = report::response_json(shake.request, result);
+  j["case"] = ctx.case_number;
+  j["ntype"] = 4;
+  j["segment"] = 4;
+  j["method"] = shake.request.method == solve::ResponseMethod::direct ? "direct" : "modal";
+  j["method_reason"] = automatic_direct                                        ? "sparse M.D.F. (no modes)"
+                       : shake.request.method == solve::ResponseMethod::direct ? "--response-method direct"
+                                                                               : "default";
   ctx.json_cases.push_back(std::move(j));
 
   draw_plots(ctx, c, shake, result);

@@ -2,6 +2,7 @@
 #include "dynalist/report/json_modes.hpp"
 
 #include <cmath>
+#include <utility>
 
 #include "dynalist/report/modes_listing.hpp"
 
@@ -9,11 +10,19 @@ namespace dynalist::report {
 namespace {
 
 nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
-nlohmann::json pair(cplx v) { return nlohmann::json::array({number(v.real()), number(v.imag())}); }
+// Arrays built at their final size: a long train's u-vectors are hundreds of thousands of pairs.
+nlohmann::json pair(cplx v) {
+  nlohmann::json::array_t a;
+  a.reserve(2);
+  a.push_back(number(v.real()));
+  a.push_back(number(v.imag()));
+  return nlohmann::json(std::move(a));
+}
 nlohmann::json vector(const CVec& v) {
-  nlohmann::json a = nlohmann::json::array();
+  nlohmann::json::array_t a;
+  a.reserve(static_cast<std::size_t>(v.size()));
   for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(pair(v(i)));
-  return a;
+  return nlohmann::json(std::move(a));
 }
 
 }  // namespace

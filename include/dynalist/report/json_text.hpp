@@ -1,0 +1,18 @@
+// The text of a JSON document, written in pieces as it is formed. A long train's JSON is tens of
+// megabytes (every mode's u-vector); nlohmann::json::dump forms it in one growing string, whose
+// reallocations and first touches cost more than formatting the numbers.
+#pragma once
+#include <functional>
+#include <string_view>
+
+#include <nlohmann/json.hpp>
+
+namespace dynalist::report {
+
+// Hands `sink` the bytes of j.dump(indent, ' ', false, nlohmann::json::error_handler_t::replace),
+// the same bytes in the same order, in pieces of about 64 KiB (indent < 0: no whitespace).
+// Numbers go through nlohmann's own shortest round-trip formatting, and every string that is not
+// plain printable ASCII through nlohmann's escaping, so the text cannot differ from dump's.
+void write_json_text(const nlohmann::json& j, int indent, const std::function<void(std::string_view)>& sink);
+
+}  // namespace dynalist::report
