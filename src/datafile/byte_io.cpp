@@ -1,5 +1,6 @@
 #include "byte_io.hpp"
 
+#include <bit>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -38,23 +39,24 @@ void ByteWriter::string(const std::string& s) {
 void ByteWriter::matrix(const Mat& m) {
   size(static_cast<std::size_t>(m.rows()));
   size(static_cast<std::size_t>(m.cols()));
-  for (Eigen::Index j = 0; j < m.cols(); ++j)
-    for (Eigen::Index i = 0; i < m.rows(); ++i) f64(m(i, j));
+  doubles_of(m.data(), static_cast<std::size_t>(m.size()));
 }
 void ByteWriter::cmatrix(const CMat& m) {
   size(static_cast<std::size_t>(m.rows()));
   size(static_cast<std::size_t>(m.cols()));
-  for (Eigen::Index j = 0; j < m.cols(); ++j)
-    for (Eigen::Index i = 0; i < m.rows(); ++i) {
-      f64(m(i, j).real());
-      f64(m(i, j).imag());
-    }
+  doubles_of(reinterpret_cast<const double*>(m.data()), 2 * static_cast<std::size_t>(m.size()));
 }
 void ByteWriter::cvector(const CVec& v) {
   size(static_cast<std::size_t>(v.size()));
-  for (Eigen::Index i = 0; i < v.size(); ++i) {
-    f64(v(i).real());
-    f64(v(i).imag());
+  doubles_of(reinterpret_cast<const double*>(v.data()), 2 * static_cast<std::size_t>(v.size()));
+}
+// Column-major storage, a complex entry as (re, im): the file's order. On a little-endian host the
+// stored bytes are the file's bytes, copied at once (an M.D.F. of a long train is tens of megabytes).
+void ByteWriter::doubles_of(const double* v, std::size_t count) {
+  if constexpr (std::endian::native == std::endian::little) {
+    raw(v, count * sizeof(double));
+  } else {
+    for (std::size_t k = 0; k < count; ++k) f64(v[k]);
   }
 }
 void ByteWriter::doubles(const std::vector<double>& v) {
@@ -119,6 +121,19 @@ int ByteReader::count(const char* what) {
   if (n < 0) fail(std::string("negative ") + what + " (" + std::to_string(n) + ")");
   return n;
 }
+// count doubles into v (a complex entry is two, re then im), as many f64 reads would: the bytes
+// must be there (the caller has checked) and every value finite.
+void ByteReader::finite_doubles(double* v, std::size_t count, const std::string& what) {
+  if constexpr (std::endian::native == std::endian::little) {
+    need(count * sizeof(double), what.c_str());
+    if (count > 0) std::memcpy(v, data_ + pos_, count * sizeof(double));
+    for (std::size_t k = 0; k < count; ++k)
+      if (!std::isfinite(v[k])) fail("non-finite value in " + what);
+    pos_ += count * sizeof(double);
+  } else {
+    for (std::size_t k = 0; k < count; ++k) v[k] = f64(what.c_str());
+  }
+}
 double ByteReader::f64(const char* what) {
   const std::uint64_t bits = u64(what);
   double v = 0;
@@ -142,30 +157,22 @@ Mat ByteReader::matrix(const std::string& what) {
   const std::uint32_t rows = u32("matrix rows"), cols = u32("matrix columns");
   need_elements(rows, cols, 8, what);
   Mat m(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(cols));
-  // Column-major storage in file order; one loop over the entries (0 x 4e9 costs nothing).
-  for (Eigen::Index k = 0; k < m.size(); ++k) m.data()[k] = f64(what.c_str());
+  // Column-major storage in file order (0 x 4e9 costs nothing).
+  finite_doubles(m.data(), static_cast<std::size_t>(m.size()), what);
   return m;
 }
 CMat ByteReader::cmatrix(const std::string& what) {
   const std::uint32_t rows = u32("matrix rows"), cols = u32("matrix columns");
   need_elements(rows, cols, 16, what);
   CMat m(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(cols));
-  for (Eigen::Index k = 0; k < m.size(); ++k) {
-    const double re = f64(what.c_str());
-    const double im = f64(what.c_str());
-    m.data()[k] = cplx(re, im);
-  }
+  finite_doubles(reinterpret_cast<double*>(m.data()), 2 * static_cast<std::size_t>(m.size()), what);
   return m;
 }
 CVec ByteReader::cvector(const std::string& what) {
   const std::uint32_t n = u32("vector length");
   need_elements(n, 1, 16, what);
   CVec v(static_cast<Eigen::Index>(n));
-  for (Eigen::Index i = 0; i < v.size(); ++i) {
-    const double re = f64(what.c_str());
-    const double im = f64(what.c_str());
-    v(i) = cplx(re, im);
-  }
+  finite_doubles(reinterpret_cast<double*>(v.data()), 2 * static_cast<std::size_t>(v.size()), what);
   return v;
 }
 std::vector<double> ByteReader::doubles(const std::string& what) {

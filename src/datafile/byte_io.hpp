@@ -27,9 +27,12 @@ class ByteWriter {
   void doubles(const std::vector<double>& v);
   void sparse(const SpMat& m);
 
+  void reserve(std::size_t n) { out_.reserve(n); }
   std::vector<unsigned char>& bytes() { return out_; }
 
  private:
+  void doubles_of(const double* v, std::size_t count);
+
   std::vector<unsigned char> out_;
 };
 
@@ -66,6 +69,7 @@ class ByteReader {
 
  private:
   void need(std::size_t n, const char* what);
+  void finite_doubles(double* v, std::size_t count, const std::string& what);
   // rows x cols elements of elem_size bytes must fit in what is left.
   void need_elements(std::uint64_t rows, std::uint64_t cols, std::size_t elem_size, const std::string& what);
 

@@ -28,6 +28,7 @@ std::uint64_t le64(const unsigned char* p) {
 
 std::vector<unsigned char> seal(FileKind kind, const std::vector<unsigned char>& payload) {
   ByteWriter w;
+  w.reserve(header_size + payload.size() + trailer_size);  // one allocation: an M.D.F. can be tens of megabytes
   w.raw(magic, sizeof magic);
   w.raw(tag(kind), 4);
   w.u32(format_version);

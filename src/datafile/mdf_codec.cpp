@@ -65,10 +65,16 @@ std::vector<solve::ModalBlock> read_blocks(ByteReader& r, long ncolt, long nu) {
   return blocks;
 }
 
-}  // namespace
-
-std::vector<unsigned char> encode(const solve::ModalData& mdf) {
+// The sealed M.D.F. bytes; the payload they were made from is freed on return, before encode
+// reads them back.
+std::vector<unsigned char> sealed(const solve::ModalData& mdf) {
   ByteWriter w;
+  // The dense matrices are nearly all of it: reserved at once rather than grown by doubling.
+  std::size_t dense =
+      static_cast<std::size_t>(mdf.eigenvalues.size() + mdf.u_vectors.size() + mdf.force_projection.size());
+  for (const solve::ModalBlock& b : mdf.blocks)
+    dense += static_cast<std::size_t>(b.matrix.size() + b.u_basis.size() + b.projection.size());
+  w.reserve(16 * dense + 4096);
   w.boolean(mdf.system);
   w.string(mdf.title);
   w.doubles(mdf.component_names);
@@ -83,7 +89,13 @@ std::vector<unsigned char> encode(const solve::ModalData& mdf) {
   w.sparse(mdf.damping);
   w.sparse(mdf.stiffness);
   write_blocks(w, mdf.blocks);
-  std::vector<unsigned char> bytes = detail::seal(detail::FileKind::mdf, w.bytes());
+  return detail::seal(detail::FileKind::mdf, w.bytes());
+}
+
+}  // namespace
+
+std::vector<unsigned char> encode(const solve::ModalData& mdf) {
+  std::vector<unsigned char> bytes = sealed(mdf);
   try {
     (void)decode_mdf(bytes, "M.D.F.");
   } catch (const DataFileError& e) {
