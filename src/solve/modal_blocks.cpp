@@ -2,9 +2,11 @@
 // from one Schur form B^-1 D B = Q T Q^H of D = E^-1 F, not from the computed eigenvectors, whose
 // span is itself lost. For a real D it is the one the LAPACK eigen solve computed on its way
 // (RealSchurForm, B its balancing), or the same steps here after an Eigen solve; for a complex D
-// zgees (B = I). Per cluster, trsen moves its eigenvalues to the top left, trsyl solves
-// T11 X - X T22 = T12, and then
-//   (iW I - D)^-1 restricted to the cluster = V (iW I - T11)^-1 W,  V = B Q1,  W = [I  X] Q^H B^-1,
+// zgees (B = I). Cluster by cluster, trsen moves its eigenvalues to just below those of the
+// clusters before it (the first to the top left), two trsyl calls separate it from the rows above
+// and below (schur_block), and then
+//   (iW I - D)^-1 restricted to the cluster = V (iW I - T_bb)^-1 W,  V = B Q [Y; I; 0],
+//   W = [0  I  X] Q^H B^-1,
 // all backward stable, with no vector inverted; the state forcing E^-1 g enters as (W E^-1) g.
 #include "dynalist/solve/modal_blocks.hpp"
 
@@ -19,6 +21,8 @@
 #include <functional>
 #include <numeric>
 #include <string>
+#include <type_traits>
+#include <utility>
 
 #include "dynalist/core/error.hpp"
 #include "dynalist/core/format.hpp"
@@ -56,17 +60,22 @@ lapack_int gees(CMat& t, CMat& q, CVec& w) {
 }
 // Through LAPACKE_dtrsen_work with our own workspace: LAPACKE_dtrsen passes no IWORK for job 'N',
 // and LAPACK's dtrsen stores IWORK(1) regardless (a segmentation fault).
-lapack_int trsen(const std::vector<lapack_logical>& select, Mat& t, Mat& q, lapack_int& m) {
+// w: T's eigenvalues in their new diagonal order (also after a reordering that stopped early).
+lapack_int trsen(const std::vector<lapack_logical>& select, Mat& t, Mat& q, CVec& w, lapack_int& m) {
   const lapack_int n = to_int(t.rows());
   Vec wr(n), wi(n), work(std::max<lapack_int>(1, n));
   std::vector<lapack_int> iwork(1);
   double s = 0, sep = 0;
-  return LAPACKE_dtrsen_work(LAPACK_COL_MAJOR, 'N', 'V', select.data(), n, t.data(), n, q.data(), n, wr.data(),
-                             wi.data(), &m, &s, &sep, work.data(), to_int(work.size()), iwork.data(), 1);
+  const lapack_int info =
+      LAPACKE_dtrsen_work(LAPACK_COL_MAJOR, 'N', 'V', select.data(), n, t.data(), n, q.data(), n, wr.data(), wi.data(),
+                          &m, &s, &sep, work.data(), to_int(work.size()), iwork.data(), 1);
+  w = CVec(n);
+  for (lapack_int i = 0; i < n; ++i) w(i) = cplx(wr(i), wi(i));
+  return info;
 }
-lapack_int trsen(const std::vector<lapack_logical>& select, CMat& t, CMat& q, lapack_int& m) {
+lapack_int trsen(const std::vector<lapack_logical>& select, CMat& t, CMat& q, CVec& w, lapack_int& m) {
   const lapack_int n = to_int(t.rows());
-  CVec w(n);
+  w = CVec(n);
   double s = 0, sep = 0;
   return LAPACKE_ztrsen(LAPACK_COL_MAJOR, 'N', 'V', select.data(), n, t.data(), n, q.data(), n, w.data(), &m, &s, &sep);
 }
@@ -162,27 +171,58 @@ struct SchurBlock {
   bool ok = false;
 };
 
+// One working copy of the Schur form for all clusters. Each cluster's eigenvalues are moved (trsen)
+// to just below those of the clusters placed before it, which trsen leaves where they are, so no
+// eigenvalue is moved past a placed cluster again and T and Q are copied once, not per cluster.
 template <class MatT>
-SchurBlock<MatT> schur_block(const SchurSource<MatT>& schur, const std::vector<lapack_logical>& select, Eigen::Index m) {
-  const lapack_int n = to_int(schur.t.rows());
+struct ReorderedSchur {
+  MatT t, q;
+  CVec w;                   // T's eigenvalues in its current diagonal order
+  Eigen::Index placed = 0;  // the clusters placed so far hold T's leading `placed` rows
+};
+
+// The cluster selected by `member`, moved to rows s .. s+m-1 of T (s = the rows placed before):
+//   T = [T_aa T_ab T_ac; 0 T_bb T_bc; 0 0 T_cc],  T_bb the cluster's m x m block.
+// Its right invariant subspace is Q [Y; I; 0] with T_aa Y - Y T_bb = -T_ab, its left one
+// [0 I X] Q^H with T_bb X - X T_cc = T_bc (so that the two are biorthonormal), hence
+//   V = B Q [Y; I; 0],  W = [0 I X] Q^H B^-1.
+// For the first cluster (s = 0) there is no Y and this is the top-left block alone.
+template <class MatT>
+SchurBlock<MatT> schur_block(const SchurSource<MatT>& schur, ReorderedSchur<MatT>& r, const CVec& lam,
+                             const std::vector<char>& member, Eigen::Index m) {
+  const lapack_int n = to_int(r.t.rows());
   SchurBlock<MatT> out;
-  MatT t = schur.t, q = schur.q;
+  std::vector<lapack_logical> select = select_cluster(r.w, lam, member);
+  std::fill(select.begin(), select.begin() + r.placed, lapack_logical{1});
   lapack_int selected = 0;
-  if (trsen(select, t, q, selected) != 0 || selected != m) return out;
-  const lapack_int k = to_int(m), rest = n - k;
-  MatT x = t.topRightCorner(m, rest);
+  CVec w;
+  const lapack_int reordered = trsen(select, r.t, r.q, w, selected);
+  r.w = std::move(w);  // what trsen did stays a Schur form of D, also when it stopped early
+  if (reordered != 0 || selected != r.placed + m) return out;
+  const lapack_int s = to_int(r.placed), k = to_int(m), rest = n - s - k;
+  r.placed += m;
+  const MatT& t = r.t;
+  const MatT& q = r.q;
+  const auto at = [&](lapack_int row, lapack_int col) { return t.data() + row + static_cast<std::ptrdiff_t>(col) * n; };
+  MatT x = t.block(s, s + k, k, rest);
   double scale = 1;
   if (rest > 0) {
-    const lapack_int info =
-        trsyl(k, rest, t.data(), t.data() + k + static_cast<std::ptrdiff_t>(k) * n, n, x.data(), &scale);
+    const lapack_int info = trsyl(k, rest, at(s, s), at(s + k, s + k), n, x.data(), &scale);
     if (info < 0 || !(scale > 0)) return out;
-    x /= scale;  // info = 1: T11 and T22 share an eigenvalue to rounding; the checks below decide
+    x /= scale;  // info = 1: T_bb and T_cc share an eigenvalue to rounding; the checks below decide
   }
-  out.b = t.topLeftCorner(m, m);
-  out.v = q.leftCols(m);
+  MatT y = -t.block(0, s, s, k);
+  if (s > 0) {
+    const lapack_int info = trsyl(s, k, at(0, 0), at(s, s), n, y.data(), &scale);
+    if (info < 0 || !(scale > 0)) return out;
+    y /= scale;
+  }
+  out.b = t.block(s, s, k, k);
+  out.v = q.middleCols(s, k);
+  if (s > 0) out.v.noalias() += q.leftCols(s) * y;
   schur.balance_right(out.v);
-  // Z^T = E^-T W^T = E^-T B^-T conj(Q) [I  X]^T.
-  MatT zt = q.leftCols(m).conjugate();
+  // Z^T = E^-T W^T = E^-T B^-T conj(Q) [0  I  X]^T.
+  MatT zt = q.middleCols(s, k).conjugate();
   if (rest > 0) zt.noalias() += q.rightCols(rest).conjugate() * x.transpose();
   schur.balance_left(zt);
   schur.solve_e_transposed(zt);
@@ -217,6 +257,35 @@ CMat times_complex(const MatT& a, const CMat& b) {
   }
 }
 
+// to_u and force_to_state times a block's basis: for a real system both are real, and a long
+// train's have a few non-zeros per row, so the products are sparse and real, O(nnz m) instead of
+// the dense O(n^2 m); a complex system keeps the dense products.
+template <class MatT>
+class BlockFactor {
+ public:
+  explicit BlockFactor(const CMat& a) : dense_(a) {
+    if constexpr (std::is_same_v<MatT, Mat>) {
+      real_ = a.imag().isZero(0.0);
+      if (real_) sparse_ = a.real().sparseView();
+    }
+  }
+  CMat times(const MatT& b) const {  // a b
+    if constexpr (std::is_same_v<MatT, Mat>)
+      if (real_) return (sparse_ * b).template cast<cplx>();
+    return complex_times(dense_, b);
+  }
+  CMat times_on_the_left(const MatT& b) const {  // b a
+    if constexpr (std::is_same_v<MatT, Mat>)
+      if (real_) return (b * sparse_).template cast<cplx>();
+    return times_complex(b, dense_);
+  }
+
+ private:
+  const CMat& dense_;
+  bool real_ = false;
+  SpMat sparse_;
+};
+
 // One block per cluster. The checks are backward errors of the pencil: F V = E V T11 and
 // Z F = T11 Z E, relative to ||F|| + ||E|| ||T11||, and the block's trace against the (well
 // conditioned) sum of the cluster's eigenvalues.
@@ -228,6 +297,8 @@ void blocks_from_schur(const SchurSource<MatT>& schur, const std::vector<std::ve
   using SpMatT = Eigen::SparseMatrix<typename MatT::Scalar>;
   const SpMatT e = e_dense.sparseView(), f = f_dense.sparseView();
   const double e_norm = e_dense.norm(), f_norm = f_dense.norm();
+  ReorderedSchur<MatT> reordered{schur.t, schur.q, schur.w};
+  const BlockFactor<MatT> u_of(to_u), forced_by(forcing);
   for (const std::vector<int>& cluster : clusters) {
     const auto m = static_cast<Eigen::Index>(cluster.size());
     std::vector<char> member(static_cast<std::size_t>(lam.size()), 0);
@@ -239,7 +310,7 @@ void blocks_from_schur(const SchurSource<MatT>& schur, const std::vector<std::ve
       scale = std::max(scale, std::abs(lam(k)));
       worst = std::max(worst, kappa(k));
     }
-    const SchurBlock<MatT> sb = schur_block(schur, select_cluster(schur.w, lam, member), m);
+    const SchurBlock<MatT> sb = schur_block(schur, reordered, lam, member, m);
     double residual = INFINITY, trace_error = INFINITY;
     if (sb.ok) {
       const double size = std::max(f_norm + e_norm * sb.b.norm(), 1e-300);
@@ -257,8 +328,8 @@ void blocks_from_schur(const SchurSource<MatT>& schur, const std::vector<std::ve
     ModalBlock block;
     block.modes = cluster;
     block.matrix = sb.b.template cast<cplx>();
-    block.u_basis = complex_times(to_u, sb.v);
-    block.projection = times_complex(sb.z, forcing);
+    block.u_basis = u_of.times(sb.v);
+    block.projection = forced_by.times_on_the_left(sb.z);
     block.condition = worst;
     blocks.push_back(std::move(block));
   }

@@ -10,6 +10,7 @@
 #include <memory>
 #include <mutex>
 #include <numbers>
+#include <utility>
 
 #include "dynalist/core/error.hpp"
 #include "dynalist/core/parallel.hpp"
@@ -26,6 +27,48 @@ cplx kind_factor(double omega, int kind) {
   cplx f(1, 0);
   for (int k = 0; k < kind; ++k) f *= cplx(0, omega);
   return f;
+}
+
+// Whether b is upper quasi-triangular: zero below its first subdiagonal, with no two adjacent
+// subdiagonal entries (the diagonal blocks are 1 x 1 or 2 x 2). A block from a Schur form is.
+bool quasi_triangular(const CMat& b) {
+  const Eigen::Index m = b.rows();
+  for (Eigen::Index j = 0; j < m; ++j)
+    for (Eigen::Index i = j + 2; i < m; ++i)
+      if (b(i, j) != cplx(0, 0)) return false;
+  for (Eigen::Index j = 0; j + 2 < m; ++j)
+    if (b(j + 1, j) != cplx(0, 0) && b(j + 2, j + 1) != cplx(0, 0)) return false;
+  return true;
+}
+
+// x <- (s I - b)^-1 x for an upper quasi-triangular b: back substitution by columns, O(m^2) where
+// an LU factorisation at every frequency is O(m^3); a 2 x 2 diagonal block is solved with
+// partial pivoting.
+void quasi_triangular_solve(const CMat& b, cplx s, CVec& x) {
+  Eigen::Index j = b.rows() - 1;
+  while (j >= 0) {
+    if (j > 0 && b(j, j - 1) != cplx(0, 0)) {
+      // [a11 a12; a21 a22] [x(j-1); x(j)] = [x(j-1); x(j)], a = s I - b on rows and columns j-1, j.
+      cplx a11 = s - b(j - 1, j - 1), a12 = -b(j - 1, j), a21 = -b(j, j - 1), a22 = s - b(j, j);
+      cplx r1 = x(j - 1), r2 = x(j);
+      if (std::abs(a21) > std::abs(a11)) {
+        std::swap(a11, a21);
+        std::swap(a12, a22);
+        std::swap(r1, r2);
+      }
+      const cplx l = a21 / a11;
+      const cplx second = (r2 - l * r1) / (a22 - l * a12);
+      const cplx first = (r1 - a12 * second) / a11;
+      x(j - 1) = first;
+      x(j) = second;
+      x.head(j - 1).noalias() += b.col(j - 1).head(j - 1) * first + b.col(j).head(j - 1) * second;
+      j -= 2;
+    } else {
+      x(j) /= s - b(j, j);
+      x.head(j).noalias() += b.col(j).head(j) * x(j);
+      j -= 1;
+    }
+  }
 }
 
 // The given rows of a sparse matrix, in that order, as a sparse matrix (O(nnz),
@@ -226,6 +269,7 @@ class LookResponse {
   void setup_blocks(Eigen::Index nc) {
     in_block_.assign(static_cast<std::size_t>(nc), 0);
     for (const ModalBlock& b : mdf_.blocks) {
+      block_quasi_triangular_.push_back(quasi_triangular(b.matrix) ? 1 : 0);
       for (std::size_t j = 0; j < b.modes.size(); ++j) {
         const int k = b.modes[j];
         if (k < 0 || k >= nc || in_block_[static_cast<std::size_t>(k)])
@@ -245,12 +289,17 @@ class LookResponse {
   void apply_modal_inverse(CVec& r, cplx s) const {
     for (Eigen::Index k = 0; k < r.size(); ++k)
       if (!in_block_[static_cast<std::size_t>(k)]) r(k) /= (s - mdf_.eigenvalues(k));
-    for (const ModalBlock& b : mdf_.blocks) {
+    for (std::size_t k = 0; k < mdf_.blocks.size(); ++k) {
+      const ModalBlock& b = mdf_.blocks[k];
       const auto m = static_cast<Eigen::Index>(b.modes.size());
       CVec x(m);
       for (Eigen::Index j = 0; j < m; ++j) x(j) = r(b.modes[static_cast<std::size_t>(j)]);
-      const CMat a = s * CMat::Identity(m, m) - b.matrix;
-      x = a.partialPivLu().solve(x);
+      if (block_quasi_triangular_[k]) {
+        quasi_triangular_solve(b.matrix, s, x);
+      } else {
+        const CMat a = s * CMat::Identity(m, m) - b.matrix;
+        x = a.partialPivLu().solve(x);
+      }
       for (Eigen::Index j = 0; j < m; ++j) r(b.modes[static_cast<std::size_t>(j)]) = x(j);
     }
   }
@@ -258,7 +307,8 @@ class LookResponse {
   const ModalData& mdf_;
   const ResponseRequest& rq_;
   bool direct_ = false;
-  std::vector<char> in_block_;  // per mode: its term is part of a block
+  std::vector<char> in_block_;                // per mode: its term is part of a block
+  std::vector<char> block_quasi_triangular_;  // per block: solved by back substitution
   CMat psi_look_, p_axle_, correction_;
   SpMat out_, rhs_;
   CSpMat out_c_, rhs_c_;

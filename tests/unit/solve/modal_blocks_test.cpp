@@ -193,6 +193,34 @@ TEST(ModalBlocks, RealSystemKeepsEachClusterWithItsMirrorInOneRealBlock) {
   EXPECT_LT(blocked, 1e-12) << "plain sum: " << plain;
 }
 
+// A block need not be quasi-triangular: an M.D.F. may hold any basis of the cluster's subspace.
+// The same blocks under a random change of basis (B' = S^-1 B S, u-basis U S, projection S^-1 P),
+// whose matrices are full and take the LU solve instead of back substitution, give the same
+// response, both equal to the resolvent.
+TEST(ModalBlocks, AFullBlockMatrixGivesTheResponseOfItsSchurBlock) {
+  const RealNearDefective sys(1e-14);
+  const EigenResult r = solve_real(sys.e.real(), sys.f.real(), "test");
+  std::vector<std::string> warnings;
+  const ModalData schur = modal_data(sys, r, true, warnings);
+  ASSERT_EQ(schur.blocks.size(), 2u);
+  ModalData full = schur;
+  std::mt19937 gen(5);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (ModalBlock& b : full.blocks) {
+    const Eigen::Index m = b.matrix.rows();
+    CMat s = CMat::Identity(m, m);
+    for (Eigen::Index i = 0; i < m; ++i)
+      for (Eigen::Index j = 0; j < m; ++j) s(i, j) += 0.5 * cplx(u(gen), u(gen));
+    const Eigen::PartialPivLU<CMat> lu(s);
+    b.matrix = lu.solve(b.matrix * s);
+    b.u_basis = b.u_basis * s;
+    b.projection = lu.solve(b.projection);
+    EXPECT_GT(b.matrix.bottomLeftCorner(m - 2, m - 2).norm(), 1e-3);  // full, not quasi-triangular
+  }
+  EXPECT_LT(modal_error(sys, schur), 1e-12);
+  EXPECT_LT(modal_error(sys, full), 1e-12);
+}
+
 // The eigen solve's condition numbers (from E^T chi before its last solve, O(n^2)) against the
 // direct product of eigenvalue_conditions, for each backend and a near-defective case.
 TEST(ModalBlocks, SolveConditionNumbersEqualTheDirectProduct) {
