@@ -71,7 +71,7 @@ int Tapes::write_cdf(const ComponentDataFile& cdf) {
     throw DataFileError(p, e.what());
   }
   if (!folder_.empty()) fs_.create_folder(folder_);
-  fs_.write_atomic(p, bytes);
+  fs_.write_atomic_owned(p, std::move(bytes));
   std::swap(int_, noutt_);  // only after a successful write: a failed one leaves INT on the old tape
   return int_;
 }
@@ -96,7 +96,7 @@ void Tapes::write_mdf(const solve::ModalData& mdf) {
     throw DataFileError(p, e.what());
   }
   if (!folder_.empty()) fs_.create_folder(folder_);
-  fs_.write_atomic(p, bytes);
+  fs_.write_atomic_owned(p, std::move(bytes));
 }
 
 void Tapes::lock(FolderUse use) {

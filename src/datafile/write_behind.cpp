@@ -50,16 +50,10 @@ class WriteBehindFileSystem final : public FileSystem {
   }
 
   void write_atomic(const std::string& path, const Bytes& bytes) override {
-    auto copy = std::make_shared<const Bytes>(bytes);
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      throw_failure();
-      // Before queueing: a thread that cannot start throws with nothing queued.
-      if (!worker_.joinable()) worker_ = std::thread([this] { drain(); });
-      queue_.push_back({path, copy});
-      newest_[path] = copy;
-    }
-    work_.notify_one();
+    queue(path, std::make_shared<const Bytes>(bytes));
+  }
+  void write_atomic_owned(const std::string& path, Bytes&& bytes) override {
+    queue(path, std::make_shared<const Bytes>(std::move(bytes)));
   }
 
   void create_folder(const std::string& path) override { inner_->create_folder(path); }
@@ -71,6 +65,18 @@ class WriteBehindFileSystem final : public FileSystem {
   }
 
  private:
+  void queue(const std::string& path, std::shared_ptr<const Bytes> bytes) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      throw_failure();
+      // Before queueing: a thread that cannot start throws with nothing queued.
+      if (!worker_.joinable()) worker_ = std::thread([this] { drain(); });
+      queue_.push_back({path, bytes});
+      newest_[path] = bytes;
+    }
+    work_.notify_one();
+  }
+
   struct Write {
     std::string path;
     std::shared_ptr<const Bytes> bytes;

@@ -13,6 +13,11 @@ class FileSystem {
   virtual std::vector<unsigned char> read(const std::string& path) = 0;  // throws DataFileError
   // Atomic replace: a temporary beside path, flushed, renamed. Throws DataFileError; the old file survives.
   virtual void write_atomic(const std::string& path, const std::vector<unsigned char>& bytes) = 0;
+  // The same with the bytes handed over, for a writer that keeps them (an M.D.F. of a long train
+  // is tens of megabytes); the default writes them as write_atomic does.
+  virtual void write_atomic_owned(const std::string& path, std::vector<unsigned char>&& bytes) {
+    write_atomic(path, bytes);
+  }
   // Make a folder (and its parents) if missing. Throws DataFileError(path, reason).
   // Not pure so existing test doubles keep compiling; the default uses the real file system.
   virtual void create_folder(const std::string& path);

@@ -65,7 +65,7 @@ TEST(WriteBehind, QueuedWritesReadFromMemoryAndLandInOrder) {
   GatedState state;
   auto fs = write_behind(std::make_unique<GatedFileSystem>(state));
   fs->write_atomic("TAPE11", Bytes{1});
-  fs->write_atomic("TAPE10", Bytes{2});
+  fs->write_atomic_owned("TAPE10", Bytes{2});  // bytes handed over join the same queue
   fs->write_atomic("TAPE11", Bytes{3});
   // Nothing has landed (the gate is shut), yet the run sees its own writes, the newest one.
   EXPECT_TRUE(fs->exists("TAPE11"));
