@@ -8,6 +8,11 @@
 // the least-damped modes by shift-invert, Segment 4 by sparse direct solves) for every N.
 #include <benchmark/benchmark.h>
 
+#include <complex>
+#define lapack_complex_float std::complex<float>
+#define lapack_complex_double std::complex<double>
+#include <lapacke.h>
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -30,6 +35,8 @@
 #include "dynalist/deckgen/train_deck.hpp"
 #include "dynalist/model/builders.hpp"
 #include "dynalist/report/listing.hpp"
+#include "dynalist/request/syn_request.hpp"
+#include "dynalist/solve/synthesis.hpp"
 #include "support/temp_folder.hpp"
 
 // OpenBLAS's build configuration (bench/eigen_bench.cpp reports the kernel, "openblas_core").
@@ -109,6 +116,15 @@ class Pipeline {
     for (const auto& c : deck_.cases) run_case(c);
   }
   const nlohmann::json& cases() const { return cases_; }
+  // The synthesised system of the first Segment 3 case, from the C.D.F. the Segment 1 cases wrote.
+  solve::SystemModel system() {
+    for (const auto& c : deck_.cases)
+      if (c.ntype == 3) {
+        const datafile::ComponentDataFile cdf = tapes_.read_cdf();
+        return solve::synthesize(cdf.components, request::syn_request(*c.group, cdf.components).input);
+      }
+    throw std::runtime_error("the deck has no Segment 3 case");
+  }
 
  private:
   void run_case(const deck::Case& c) {
@@ -198,6 +214,33 @@ void segment4(benchmark::State& state, const DeckSource& src, Path path) {
   label_sizes(state, src);
 }
 
+// LAPACK dgeev with both vector sets (jobvl = jobvr = 'V') on a train's own state matrix
+// D = E^-1 F, E and F from Segment 3's synthesis and D by getrf/getrs of E: the baseline of the
+// whole-run table in docs/performance.md, for the trains of 1e5 lb/ft couplers it measures.
+void train_dgeev_both(benchmark::State& state, int cars) {
+  deckgen::TrainDeckOptions o;
+  o.cars = cars;
+  o.coupler_stiffness = 1e5;
+  Pipeline p({"train" + std::to_string(cars), deckgen::train_deck(o), cars}, Path::dense);
+  p.run(1);
+  const solve::SystemModel system = p.system();
+  if (!system.real) throw std::runtime_error("the train's system is not real");
+  Mat e = system.E.real(), d = system.F.real();
+  const auto n = static_cast<lapack_int>(e.rows());
+  std::vector<lapack_int> pivots(static_cast<std::size_t>(n));
+  lapack_int info = LAPACKE_dgetrf(LAPACK_COL_MAJOR, n, n, e.data(), n, pivots.data());
+  if (info == 0) info = LAPACKE_dgetrs(LAPACK_COL_MAJOR, 'N', n, n, e.data(), n, pivots.data(), d.data(), n);
+  if (info != 0) throw std::runtime_error("getrf/getrs failed on the train's E");
+  for (auto _ : state) {
+    Mat a = d, vl(n, n), vr(n, n);
+    Vec wr(n), wi(n);
+    info = LAPACKE_dgeev(LAPACK_COL_MAJOR, 'V', 'V', n, a.data(), n, wr.data(), wi.data(), vl.data(), n, vr.data(), n);
+    if (info != 0) state.SkipWithError("dgeev failed");
+    benchmark::DoNotOptimize(vr.data());
+  }
+  state.counters["n"] = n;
+}
+
 // Parse to listing and JSON text, no plots: what `dynalist --no-plots --json F DECK` does in-process.
 void whole_deck(benchmark::State& state, const DeckSource& src, Path path) {
   for (auto _ : state) {
@@ -220,6 +263,11 @@ const bool registered = [] {
   for (int cars : {1, 10, 50, 100})
     benchmark::RegisterBenchmark(("deckgen/train" + std::to_string(cars)).c_str(), generate_deck, cars)
         ->Unit(benchmark::kMicrosecond);
+  for (int cars : {1, 10, 25, 50, 100})
+    if (cars < 50 || large)
+      benchmark::RegisterBenchmark(("eigen/train_dgeev_both/train" + std::to_string(cars) + "_k1e5").c_str(),
+                                   train_dgeev_both, cars)
+          ->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("comgen/sample1_car", comgen, std::size_t{0})->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark("comgen/sample1_truck", comgen, std::size_t{1})->Unit(benchmark::kMicrosecond);
   for (const auto& d : decks) {
