@@ -4,24 +4,70 @@
 // ARPACK locks converged Ritz values and deflates them from the restarts, which keeps a
 // cluster larger than the basis converging; when the restarts run out it still returns the
 // values that converged, and the result says how many.
+// ARPACK keeps its iteration state in Fortran SAVE variables between the reverse-communication
+// calls, so it is not reentrant: one iteration runs at a time in the process (a lock held from
+// the first znaupd to zneupd), and a parallel sweep's points take turns for that part.
 #include <arpack/arpack.hpp>
+
+#include <Eigen/Eigenvalues>
 
 #include <algorithm>
 #include <complex>
+#include <mutex>
 #include <vector>
 
 #include "dynalist/core/error.hpp"
 #include "least_damped_krylov.hpp"
 
 namespace dynalist::solve::detail {
+namespace {
+
+std::mutex arpack_mutex;  // see the file comment
+
+// An operator too small for ARPACK's complex driver (which needs nev + 2 <= ncv <= n): its whole
+// matrix from its action on the unit vectors and a dense eigen solve, every value converged.
+KrylovResult dense_largest(const std::function<void(const CVec&, CVec&)>& op, Eigen::Index dim, int wanted,
+                           const std::string& subject) {
+  CMat s(dim, dim);
+  CVec e = CVec::Zero(dim), y;
+  for (Eigen::Index j = 0; j < dim; ++j) {
+    e(j) = 1;
+    op(e, y);
+    if (!y.allFinite()) throw NumericalError(subject, "Krylov iteration: the operator returned a non-finite vector");
+    s.col(j) = y;
+    e(j) = 0;
+  }
+  const Eigen::ComplexEigenSolver<CMat> es(s);
+  if (es.info() != Eigen::Success) throw NumericalError(subject, "the small shift-invert eigenproblem did not converge");
+  std::vector<Eigen::Index> order(static_cast<std::size_t>(dim));
+  for (Eigen::Index i = 0; i < dim; ++i) order[static_cast<std::size_t>(i)] = i;
+  std::stable_sort(order.begin(), order.end(), [&](Eigen::Index a, Eigen::Index b) {
+    return std::abs(es.eigenvalues()(a)) > std::abs(es.eigenvalues()(b));
+  });
+  const Eigen::Index k = std::min<Eigen::Index>(std::max(wanted, 1), dim);
+  KrylovResult out;
+  out.values.resize(k);
+  out.vectors.resize(dim, k);
+  for (Eigen::Index i = 0; i < k; ++i) {
+    const Eigen::Index j = order[static_cast<std::size_t>(i)];
+    out.values(i) = es.eigenvalues()(j);
+    out.vectors.col(i) = es.eigenvectors().col(j).normalized();
+  }
+  out.operator_applications = static_cast<int>(dim);
+  out.converged = static_cast<int>(k);
+  return out;
+}
+
+}  // namespace
 
 KrylovResult arnoldi_largest(const std::function<void(const CVec&, CVec&)>& op, const CVec& start,
                              const KrylovOptions& options, const std::string& subject) {
   const auto dim = static_cast<a_int>(start.size());
   if (dim < 2) throw NumericalError(subject, "Krylov iteration needs an operator of dimension 2 or more");
-  // ARPACK: nev < ncv <= n, and nev <= n - 2 for the complex driver.
+  // ARPACK's complex driver: nev + 2 <= ncv <= n (zneupd refuses ncv = nev + 1).
+  if (options.wanted + 2 > dim) return dense_largest(op, dim, options.wanted, subject);
   const a_int ncv = std::min<a_int>(std::max<a_int>(options.basis, options.wanted + 2), dim);
-  const a_int nev = std::clamp<a_int>(options.wanted, 1, ncv - 1);
+  const a_int nev = std::clamp<a_int>(options.wanted, 1, ncv - 2);
   const double start_norm = start.norm();
   if (!(start_norm > 0) || !std::isfinite(start_norm))
     throw NumericalError(subject, "Krylov iteration: the start vector is zero or not finite");
@@ -39,6 +85,7 @@ KrylovResult arnoldi_largest(const std::function<void(const CVec&, CVec&)>& op, 
 
   KrylovResult out;
   CVec x(dim), y(dim);
+  const std::lock_guard<std::mutex> lock(arpack_mutex);
   for (;;) {
     arpack::naupd(ido, arpack::bmat::identity, dim, arpack::which::largest_magnitude, nev, tol, resid.data(), ncv,
                   v.data(), dim, iparam, ipntr, workd.data(), workl.data(), lworkl, rwork.data(), info);

@@ -111,6 +111,15 @@ TEST(LeastDamped, FindsTheLeastDampedModesOfRandomChains) {
   }
 }
 
+// Systems of a few degrees of freedom: at 2n < 14 the Krylov driver cannot hold a shift's
+// values and two more vectors, so the shift-invert operator is solved whole; from 7 on by ARPACK.
+TEST(LeastDamped, SystemsTooSmallForTheKrylovDriver) {
+  for (int n : {1, 2, 3, 6, 7, 8}) {
+    SCOPED_TRACE(n);
+    expect_matches_dense(random_chain(n, 300u + unsigned(n)), std::min(4, 2 * n));
+  }
+}
+
 TEST(LeastDamped, FindsManyModesOfAShortChain) {
   expect_matches_dense(random_chain(30, 7), 24);
 }
