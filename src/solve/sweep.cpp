@@ -11,6 +11,7 @@
 
 #include "dynalist/core/error.hpp"
 #include "dynalist/core/format.hpp"
+#include "dynalist/core/parallel.hpp"
 #include "dynalist/solve/eigen.hpp"
 
 namespace dynalist::solve {
@@ -28,11 +29,18 @@ int im_sign(cplx l) {
 }
 }  // namespace
 
-double tracking_cost(cplx la, const CVec& ua, cplx lb, const CVec& ub) {
-  double c = 1.0 - mac(ua, ub);
+namespace {
+// tracking_cost with the squared norms of ua and ub given (the same arithmetic as mac).
+double cost_of(cplx la, const Eigen::Ref<const CVec>& ua, double na, cplx lb, const Eigen::Ref<const CVec>& ub, double nb) {
+  double c = 1.0 - (na == 0.0 || nb == 0.0 ? 0.0 : std::norm(ua.dot(ub)) / (na * nb));
   if (im_sign(la) * im_sign(lb) < 0) c += 1.0;
   const double scale = std::max({std::abs(la), std::abs(lb), 1e-300});
   return c + 0.05 * std::abs(la - lb) / scale;
+}
+}  // namespace
+
+double tracking_cost(cplx la, const CVec& ua, cplx lb, const CVec& ub) {
+  return cost_of(la, ua, ua.squaredNorm(), lb, ub, ub.squaredNorm());
 }
 
 std::vector<int> hungarian(const Mat& cost) {
@@ -131,17 +139,27 @@ TrackedSweep run_sweep(const SweepEvaluator& evaluate, const std::vector<double>
   const int m = static_cast<int>(t.samples[0].eigenvalues.size());
   t.column.assign(n, std::vector<int>(m));
   for (int j = 0; j < m; ++j) t.column[0][j] = j;
+  // The cost matrices' rows on the same threads (each row its own slot: the same bits for any
+  // thread count), the column norms once per speed; the assignment itself is sequential.
+  auto norms = [m](const SweepSample& s) {
+    Vec out(m);
+    for (int j = 0; j < m; ++j) out(j) = s.u_vectors.col(j).squaredNorm();
+    return out;
+  };
+  Vec na = norms(t.samples[0]);
   for (std::size_t k = 1; k < n; ++k) {
     const SweepSample& a = t.samples[k - 1];
     const SweepSample& b = t.samples[k];
     if (b.eigenvalues.size() != m) throw NumericalError("sweep", "the number of system modes changed with speed");
+    const Vec nb = norms(b);
     Mat cost(m, m);
-    for (int i = 0; i < m; ++i) {
-      const int ci = t.column[k - 1][i];
+    core::parallel_for(static_cast<std::size_t>(m), static_cast<int>(threads), [&](std::size_t row) {
+      const int i = static_cast<int>(row), ci = t.column[k - 1][row];
       for (int j = 0; j < m; ++j)
-        cost(i, j) = tracking_cost(a.eigenvalues(ci), a.u_vectors.col(ci), b.eigenvalues(j), b.u_vectors.col(j));
-    }
+        cost(i, j) = cost_of(a.eigenvalues(ci), a.u_vectors.col(ci), na(ci), b.eigenvalues(j), b.u_vectors.col(j), nb(j));
+    });
     t.column[k] = hungarian(cost);
+    na = nb;
   }
   return t;
 }
@@ -175,6 +193,7 @@ struct Refined {
   int iterations;
   SweepSample sample;
   int column;
+  SweepSample stable;  // the system at lo, the bracket's stable end
 };
 
 // The bisection steps that halve [lo, hi] below tol * min(|lo|, |hi|): at least as many as refine
@@ -188,21 +207,25 @@ long bisection_steps(double lo, double hi, double tol) {
 // Bisection on Re(lambda) of one tracked mode between a stable and an unstable grid point.
 Refined refine(const SweepEvaluator& evaluate, SweepSample lo, int col_lo, SweepSample hi, int col_hi, double tol,
                core::Progress& progress) {
-  Refined r{hi.velocity, lo.velocity, hi.velocity, 0, hi, col_hi};
+  Refined r{hi.velocity, lo.velocity, hi.velocity, 0, hi, col_hi, {}};
   const double atol = std::max(tol, 1e-15);
   const long steps = bisection_steps(r.lo, r.hi, atol);
   while (std::abs(r.hi - r.lo) > atol * std::max(std::abs(r.hi), std::abs(r.lo)) && r.iterations < 200) {
     const double mid = 0.5 * (r.lo + r.hi);
     if (mid == r.lo || mid == r.hi) break;
     SweepSample s = evaluate(mid);
-    // Continue the mode from the nearer accepted end (both are on the same branch).
+    // Continue the mode from both accepted ends. They are on the same branch when every mode is
+    // solved; when only the rightmost are (the sparse path), the mode that turns unstable may
+    // not be among the stable end's, while the unstable end's is the rightmost and is followed.
+    // A mode unstable at mid means the system is unstable there, whichever end it came from.
     const int j = best_match(s, lo.eigenvalues(col_lo), lo.u_vectors.col(col_lo));
+    const int jh = best_match(s, hi.eigenvalues(col_hi), hi.u_vectors.col(col_hi));
     ++r.iterations;
     // Inside the bracket the plain sign decides: the root itself, not the 1e-10 guard band.
-    if (s.eigenvalues(j).real() > 0.0) {
+    if (s.eigenvalues(j).real() > 0.0 || s.eigenvalues(jh).real() > 0.0) {
       r.hi = mid;
       hi = std::move(s);
-      col_hi = j;
+      col_hi = hi.eigenvalues(j).real() > 0.0 ? j : jh;
     } else {
       r.lo = mid;
       lo = std::move(s);
@@ -215,6 +238,7 @@ Refined refine(const SweepEvaluator& evaluate, SweepSample lo, int col_lo, Sweep
   r.velocity = 0.5 * (r.lo + r.hi);
   r.sample = evaluate(r.velocity);
   r.column = best_match(r.sample, hi.eigenvalues(col_hi), hi.u_vectors.col(col_hi));
+  r.stable = std::move(lo);
   return r;
 }
 
@@ -244,14 +268,24 @@ CriticalSpeed find_critical_speed(const SweepEvaluator& evaluate, const TrackedS
   }
   // The first grid interval (over all modes) where a mode turns unstable; refine each mode that
   // turns unstable in that interval and keep the lowest (a lower interval cannot hold a lower root).
+  // Once one is refined, a later mode can only hold a lower root if it is already unstable at
+  // that bracket's stable end: it is refined below that end, or not at all (a conjugate partner,
+  // whose real part is its partner's, never is).
   for (int k = 0; k + 1 < npts; ++k) {
     bool found = false;
     Refined best{};
     int best_mode = -1;
     for (int j = 0; j < m; ++j) {
       if (is_unstable(sweep.eigenvalue(k, j)) || !is_unstable(sweep.eigenvalue(k + 1, j))) continue;
-      Refined r = refine(evaluate, sweep.samples[k], sweep.column[k][j], sweep.samples[k + 1], sweep.column[k + 1][j],
-                         rel_tolerance, progress);
+      const SweepSample* hi = &sweep.samples[k + 1];
+      int col_hi = sweep.column[k + 1][j];
+      if (found) {
+        const int at_lo = best_match(best.stable, hi->eigenvalues(col_hi), hi->u_vectors.col(col_hi));
+        if (!(best.stable.eigenvalues(at_lo).real() > 0.0)) continue;
+        hi = &best.stable;
+        col_hi = at_lo;
+      }
+      Refined r = refine(evaluate, sweep.samples[k], sweep.column[k][j], *hi, col_hi, rel_tolerance, progress);
       if (!found || r.velocity < best.velocity) {
         best = std::move(r);
         best_mode = j;

@@ -1,5 +1,6 @@
 // Speed-sweep numerics: Hungarian assignment vs brute force, MAC, tracking through a crossing,
-// critical speed of closed-form oscillators, thread independence.
+// critical speed of closed-form oscillators (also when only the rightmost modes are solved),
+// thread independence.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -157,6 +158,37 @@ TEST(SweepCritical, LowestOfTwoCrossingsIsReported) {
   EXPECT_NEAR(c.velocity / lo, 1.0, 1e-8);
 }
 
+// The rightmost `count` modes of a sample only, as the sparse path solves them.
+SweepSample rightmost(SweepSample s, int count) {
+  std::vector<int> order(static_cast<std::size_t>(s.eigenvalues.size()));
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return s.eigenvalues(a).real() > s.eigenvalues(b).real(); });
+  SweepSample out;
+  out.velocity = s.velocity;
+  out.eigenvalues.resize(count);
+  out.u_vectors.resize(s.u_vectors.rows(), count);
+  for (int j = 0; j < count; ++j) {
+    out.eigenvalues(j) = s.eigenvalues(order[static_cast<std::size_t>(j)]);
+    out.u_vectors.col(j) = s.u_vectors.col(order[static_cast<std::size_t>(j)]);
+  }
+  return out;
+}
+
+// Only the rightmost pair is solved: below the grid interval it is oscillator 1's (lightly damped
+// throughout), above it oscillator 2's, which crosses at V = 150 from far to the left. The
+// bisection follows the unstable end's mode and finds the crossing; following the stable end's
+// alone it would find none inside the bracket.
+TEST(SweepCritical, ACrossingModeFromOutsideTheSolvedSetIsFound) {
+  SweepEvaluator eval = [](double v) { return rightmost(oscillators(v, {1, 1}, {0.2, 3 - v / 50}, {9, 30}), 2); };
+  const auto t = run_sweep(eval, velocity_grid(100, 200, 1), 1);
+  ASSERT_LT(std::abs(t.eigenvalue(0, 0).imag()), 3.5);  // oscillator 1 (|Im| ~ 3) at 100
+  ASSERT_GT(std::abs(t.eigenvalue(1, 0).imag()), 4.0);  // oscillator 2 (|Im| ~ 5.5) at 200
+  const auto c = find_critical_speed(eval, t, 1e-9);
+  ASSERT_EQ(c.kind, CriticalSpeed::Kind::critical);
+  EXPECT_NEAR(c.velocity / 150.0, 1.0, 1e-8);
+  EXPECT_GT(std::abs(c.eigenvalue.imag()), 4.0);
+}
+
 TEST(SweepThreads, ResultsIdenticalForAnyThreadCount) {
   SweepEvaluator eval = [](double v) { return oscillators(v, {1, 2, 3}, {0.1, 0.2 + v / 10, 0.3}, {4, v, 7}); };
   const auto grid = velocity_grid(1, 20, 37);
@@ -214,14 +246,14 @@ TEST(SweepProgress, EveryVelocityAndBisectionStepIsReported) {
     const auto c = find_critical_speed(eval, t, 1e-6, progress);
     // Re = 0 at the grid point 100 counts as stable, so the bracket is 100 - 130, and 30 / 2^k
     // falls below 1e-6 * 100 at k = 19. Both eigenvalues of the oscillator's conjugate pair cross
-    // there: each is refined, so the steps count to 19 twice.
+    // there: the first is refined, and its partner, stable at that bracket's stable end, is not.
     ASSERT_EQ(c.iterations, 19);
-    ASSERT_EQ(progress.steps.size(), 38u);
+    ASSERT_EQ(progress.steps.size(), 19u);
     for (std::size_t k = 0; k < progress.steps.size(); ++k) {
       const auto& s = progress.steps[k];
       EXPECT_EQ(s.what, "bisection");
       EXPECT_EQ(s.total, 19);
-      EXPECT_EQ(s.done, static_cast<long>(k % 19) + 1);
+      EXPECT_EQ(s.done, static_cast<long>(k) + 1);
       double lo = 0, hi = 0;
       ASSERT_EQ(std::sscanf(s.detail.c_str(), "bracket %lf - %lf", &lo, &hi), 2) << s.detail;
       EXPECT_LE(lo, 100.0 + 1e-6);
