@@ -6,6 +6,8 @@
 // The dense path for N = 50 and 100 takes minutes: it is registered only with
 // DYNALIST_BENCH_LARGE=1. The sparse path (`--system-method sparse`: no dense eigen solve,
 // the least-damped modes by shift-invert, Segment 4 by sparse direct solves) for every N.
+// One speed of `dynalist sweep` by either path, and (DYNALIST_BENCH_LARGE=1) the whole sparse
+// sweep of the 25-car train with 1e5 lb/ft couplers over 300 to 1000 ft/s.
 #include <benchmark/benchmark.h>
 
 #include <complex>
@@ -29,6 +31,7 @@
 
 #include "dynalist/cli/driver.hpp"
 #include "dynalist/cli/options.hpp"
+#include "dynalist/cli/sweep.hpp"
 #include "dynalist/datafile/file_system.hpp"
 #include "dynalist/datafile/tapes.hpp"
 #include "dynalist/deck/deck.hpp"
@@ -252,6 +255,34 @@ void whole_deck(benchmark::State& state, const DeckSource& src, Path path) {
   label_sizes(state, src);
 }
 
+// One speed of the sweep at 620 ft/s, near the trains' critical speed: every mode of the dense
+// system (cli::sweep_sample) or its 10 rightmost (cli::sparse_sweep_sample).
+void sweep_point(benchmark::State& state, const DeckSource& src, Path path) {
+  Diagnostics diags;
+  const std::vector<deck::Case> cases = deck::parse_deck(src.text, src.name + ".dat", diags).cases;
+  for (auto _ : state) {
+    const solve::SweepSample s = path == Path::sparse ? cli::sparse_sweep_sample(cases, 620, 10) : cli::sweep_sample(cases, 620);
+    benchmark::DoNotOptimize(s.eigenvalues.data());
+  }
+  label_sizes(state, src);
+}
+
+// `dynalist sweep --system-method sparse --from 300 --to 1000 --no-sensitivities` (50 steps,
+// every core, the bisection to 1e-6) of the 25-car train with 1e5 lb/ft couplers.
+void sparse_sweep_train25(benchmark::State& state) {
+  deckgen::TrainDeckOptions o;
+  o.cars = 25;
+  o.coupler_stiffness = 1e5;
+  Diagnostics diags;
+  const std::vector<deck::Case> cases = deck::parse_deck(deckgen::train_deck(o), "train25.dat", diags).cases;
+  const solve::SweepEvaluator eval = [&](double v) { return cli::sparse_sweep_sample(cases, v, cli::kSweepLeastDamped); };
+  for (auto _ : state) {
+    const solve::TrackedSweep sweep = solve::run_sweep(eval, solve::velocity_grid(300, 1000, 50));
+    const solve::CriticalSpeed c = solve::find_critical_speed(eval, sweep, 1e-6);
+    state.counters["critical_speed"] = c.velocity;
+  }
+}
+
 const bool registered = [] {
   const bool large = large_runs_enabled();
   benchmark::AddCustomContext("openblas_config", openblas_get_config());
@@ -290,7 +321,15 @@ const bool registered = [] {
         ->Unit(benchmark::kMillisecond)->UseRealTime();
     benchmark::RegisterBenchmark(("whole_deck/sparse/" + d.name).c_str(), whole_deck, d, Path::sparse)
         ->Unit(benchmark::kMillisecond)->UseRealTime();
+    if (dense_ok)
+      benchmark::RegisterBenchmark(("sweep_point/dense/" + d.name).c_str(), sweep_point, d, Path::dense)
+          ->Unit(benchmark::kMillisecond)->UseRealTime();
+    benchmark::RegisterBenchmark(("sweep_point/sparse/" + d.name).c_str(), sweep_point, d, Path::sparse)
+        ->Unit(benchmark::kMillisecond)->UseRealTime();
   }
+  if (large)
+    benchmark::RegisterBenchmark("sweep/sparse/train25_1e5", sparse_sweep_train25)
+        ->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
   return true;
 }();
 

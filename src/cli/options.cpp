@@ -5,6 +5,7 @@
 
 #include "dynalist/core/memory.hpp"
 #include "option_table.hpp"
+#include "system_method_options.hpp"
 
 namespace dynalist::cli {
 std::string version_text() { return "dynalist 0.1.0 (DYNALIST II, FRA 1976, reimplemented)\n"; }
@@ -74,12 +75,30 @@ void raise_limits(SizeLimits& limits, long n) {
 
 }  // namespace
 
+namespace detail {
+
+std::vector<OptionSpec> system_method_options(SystemMethod& method, int& least_damped, bool& least_damped_given) {
+  return {choice<SystemMethod>({"--system-method"}, method, {{"dense", SystemMethod::dense}, {"sparse", SystemMethod::sparse}}),
+          whole_number({"--least-damped"}, 0, 1e9, "whole number >= 0", [&least_damped, &least_damped_given](long n) {
+            least_damped = static_cast<int>(n);
+            least_damped_given = true;
+          })};
+}
+
+std::string check_system_method(SystemMethod method, bool least_damped_given) {
+  if (least_damped_given && method != SystemMethod::sparse)
+    return "--least-damped applies to --system-method sparse only (the dense method finds every mode)";
+  return "";
+}
+
+}  // namespace detail
+
 ParsedOptions parse_options(const std::vector<std::string>& args) {
   ParsedOptions r;
   Options& o = r.options;
   bool least_damped_given = false;
   using namespace detail;
-  const CommandSyntax syntax{
+  CommandSyntax syntax{
       {
           flag({"-h", "--help"}, o.show_help),
           flag({"--version"}, o.show_version),
@@ -95,13 +114,6 @@ ParsedOptions parse_options(const std::vector<std::string>& args) {
           flag({"--quiet"}, o.quiet),
           choice<solve::ResponseMethod>({"--response-method"}, o.response_method,
                                         {{"modal", solve::ResponseMethod::modal}, {"direct", solve::ResponseMethod::direct}}),
-          choice<SystemMethod>({"--system-method"}, o.system_method,
-                               {{"dense", SystemMethod::dense}, {"sparse", SystemMethod::sparse}}),
-          whole_number({"--least-damped"}, 0, 1e9, "whole number >= 0",
-                       [&](long n) {
-                         o.least_damped = static_cast<int>(n);
-                         least_damped_given = true;
-                       }),
           whole_number({"--max-size"}, 1, 1e15, "positive whole number", [&](long n) { raise_limits(o.limits, n); }),
           whole({"--threads"}, o.threads, 1, 1e6, "positive whole number"),
           {{"--max-memory"}, true,
@@ -118,12 +130,11 @@ ParsedOptions parse_options(const std::vector<std::string>& args) {
         return std::string();
       },
       [](const std::string& a) { return "unknown option '" + a + "' (see --help)"; }};
+  for (auto& spec : system_method_options(o.system_method, o.least_damped, least_damped_given))
+    syntax.options.push_back(std::move(spec));
   r.error = parse_command_line(args, syntax);
   if (!r.error.empty()) return r;
-  if (least_damped_given && o.system_method != SystemMethod::sparse) {
-    r.error = "--least-damped applies to --system-method sparse only (the dense method finds every mode)";
-    return r;
-  }
+  if (r.error = check_system_method(o.system_method, least_damped_given); !r.error.empty()) return r;
   if (o.deck.empty() && !o.show_help && !o.show_version) r.error = "no deck given (see --help)";
   if (r.error.empty() && o.csv == kStandardOutput)
     r.error = "--csv - : the CSV tables are one file per table and need a folder (--csv DIR)";

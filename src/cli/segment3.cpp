@@ -24,22 +24,6 @@ report::SystemSummary summary_of(const request::SynRequest& syn, int nu) {
   return summary;
 }
 
-// The one place the sparse eigen solver is called: the `count` least-damped modes and their
-// u-vectors PHI beta q.
-struct FoundModes {
-  solve::LeastDampedModes modes;
-  CMat u_vectors;
-};
-FoundModes least_damped(const solve::ModalData& md, const solve::ReducedSystem& r, int count) {
-  FoundModes out;
-  solve::LeastDampedOptions options;
-  options.count = count;
-  out.modes = solve::least_damped_modes(r.mass, r.damping, r.stiffness, options, "system");
-  const SpMat phib = (md.phi * md.beta).pruned();
-  out.u_vectors = phib.cast<cplx>() * out.modes.vectors;
-  return out;
-}
-
 void run_sparse(RunContext& ctx, const deck::Case& c, const request::SynRequest& syn, const datafile::ComponentDataFile& cdf) {
   // Timed in the dense path's stages: the assembly as synthesis, the least-damped modes as eigen.
   std::optional<StageTimes::Scope> time(std::in_place, stage_times(), "synthesis");
@@ -58,12 +42,12 @@ void run_sparse(RunContext& ctx, const deck::Case& c, const request::SynRequest&
   sizes.nnz_c = reduced.damping.nonZeros();
   sizes.nnz_m = reduced.mass.nonZeros();
   sizes.least_damped_requested = dof > 0 ? std::min(ctx.options.least_damped, 2 * dof) : 0;
-  FoundModes found;
+  solve::SparseSystemModes found;
   report::LeastDampedTable table;
   if (sizes.least_damped_requested > 0) {
     time.emplace(stage_times(), "eigen");
     progress_stage(ctx, 3, "least-damped eigenvalues");
-    found = least_damped(md, reduced, sizes.least_damped_requested);
+    found = solve::least_damped_system_modes(md, reduced, sizes.least_damped_requested);
     for (const auto& w : found.modes.warnings) ctx.diags.warn("system", w);
     table = {&found.modes, &found.u_vectors};
   }

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sweep_options.hpp"
+#include "system_method_options.hpp"
 #include "dynalist/core/format.hpp"
 #include "dynalist/cli/progress_line.hpp"
 #include "dynalist/cli/sweep.hpp"
@@ -33,11 +34,15 @@ std::string check_sweep_range(double from, double to, double tolerance) {
 
 std::string sweep_usage() {
   return "usage: dynalist sweep [--from V0 --to V1 --steps N] [--tolerance T] [--threads N]\n"
+         "                      [--system-method dense|sparse [--least-damped K]]\n"
          "                      [--length-unit ft|m|in] [--json F] [--csv F] [--plots P]\n"
          "                      [--no-sensitivities] [--quiet] DECK\n"
          "Runs the deck's Segment 1-3 cases in memory at each velocity (every wheelset element),\n"
          "tracks the system modes by eigenvector correlation and reports the critical speed.\n"
          "Defaults: 0.1x to 2x the deck's wheelset velocity, 50 steps, tolerance 1e-6 relative.\n"
+         "--system-method sparse tracks the K least-damped modes of the assembled sparse system\n"
+         "at each speed (default K = 10; a conjugate pair counts as two) instead of every mode of\n"
+         "the dense eigen solve (the default, dense): for long trains.\n"
          "Velocities are in the deck's length unit per second: --length-unit names it (the 1976\n"
          "decks carry none; the sample decks are in feet), else \"length units/s\".\n"
          "Progress (sweep speed k of N, bisection, sensitivities) goes to standard error; --quiet: none.\n";
@@ -46,6 +51,7 @@ std::string sweep_usage() {
 ParsedSweep parse_sweep_options(const std::vector<std::string>& args) {
   ParsedSweep p;
   auto& o = p.options;
+  bool least_damped_given = false;
   using namespace detail;
   CommandSyntax syntax{
       {
@@ -65,10 +71,15 @@ ParsedSweep parse_sweep_options(const std::vector<std::string>& args) {
       },
       [](const std::string& a) { return "unknown sweep option " + a; }};
   for (auto& spec : sweep_range_options(o.from, o.to, o.tolerance, o.steps)) syntax.options.push_back(std::move(spec));
+  for (auto& spec : system_method_options(o.system_method, o.least_damped, least_damped_given))
+    syntax.options.push_back(std::move(spec));
   p.error = parse_command_line(args, syntax);
   if (!p.error.empty()) return p;
   if (p.help) return p;
   p.error = o.deck.empty() ? "no deck given" : check_sweep_range(o.from, o.to, o.tolerance);
+  if (p.error.empty()) p.error = check_system_method(o.system_method, least_damped_given);
+  if (p.error.empty() && o.least_damped < 1)
+    p.error = "--least-damped must be at least 1 in a sweep (the modes tracked at each speed)";
   return p;
 }
 
@@ -93,7 +104,11 @@ int run_sweep_command(const std::vector<std::string>& args, std::ostream& out, s
     o.from = range.from;
     o.to = range.to;
     const std::vector<deck::Case>& cases = deck.cases;
-    solve::SweepEvaluator eval = [&cases](double v) { return sweep_sample(cases, v); };
+    const bool sparse = o.system_method == SystemMethod::sparse;
+    const int count = o.least_damped;
+    solve::SweepEvaluator eval = [&cases, sparse, count](double v) {
+      return sparse ? sparse_sweep_sample(cases, v, count) : sweep_sample(cases, v);
+    };
     // Progress goes to standard error only; it is gone (a terminal line cleared) before the summary.
     std::unique_ptr<core::Progress> progress = make_stderr_progress(o.quiet);
     const solve::TrackedSweep sweep =
@@ -102,11 +117,13 @@ int run_sweep_command(const std::vector<std::string>& args, std::ostream& out, s
 
     std::vector<Sensitivity> sens;
     if (o.sensitivities && crit.kind != solve::CriticalSpeed::Kind::stable)
-      sens = sensitivities(cases, crit.velocity, crit.column, *progress);
+      sens = sparse ? sparse_sensitivities(cases, crit.velocity, crit.column, count, *progress)
+                    : sensitivities(cases, crit.velocity, crit.column, *progress);
     progress.reset();
 
     // Summary.
-    report::SweepSummary summary{deck.title, o.from, o.to, o.steps, sweep.modes(), report::velocity_unit(o.length_unit), crit, {}};
+    report::SweepSummary summary{deck.title, o.from, o.to, o.steps, sweep.modes(), report::velocity_unit(o.length_unit),
+                                 sparse, crit, {}};
     for (const Sensitivity& s : sens) summary.sensitivities.push_back({s.parameter.name, s.parameter.value, s.relative});
     out << report::sweep_summary(summary);
     nlohmann::json jc;
@@ -138,6 +155,7 @@ int run_sweep_command(const std::vector<std::string>& args, std::ostream& out, s
     plot::LocusJob job;
     job.title = deck.title;
     job.velocity_unit = summary.velocity_unit;
+    job.method = report::system_method_line(summary);
     if (crit.kind == solve::CriticalSpeed::Kind::critical) job.critical_velocity = crit.velocity;
     if (crit.kind != solve::CriticalSpeed::Kind::stable) job.critical_mode = crit.mode;
     if (crit.kind == solve::CriticalSpeed::Kind::critical)
@@ -163,7 +181,9 @@ int run_sweep_command(const std::vector<std::string>& args, std::ostream& out, s
     if (!o.json.empty()) {
       nlohmann::json j = {{"program", "dynalist"}, {"command", "sweep"}, {"deck", o.deck}, {"title", deck.title},
                           {"velocity_unit", summary.velocity_unit}, {"from", o.from}, {"to", o.to}, {"steps", o.steps}, {"tolerance", o.tolerance},
+                          {"system_method", sparse ? "sparse" : "dense"}, {"modes_tracked", sweep.modes()},
                           {"critical", jc}, {"sensitivities", js}, {"modes", rows}, {"plots", files}};
+      if (sparse) j["least_damped"] = count;
       write_text_atomic(o.json, j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
     }
   } catch (const InputError& e) {

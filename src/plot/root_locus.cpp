@@ -57,11 +57,12 @@ void track_line(Canvas& c, const Frame& f, const Track& pts, Colour col, double 
   cairo_stroke(c.cr());
 }
 
-void header(Canvas& c, double W, double H, double fs, const std::string& title, const std::string& heading) {
+void header(Canvas& c, double W, double H, double fs, const std::string& title, const SweepPage& page) {
   c.fill_background(W, H, {1, 1, 1});
   c.pen({0, 0, 0}, 0.01);  // text takes the current source
   c.text(W / 2, 0.5, title, fs * 1.3, 0.5, 1, true);
-  c.text(W / 2, 0.85, heading, fs, 0.5, 1);
+  c.text(W / 2, 0.85, page.heading, fs, 0.5, 1);
+  if (!page.note.empty()) c.text(W / 2, 1.12, page.note, 0.85 * fs, 0.5, 1);
 }
 
 // The legend entries in columns of three rows from (x, y).
@@ -110,7 +111,7 @@ int render_sweep_plots(const LocusJob& job, PlotSink& sink) {
     const SweepPage& page = plan.pages[zoomed ? 0 : 1];
     const SweepPanel& panel = page.panels.front();
     sink.page(page.stem, W, H, [&](Canvas& c) {
-      header(c, W, H, fs, job.title, page.heading);
+      header(c, W, H, fs, job.title, page);
       const double legend_h = zoomed ? 3 * 1.6 * fs + 0.2 : 0.0;
       Frame f{1.3, 1.3, W - 3.2, H - 2.5 - legend_h, panel.x, panel.y};
       draw_axes(c, f, panel.x_title, panel.y_title, fs);
@@ -146,7 +147,7 @@ int render_sweep_plots(const LocusJob& job, PlotSink& sink) {
   // Damping ratio (left) and Campbell diagram (right) against speed, one legend below both.
   const SweepPage& page = plan.pages[2];
   sink.page(page.stem, W, H, [&](Canvas& c) {
-    header(c, W, H, fs, job.title, page.heading);
+    header(c, W, H, fs, job.title, page);
     const double gap = 1.1, x0 = 1.1, w = (W - x0 - 0.4 - gap) / 2, h = H - 3.3;
     for (std::size_t k = 0; k < page.panels.size(); ++k) {
       const SweepPanel& panel = page.panels[k];

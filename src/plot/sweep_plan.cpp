@@ -109,13 +109,13 @@ SweepPlotPlan plan_sweep_plots(const LocusJob& job) {
   }
   const std::string velocity = "velocity (" + job.velocity_unit + ")";
   plan.pages.push_back({"sweep_root_locus",
-                        "ROOT LOCUS ZOOMED ON THE LEAST-DAMPED MODES (UPPER HALF-PLANE)",
+                        "ROOT LOCUS ZOOMED ON THE LEAST-DAMPED MODES (UPPER HALF-PLANE)", job.method,
                         {{auto_linear_range(re_zoom), auto_linear_range(im_zoom), "real part (1/s)", "|imaginary part| (rad/s)"}}});
   plan.pages.push_back({"sweep_root_locus_full",
-                        "ROOT LOCUS OF THE SYSTEM MODES OVER THE SPEED SWEEP (FULL EXTENT)",
+                        "ROOT LOCUS OF THE SYSTEM MODES OVER THE SPEED SWEEP (FULL EXTENT)", job.method,
                         {{auto_linear_range(re_all), auto_linear_range(im_all), "real part (1/s)", "imaginary part (rad/s)"}}});
   plan.pages.push_back({"sweep_damping",
-                        "DAMPING RATIO AND FREQUENCY (CAMPBELL DIAGRAM) OF EACH TRACKED MODE VS SPEED",
+                        "DAMPING RATIO AND FREQUENCY (CAMPBELL DIAGRAM) OF EACH TRACKED MODE VS SPEED", job.method,
                         {{v, auto_linear_range(zeta_zoom), velocity, "damping ratio"}, {v, auto_linear_range(freq), velocity, "frequency (Hz)"}}});
   return plan;
 }

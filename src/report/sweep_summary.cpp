@@ -47,11 +47,17 @@ std::string sensitivity_table(const std::vector<SensitivityRow>& rows) {
   return out;
 }
 
+std::string system_method_line(const SweepSummary& s) {
+  return s.sparse ? "SYSTEM METHOD SPARSE: THE " + std::to_string(s.modes) + " LEAST-DAMPED MODES AT EACH SPEED"
+                  : "SYSTEM METHOD DENSE: EVERY SYSTEM MODE AT EACH SPEED";
+}
+
 std::string sweep_summary(const SweepSummary& s) {
   const std::string unit = " " + upper(s.velocity_unit);
   std::string out = " DYNALIST SWEEP  " + s.title + '\n';
   out += " VELOCITY " + g9(s.from) + " TO " + g9(s.to) + unit + " IN " + std::to_string(s.steps) + " STEPS, " +
          std::to_string(s.modes) + " SYSTEM MODES TRACKED\n";
+  out += " " + system_method_line(s) + '\n';
   const solve::CriticalSpeed& c = s.critical;
   if (c.kind == solve::CriticalSpeed::Kind::stable) {
     out += " STABLE OVER THE WHOLE RANGE " + g9(s.from) + " TO " + g9(s.to) + unit + '\n';

@@ -149,4 +149,14 @@ ReducedSystem reduce(const ModalData& assembled) {
   return {product(assembled.mass), product(assembled.damping), product(assembled.stiffness)};
 }
 
+SparseSystemModes least_damped_system_modes(const ModalData& assembled, const ReducedSystem& reduced, int count) {
+  SparseSystemModes out;
+  LeastDampedOptions options;
+  options.count = count;
+  out.modes = least_damped_modes(reduced.mass, reduced.damping, reduced.stiffness, options, "system");
+  const SpMat phib = (assembled.phi * assembled.beta).pruned();
+  out.u_vectors = phib.cast<cplx>() * out.modes.vectors;
+  return out;
+}
+
 }  // namespace dynalist::solve

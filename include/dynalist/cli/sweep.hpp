@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "dynalist/cli/options.hpp"
 #include "dynalist/core/error.hpp"
 #include "dynalist/core/progress.hpp"
 #include "dynalist/deck/deck.hpp"
@@ -28,6 +29,12 @@ DeckSystem synthesize_deck(const std::vector<deck::Case>& cases, Diagnostics& di
 // The system modes at velocity v as a sweep sample (u-vectors unscaled, chi^T E psi = I).
 solve::SweepSample sweep_sample(const std::vector<deck::Case>& cases, double v);
 
+// The sparse system path at velocity v: the `count` rightmost modes of the assembled system
+// (solve::least_damped_system_modes; at most 2 DOF, exactly that many at every speed, a pair cut
+// by the count losing its second member), u-vectors PHI beta q; `right` and `left` stay empty.
+// Throws NumericalError when fewer modes are found.
+solve::SweepSample sparse_sweep_sample(const std::vector<deck::Case>& cases, double v, int count);
+
 struct Sensitivity {
   request::DeckParameter parameter;
   cplx derivative{0, 0};  // d lambda / d p
@@ -40,6 +47,16 @@ struct Sensitivity {
 std::vector<Sensitivity> sensitivities(const std::vector<deck::Case>& cases, double v, int column,
                                        core::Progress& progress = core::no_progress());
 
+// The same for mode `column` of sparse_sweep_sample(cases, v, count): the exact derivative of the
+// quadratic pencil's eigenvalue (every component with all its physical coordinates), dM, dC,
+// dK by central differences of the re-assembled reduced system, the left vector by inverse
+// iteration (solve::quadratic_left_vector).
+std::vector<Sensitivity> sparse_sensitivities(const std::vector<deck::Case>& cases, double v, int column, int count,
+                                              core::Progress& progress = core::no_progress());
+
+// --least-damped default of a sparse sweep: the modes tracked at each speed.
+inline constexpr int kSweepLeastDamped = 10;
+
 struct SweepOptions {
   std::string deck;
   double from = 0, to = 0;  // 0,0: 0.1x..2x the deck's first wheelset velocity
@@ -50,6 +67,8 @@ struct SweepOptions {
   std::string length_unit;  // --length-unit: "ft", "m", "in", or "" (unnamed: "length units/s")
   bool sensitivities = true;
   bool quiet = false;  // --quiet: no progress on standard error
+  SystemMethod system_method = SystemMethod::dense;  // --system-method
+  int least_damped = kSweepLeastDamped;              // --least-damped K (sparse only, K >= 1)
 };
 struct ParsedSweep {
   SweepOptions options;

@@ -29,6 +29,8 @@ struct LocusJob {
   std::optional<LocusPoint> critical_point; // the critical mode at the critical speed: ringed and
                                             // labelled on the root locus pages
   std::string velocity_unit = "length units/s";  // the velocity axes' unit
+  std::string method;                       // the system method, a line under each page's heading
+                                            // ("SYSTEM METHOD DENSE: ..."); "" = no line
   double size_in = 8.5;                     // page height in inches
 };
 
@@ -56,6 +58,7 @@ struct SweepPanel {
 };
 struct SweepPage {
   std::string stem, heading;
+  std::string note;                // the job's method line under the heading ("" = none)
   std::vector<SweepPanel> panels;  // the damping page has two: damping ratio, then frequency
 };
 

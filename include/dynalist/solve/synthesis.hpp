@@ -6,6 +6,7 @@
 #include "dynalist/core/linalg.hpp"
 #include "dynalist/solve/component_modes.hpp"
 #include "dynalist/solve/eigen.hpp"
+#include "dynalist/solve/least_damped.hpp"
 #include "dynalist/solve/modal_data.hpp"
 
 namespace dynalist::solve {
@@ -85,6 +86,15 @@ struct ReducedSystem {
   SpMat mass, damping, stiffness;  // NINDEP x NINDEP
 };
 ReducedSystem reduce(const ModalData& assembled);
+
+// The `count` least-damped (rightmost) modes of an assembled system by least_damped_modes on its
+// reduced M, C, K (a conjugate pair cut by count is kept whole), with their u-vectors
+// PHI beta q (NUNCOT x modes, unscaled as q).
+struct SparseSystemModes {
+  LeastDampedModes modes;
+  CMat u_vectors;
+};
+SparseSystemModes least_damped_system_modes(const ModalData& assembled, const ReducedSystem& reduced, int count);
 
 struct SystemModes {
   EigenResult eigen;

@@ -1,5 +1,6 @@
 // dynalist sweep: a suspended wheelset against its Hurwitz critical speed, Sample Problem 1
-// against the normal run, sensitivities against central differences, thread independence.
+// against the normal run, sensitivities against central differences, thread independence; the
+// sparse system path against the dense one on short trains and the wheelset.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -15,7 +16,9 @@
 
 #include "dynalist/cli/sweep.hpp"
 #include "dynalist/deck/deck.hpp"
+#include "dynalist/deckgen/train_deck.hpp"
 #include "dynalist/plot/root_locus.hpp"
+#include "support/build_kind.hpp"
 
 namespace dynalist::cli {
 namespace {
@@ -91,6 +94,12 @@ std::vector<deck::Case> parse(const std::string& text) {
 solve::CriticalSpeed critical(const std::vector<deck::Case>& cases, double v0, double v1, int steps, double tol,
                               unsigned threads = 1) {
   solve::SweepEvaluator eval = [&](double v) { return sweep_sample(cases, v); };
+  return solve::find_critical_speed(eval, solve::run_sweep(eval, solve::velocity_grid(v0, v1, steps), threads), tol);
+}
+// The same by the sparse system path, the `count` least-damped modes at each speed.
+solve::CriticalSpeed sparse_critical(const std::vector<deck::Case>& cases, int count, double v0, double v1, int steps,
+                                     double tol, unsigned threads = 1) {
+  solve::SweepEvaluator eval = [&](double v) { return sparse_sweep_sample(cases, v, count); };
   return solve::find_critical_speed(eval, solve::run_sweep(eval, solve::velocity_grid(v0, v1, steps), threads), tol);
 }
 
@@ -258,14 +267,133 @@ TEST(SweepSample1, PointAt450ReproducesTheNormalRun) {
   }
 }
 
+// The column of `s` nearest lambda.
+int nearest_column(const solve::SweepSample& s, cplx lambda) {
+  int best = 0;
+  for (int j = 1; j < s.eigenvalues.size(); ++j)
+    if (std::abs(s.eigenvalues(j) - lambda) < std::abs(s.eigenvalues(best) - lambda)) best = j;
+  return best;
+}
+
+// The wheelset (NFREE=0: the dense system is the sparse one, so the dense sensitivities are exact
+// too): 10 modes asked, its 4 tracked; the Hurwitz speed, and the dense sensitivities.
+TEST(SweepSparse, WheelsetMatchesHurwitzAndTheDenseSensitivities) {
+  const Wheelset w;
+  const auto cases = parse(wheelset_deck(w));
+  const double truth = hurwitz_critical(w, 20, 200);
+  const auto s = sparse_critical(cases, 10, 20, 200, 18, 1e-9);
+  ASSERT_EQ(s.kind, solve::CriticalSpeed::Kind::critical);
+  EXPECT_EQ(s.sample.eigenvalues.size(), 4);
+  EXPECT_NEAR(s.velocity / truth, 1.0, 1e-6) << s.velocity << " vs " << truth;
+  EXPECT_LT(std::abs(s.eigenvalue.real()), 1e-5 * std::abs(s.eigenvalue));
+
+  const double v = s.velocity;
+  const auto dense = sweep_sample(cases, v), sparse = sparse_sweep_sample(cases, v, 10);
+  const int dc = nearest_column(dense, s.eigenvalue), sc = nearest_column(sparse, s.eigenvalue);
+  EXPECT_LT(std::abs(dense.eigenvalues(dc) - sparse.eigenvalues(sc)), 1e-9 * std::abs(s.eigenvalue));
+  const auto sd = sensitivities(cases, v, dc), ss = sparse_sensitivities(cases, v, sc, 10);
+  ASSERT_EQ(sd.size(), 4u);
+  ASSERT_EQ(ss.size(), sd.size());
+  for (std::size_t k = 0; k < sd.size(); ++k) {
+    EXPECT_EQ(ss[k].parameter.name, sd[k].parameter.name);
+    EXPECT_LT(std::abs(ss[k].derivative - sd[k].derivative), 1e-7 * std::abs(sd[k].derivative))
+        << sd[k].parameter.name << ": " << ss[k].derivative << " vs " << sd[k].derivative;
+  }
+}
+
+std::vector<deck::Case> train(int cars, double coupler_stiffness) {
+  deckgen::TrainDeckOptions o;
+  o.cars = cars;
+  o.coupler_stiffness = coupler_stiffness;
+  o.nfreq = 2;
+  o.periodic = false;
+  return parse(deckgen::train_deck(o));
+}
+
+// Short trains, soft and stiff couplers: the sparse sweep's critical speed, mode and eigenvalue
+// are the dense sweep's (their final brackets overlap: both hold the root), and at a grid speed
+// its modes are the dense solve's rightmost ones.
+TEST(SweepSparse, ShortTrainsMatchTheDenseSweep) {
+  const int cars = testing::kSanitizedBuild ? 1 : 2;
+  const double tol = testing::kSanitizedBuild ? 1e-4 : 1e-5;
+  const std::vector<double> stiffness = testing::kSanitizedBuild ? std::vector<double>{1e5} : std::vector<double>{1e5, 1e6};
+  for (double k : stiffness) {
+    const auto cases = train(cars, k);
+    const auto d = critical(cases, 620, 640, 1, tol, 2);
+    const auto s = sparse_critical(cases, 10, 620, 640, 1, tol, 2);
+    ASSERT_EQ(d.kind, solve::CriticalSpeed::Kind::critical) << k;
+    ASSERT_EQ(s.kind, solve::CriticalSpeed::Kind::critical) << k;
+    EXPECT_NEAR(s.velocity / d.velocity, 1.0, tol) << k << ": " << s.velocity << " vs " << d.velocity;
+    EXPECT_LT(s.bracket_lo, d.bracket_hi) << k;
+    EXPECT_LT(d.bracket_lo, s.bracket_hi) << k;
+    EXPECT_LT(std::abs(s.eigenvalue - d.eigenvalue), 1e2 * tol * std::abs(d.eigenvalue)) << k;
+    EXPECT_EQ(s.principal_u, d.principal_u) << k;
+
+    const auto dense = sweep_sample(cases, 300), sparse = sparse_sweep_sample(cases, 300, 10);
+    ASSERT_EQ(sparse.eigenvalues.size(), 10);
+    std::vector<double> re(dense.eigenvalues.size());
+    for (int j = 0; j < dense.eigenvalues.size(); ++j) re[static_cast<std::size_t>(j)] = dense.eigenvalues(j).real();
+    std::sort(re.begin(), re.end(), std::greater<>());
+    for (int j = 0; j < 10; ++j) {
+      const cplx l = sparse.eigenvalues(j);
+      EXPECT_LT(std::abs(dense.eigenvalues(nearest_column(dense, l)) - l), 1e-8 * std::abs(l)) << k << " mode " << j;
+      EXPECT_NEAR(l.real(), re[static_cast<std::size_t>(j)], 1e-8 * std::abs(l)) << k << " mode " << j;
+    }
+  }
+}
+
+// The sparse points computed on two threads are the same bits as on one (ARPACK takes turns).
+TEST(SweepSparse, ResultsDoNotDependOnThreadCount) {
+  const auto cases = train(testing::kSanitizedBuild ? 1 : 2, 1e5);
+  solve::SweepEvaluator eval = [&](double v) { return sparse_sweep_sample(cases, v, 8); };
+  const auto grid = solve::velocity_grid(300, 1000, 3);
+  const auto a = solve::run_sweep(eval, grid, 1), b = solve::run_sweep(eval, grid, 2);
+  EXPECT_EQ(a.column, b.column);
+  for (std::size_t k = 0; k < a.samples.size(); ++k) {
+    EXPECT_EQ(a.samples[k].eigenvalues, b.samples[k].eigenvalues);
+    EXPECT_EQ(a.samples[k].u_vectors, b.samples[k].u_vectors);
+  }
+}
+
+// Sensitivities of the sparse path on a train against central differences of its eigenvalue.
+TEST(SweepSparse, TrainSensitivitiesMatchCentralDifferences) {
+  const auto cases = train(testing::kSanitizedBuild ? 1 : 2, 1e5);
+  const double v = 600;
+  const auto base = sparse_sweep_sample(cases, v, 6);
+  const auto sens = sparse_sensitivities(cases, v, 0, 6);
+  ASSERT_FALSE(sens.empty());
+  const cplx l0 = base.eigenvalues(0);
+  int checked = 0;
+  for (const auto& s : sens) {
+    if (checked >= 3) break;
+    ++checked;
+    const double h = 1e-4 * std::abs(s.parameter.value);
+    auto at = [&](double value) {
+      std::vector<deck::Case> c = cases;
+      request::parameter_ref(c, s.parameter) = value;
+      const auto smp = sparse_sweep_sample(c, v, 6);
+      return smp.eigenvalues(nearest_column(smp, l0));
+    };
+    const cplx fd = (at(s.parameter.value + h) - at(s.parameter.value - h)) / (2 * h);
+    EXPECT_LT(std::abs(fd - s.derivative) / std::abs(fd), 1e-5) << s.parameter.name << ": " << s.derivative << " vs " << fd;
+  }
+  EXPECT_EQ(checked, 3);
+}
+
 // The whole command on a wheelset deck file: summary, CSV rows, JSON critical speed, plots, and
 // no tape written anywhere near the deck.
+// A fresh folder (named after `name` and the process) holding the wheelset deck as ws.dat.
+std::filesystem::path wheelset_folder(const std::string& name, const Wheelset& w) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / (name + "_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "ws.dat") << wheelset_deck(w);
+  return dir;
+}
+
 TEST(SweepCommand, WritesTablesAndPlotsAndNoTapes) {
   namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() / ("dynalist_sweep_cmd_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
   const Wheelset w;
-  { std::ofstream(dir / "ws.dat") << wheelset_deck(w); }
+  const fs::path dir = wheelset_folder("dynalist_sweep_cmd", w);
   std::ostringstream out, err;
   const int steps = 12;
   const int rc = run_sweep_command({"--from", "20", "--to", "200", "--steps", std::to_string(steps), "--tolerance", "1e-8",
@@ -277,6 +405,9 @@ TEST(SweepCommand, WritesTablesAndPlotsAndNoTapes) {
   const nlohmann::json j = nlohmann::json::parse(jf);
   EXPECT_EQ(j.at("critical").at("kind"), "critical");
   EXPECT_EQ(j.at("velocity_unit"), "m/s");
+  EXPECT_EQ(j.at("system_method"), "dense");
+  EXPECT_EQ(j.at("modes_tracked"), 4);
+  EXPECT_FALSE(j.contains("least_damped"));
   const auto& bracket = j.at("critical").at("bracket");
   auto g9 = [](double v) {
     char b[32];
@@ -286,7 +417,10 @@ TEST(SweepCommand, WritesTablesAndPlotsAndNoTapes) {
   const std::string critical_line = " CRITICAL SPEED " + g9(j.at("critical").at("velocity").get<double>()) + " M/S (MODE " +
                            std::to_string(j.at("critical").at("mode").get<int>()) + ", BRACKET " + g9(bracket.at(0)) +
                            " - " + g9(bracket.at(1)) + " M/S)\n";
-  EXPECT_NE(out.str().find(" VELOCITY 20 TO 200 M/S IN 12 STEPS, 4 SYSTEM MODES TRACKED\n"), std::string::npos) << out.str();
+  EXPECT_NE(out.str().find(" VELOCITY 20 TO 200 M/S IN 12 STEPS, 4 SYSTEM MODES TRACKED\n"
+                           " SYSTEM METHOD DENSE: EVERY SYSTEM MODE AT EACH SPEED\n"),
+            std::string::npos)
+      << out.str();
   EXPECT_NE(out.str().find(critical_line), std::string::npos) << critical_line << out.str();
   EXPECT_NEAR(j.at("critical").at("velocity").get<double>() / hurwitz_critical(w, 20, 200), 1.0, 1e-6);
   EXPECT_EQ(j.at("modes").size(), static_cast<std::size_t>((steps + 1) * 4));
@@ -299,6 +433,36 @@ TEST(SweepCommand, WritesTablesAndPlotsAndNoTapes) {
     EXPECT_EQ(e.path().filename().string().rfind("TAPE", 0), std::string::npos) << e.path();
   fs::remove_all(dir);
   EXPECT_EQ(run_sweep_command({"--from", "-1", "--to", "5", "x.dat"}, out, err), 1);
+}
+
+// The command by the sparse path: the method in the summary and the JSON, the Hurwitz speed, the
+// sensitivities of the sparse pencil.
+TEST(SweepCommand, SparseMethodSaysSoAndFindsTheSameSpeed) {
+  namespace fs = std::filesystem;
+  const Wheelset w;
+  const fs::path dir = wheelset_folder("dynalist_sweep_sparse", w);
+  std::ostringstream out, err;
+  const int rc = run_sweep_command({"--system-method", "sparse", "--least-damped=3", "--from", "20", "--to", "200", "--steps",
+                                    "12", "--tolerance", "1e-8", "--quiet", "--json", (dir / "s.json").string(),
+                                    (dir / "ws.dat").string()},
+                                   out, err);
+  ASSERT_EQ(rc, 0) << err.str();
+  std::ifstream jf(dir / "s.json");
+  const nlohmann::json j = nlohmann::json::parse(jf);
+  fs::remove_all(dir);
+  EXPECT_EQ(j.at("system_method"), "sparse");
+  EXPECT_EQ(j.at("least_damped"), 3);
+  EXPECT_EQ(j.at("modes_tracked"), 3);  // the pair and the first member of the next pair
+  EXPECT_EQ(j.at("modes").size(), 13u * 3u);
+  EXPECT_EQ(j.at("critical").at("kind"), "critical");
+  EXPECT_NEAR(j.at("critical").at("velocity").get<double>() / hurwitz_critical(w, 20, 200), 1.0, 1e-6);
+  EXPECT_EQ(j.at("sensitivities").size(), 4u);
+  EXPECT_NE(out.str().find(" VELOCITY 20 TO 200 LENGTH UNITS/S IN 12 STEPS, 3 SYSTEM MODES TRACKED\n"
+                           " SYSTEM METHOD SPARSE: THE 3 LEAST-DAMPED MODES AT EACH SPEED\n"),
+            std::string::npos)
+      << out.str();
+  EXPECT_NE(out.str().find(" SENSITIVITY OF THE CRITICAL MODE"), std::string::npos) << out.str();
+  EXPECT_EQ(err.str(), "");
 }
 
 // Without --length-unit the 1976 decks' unit is unnamed; a unit not offered is a usage error.
@@ -367,6 +531,29 @@ TEST(SweepOptions, ParsesAndRejects) {
   EXPECT_EQ(parse_sweep_options({"d", "--csv"}).error, "option --csv needs a value");
   EXPECT_EQ(parse_sweep_options({"--from", "inf", "d"}).error, "--from needs a number, not 'inf'");
   EXPECT_EQ(parse_sweep_options({"--no-sensitivities=1", "d"}).error, "unknown sweep option --no-sensitivities=1");
+  // The system method as a normal run reads it (the same words and messages); 10 modes by default.
+  p = parse_sweep_options({"d"});
+  EXPECT_EQ(p.options.system_method, SystemMethod::dense);
+  p = parse_sweep_options({"--system-method", "sparse", "d"});
+  EXPECT_TRUE(p.error.empty()) << p.error;
+  EXPECT_EQ(p.options.system_method, SystemMethod::sparse);
+  EXPECT_EQ(p.options.least_damped, kSweepLeastDamped);
+  p = parse_sweep_options({"--system-method=sparse", "--least-damped", "24", "d"});
+  EXPECT_TRUE(p.error.empty()) << p.error;
+  EXPECT_EQ(p.options.least_damped, 24);
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"--system-method=fast", "d.dat"}, {"--system-method=sparse", "--least-damped=-1", "d.dat"},
+        {"--least-damped=3", "d.dat"}}) {
+    std::vector<std::string> run_args = args;
+    EXPECT_EQ(parse_sweep_options(args).error, parse_options(run_args).error) << args.front();
+    EXPECT_FALSE(parse_sweep_options(args).error.empty()) << args.front();
+  }
+  EXPECT_EQ(parse_sweep_options({"--system-method=sparse", "--least-damped=0", "d"}).error,
+            "--least-damped must be at least 1 in a sweep (the modes tracked at each speed)");
+  std::ostringstream out, err;
+  EXPECT_EQ(run_sweep_command({"--least-damped", "4", "d.dat"}, out, err), 1);
+  EXPECT_NE(err.str().find("dynalist sweep: error: --least-damped applies to --system-method sparse only"), std::string::npos)
+      << err.str();
 }
 
 }  // namespace

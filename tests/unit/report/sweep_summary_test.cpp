@@ -36,13 +36,16 @@ TEST(SweepSummary, CriticalSpeedAndRangeCarryTheUnit) {
   EXPECT_EQ(sweep_summary(s),
             " DYNALIST SWEEP  T\n"
             " VELOCITY 50 TO 700 FT/S IN 10 STEPS, 4 SYSTEM MODES TRACKED\n"
+            " SYSTEM METHOD DENSE: EVERY SYSTEM MODE AT EACH SPEED\n"
             " CRITICAL SPEED 632.849979 FT/S (MODE 1, BRACKET 632.849731 - 632.850227 FT/S)\n"
             "   EIGENVALUE -2.5e-06 - 28.5i, FREQUENCY 4.5 HZ, PRINCIPAL U-COORDINATES 20, 18\n");
   s.velocity_unit = velocity_unit("");
   s.critical.kind = solve::CriticalSpeed::Kind::stable;
+  s.sparse = true;
   EXPECT_EQ(sweep_summary(s),
             " DYNALIST SWEEP  T\n"
             " VELOCITY 50 TO 700 LENGTH UNITS/S IN 10 STEPS, 4 SYSTEM MODES TRACKED\n"
+            " SYSTEM METHOD SPARSE: THE 4 LEAST-DAMPED MODES AT EACH SPEED\n"
             " STABLE OVER THE WHOLE RANGE 50 TO 700 LENGTH UNITS/S\n");
 }
 

@@ -1,5 +1,6 @@
 // Eigenvalue sensitivity chi^T (dF - lambda dE) psi against central differences of the
-// eigenvalues of E(p) x' = F(p) x.
+// eigenvalues of E(p) x' = F(p) x; the quadratic pencil's (sparse path) against central
+// differences of its linearisation's eigenvalues.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -83,6 +84,54 @@ TEST(EigenvalueDerivative, ScalarOscillatorClosedForm) {
                                          CMat::Zero(2, 2), dF.cast<cplx>());
     EXPECT_LT(std::abs(d + 1.0 / (2 * m * l + c)), 1e-12);
   }
+}
+
+// The eigenvalues and q-vectors of s^2 M + s C + K by the dense solve of its linearisation
+// E = blockdiag(I, M), F = [[0, I], [-K, -C]].
+EigenResult quadratic_modes(const Mat& M, const Mat& C, const Mat& K) {
+  const Eigen::Index n = M.rows();
+  Mat E = Mat::Identity(2 * n, 2 * n), F = Mat::Zero(2 * n, 2 * n);
+  E.bottomRightCorner(n, n) = M;
+  F.topRightCorner(n, n) = Mat::Identity(n, n);
+  F.bottomLeftCorner(n, n) = -K;
+  F.bottomRightCorner(n, n) = -C;
+  return solve_real(E, F, "test");
+}
+
+TEST(QuadraticEigenvalueDerivative, NonsymmetricPencilMatchesCentralDifferences) {
+  std::mt19937 gen(23);
+  const int n = 5;
+  const Mat M = random_matrix(gen, n, 6), C = random_matrix(gen, n, 3), K = random_matrix(gen, n, 10);
+  const Mat dM = random_matrix(gen, n, 0), dC = random_matrix(gen, n, 0), dK = random_matrix(gen, n, 0);
+  const double h = 1e-6;
+  const EigenResult r = quadratic_modes(M, C, K);
+  const EigenResult rp = quadratic_modes(M + h * dM, C + h * dC, K + h * dK);
+  const EigenResult rm = quadratic_modes(M - h * dM, C - h * dC, K - h * dK);
+  const SpMat sm = M.sparseView(), sc = C.sparseView(), sk = K.sparseView();
+  for (Eigen::Index k = 0; k < r.modes.eigenvalues.size(); ++k) {
+    const cplx l = r.modes.eigenvalues(k);
+    const CVec q = r.modes.right.col(k).head(n);
+    const CVec y = quadratic_left_vector(sm, sc, sk, l, q, "test");
+    // A left vector: y^T P(lambda) = 0, and not the right vector (the pencil is not symmetric).
+    const CMat P = (l * l) * M.cast<cplx>() + l * C.cast<cplx>() + K.cast<cplx>();
+    EXPECT_LT((P.transpose() * y).norm(), 1e-10 * P.norm()) << k;
+    EXPECT_LT(std::norm(cplx(y.adjoint() * q)) / q.squaredNorm(), 0.999) << k;
+    const cplx d = quadratic_eigenvalue_derivative(sm, sc, y, q, l, dM.sparseView(), dC.sparseView(), dK.sparseView());
+    const cplx d2 = quadratic_eigenvalue_derivative(sm, sc, cplx(0, 2) * y, cplx(-1, 1) * q, l, dM.sparseView(),
+                                                    dC.sparseView(), dK.sparseView());
+    EXPECT_LT(std::abs(d - d2), 1e-12 * std::abs(d)) << k;
+    const cplx fd = (nearest(rp.modes.eigenvalues, l) - nearest(rm.modes.eigenvalues, l)) / (2 * h);
+    EXPECT_LT(std::abs(d - fd), 1e-5 * std::abs(fd)) << k << ": " << d << " vs " << fd;
+  }
+}
+
+TEST(QuadraticEigenvalueDerivative, RefusesAValueThatIsNoEigenvalue) {
+  const Mat M = Mat::Identity(2, 2), C = 0.1 * Mat::Identity(2, 2);
+  Mat K(2, 2);
+  K << 4, 1, 0, 9;
+  EXPECT_THROW(quadratic_left_vector(M.sparseView(), C.sparseView(), K.sparseView(), cplx(-0.05, 2.5),
+                                     CVec::Ones(2), "test"),
+               NumericalError);
 }
 
 }  // namespace
