@@ -22,7 +22,7 @@ constexpr double kEpsilon = std::numeric_limits<double>::epsilon();
 
 // E = blockdiag(I, M) with M factored by FullPivLU (all of E when it has no identity block).
 template <class Scalar>
-class EigenPencil final : public detail::PencilOps {
+class EigenPencil final : public detail::PencilOps<Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>> {
  public:
   using MatS = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
 
@@ -44,31 +44,11 @@ class EigenPencil final : public detail::PencilOps {
     return d;
   }
 
-  void solve_transposed(CMat& x) const override {
+  void solve_transposed(MatS& x) const override {
     auto rows = x.bottomRows(x.rows() - h_);
-    if constexpr (std::is_same_v<Scalar, double>)
-      rows = detail::through_real_parts(rows, [&](const Mat& parts) { return Mat(lu_.transpose().solve(parts)); });
-    else
-      rows = lu_.transpose().solve(rows).eval();
+    rows = lu_.transpose().solve(rows).eval();
   }
-
-  CMat check_product(const CMat& chi, const CMat& psi) const override {
-    if constexpr (std::is_same_v<Scalar, double>) {
-      // (Ar + i Ai)^T (Br + i Bi) as one real product [Ar Ai]^T [Br Bi]: Eigen's real kernels are
-      // about twice as fast as its complex ones.
-      const Eigen::Index p = chi.cols(), q = psi.cols();
-      Mat a(chi.rows(), 2 * p);
-      a << chi.real(), chi.imag();
-      const Mat fb = f_ * (Mat(psi.rows(), 2 * q) << psi.real(), psi.imag()).finished();
-      const Mat blocks = a.transpose() * fb;  // [Ar'Br Ar'Bi; Ai'Br Ai'Bi] with B = F psi
-      CMat out(p, q);
-      out.real() = blocks.topLeftCorner(p, q) - blocks.bottomRightCorner(p, q);
-      out.imag() = blocks.topRightCorner(p, q) + blocks.bottomLeftCorner(p, q);
-      return out;
-    } else {
-      return chi.transpose() * (f_ * psi);
-    }
-  }
+  MatS check_product(const MatS& chi, const MatS& psi) const override { return chi.transpose() * (f_ * psi); }
 
  private:
   const MatS& f_;
@@ -100,12 +80,14 @@ EigenResult solve_real_eigen(const Mat& E, const Mat& F, const std::string& subj
   const Mat D = pencil.dynamic_matrix(subject);
   Eigen::EigenSolver<Mat> es;
   decompose(es, D, subject);
-  // The rows w of V^-1 (V the real pseudo-eigenvectors, dgeev's layout) are left vectors in the
-  // same layout: row j of Psi^-1 is (w_a - i w_b) / 2, so y_j = (w_a + i w_b)^T.
-  const Mat v_inverse = inverse_or_pseudo_inverse(es.pseudoEigenvectors());
-  CMat left = detail::unpack_real_vectors(es.eigenvalues().imag(), v_inverse.transpose());
-  return detail::finish_basis(pencil, es.eigenvalues(), es.eigenvectors(), std::move(left), cplx(D.trace(), 0), true,
-                              EigenBackend::eigen);
+  // Eigen's real pseudo-eigenvectors V are packed as dgeev's (eigen_internal.hpp), unit as
+  // eigenvectors() gives them. The rows w of V^-1 are left vectors in the same layout: row j of
+  // Psi^-1 is (w_a - i w_b) / 2, so y_j = (w_a + i w_b)^T.
+  Mat right = es.pseudoEigenvectors();
+  Mat left = inverse_or_pseudo_inverse(right).transpose();
+  detail::normalize_packed(right, es.eigenvalues());
+  return detail::finish_basis<Mat>(pencil, es.eigenvalues(), std::move(right), std::move(left), cplx(D.trace(), 0),
+                                   EigenBackend::eigen);
 }
 
 EigenResult solve_complex_eigen(const CMat& E, const CMat& F, const std::string& subject) {
@@ -115,8 +97,8 @@ EigenResult solve_complex_eigen(const CMat& E, const CMat& F, const std::string&
   Eigen::ComplexEigenSolver<CMat> es;
   decompose(es, D, subject);
   CMat left = inverse_or_pseudo_inverse(es.eigenvectors()).adjoint();  // y_k = (row k of Psi^-1)^H
-  return detail::finish_basis(pencil, es.eigenvalues(), es.eigenvectors(), std::move(left), D.trace(), false,
-                              EigenBackend::eigen);
+  return detail::finish_basis<CMat>(pencil, es.eigenvalues(), es.eigenvectors(), std::move(left), D.trace(),
+                                    EigenBackend::eigen);
 }
 
 // The one place the backend is decided. Eigen is the faster below the crossovers (measured in

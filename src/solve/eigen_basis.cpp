@@ -6,10 +6,16 @@
 //   chi_k = E^-T conj(y_k) / (y_k^H psi_k)
 // chi_j^T E psi_k = (conj(y_j)^T E^-1) E psi_k / (y_j^H psi_j) = y_j^H psi_k / (y_j^H psi_j) = delta_jk,
 // the biorthogonality chi^T E psi = I.
+//
+// Packed vectors. A real D's vectors stay in the solver's layout (a pair's v_j +- i v_{j+1} as the
+// real columns j, j+1) until the result is written: the E^-T solve of the left vectors and the
+// check chi^T F psi are then real products of n columns (4 n^3 flops for the check where complex
+// columns take 6 n^3), and a mode's complex vector is formed only for its O(n) steps (mode_vector).
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -21,26 +27,84 @@ namespace {
 
 constexpr double kEpsilon = std::numeric_limits<double>::epsilon();
 
-// Moves each real mode or conjugate pair of a real solver's raw output (pairs adjacent and exactly
-// conjugate) as one unit, keyed by its negative-imaginary member, which goes first. Sorting members
-// one by one can put a member beside the partner of another pair of equal |lambda| (identical
-// trucks, a train's repeated wheelset modes), and pairing by value then joins the wrong members.
-std::vector<int> real_mode_order(const CVec& lam) {
+// Where mode k's vector is: its own column k (a real mode, or any mode of a complex basis), or as
+// a pair's first member column k + i column k+1, as its second the conjugate, column k-1 - i column k.
+enum class Part : char { own, first, second };
+using Layout = std::vector<Part>;
+
+// A real solver's raw layout: a pair is adjacent and exactly conjugate.
+Layout packed_layout(const CVec& lam) {
   const Eigen::Index m = lam.size();
-  std::vector<Eigen::Index> first;  // first raw index of each unit
+  Layout part(static_cast<std::size_t>(m), Part::own);
+  for (Eigen::Index k = 0; k + 1 < m; ++k)
+    if (lam(k).imag() != 0 && lam(k + 1) == std::conj(lam(k))) {
+      part[static_cast<std::size_t>(k)] = Part::first;
+      part[static_cast<std::size_t>(++k)] = Part::second;
+    }
+  return part;
+}
+
+template <class MatS>
+CVec mode_vector(const MatS& a, const Layout& part, Eigen::Index k) {
+  if constexpr (std::is_same_v<MatS, CMat>) {
+    return a.col(k);
+  } else {
+    CVec v(a.rows());
+    switch (part[static_cast<std::size_t>(k)]) {
+      case Part::own: v = a.col(k).template cast<cplx>(); break;
+      case Part::first: v.real() = a.col(k), v.imag() = a.col(k + 1); break;
+      case Part::second: v.real() = a.col(k - 1), v.imag() = -a.col(k); break;
+    }
+    return v;
+  }
+}
+
+// Writes mode k's vector (k not a pair's second member: that one follows).
+template <class MatS>
+void set_mode_vector(MatS& a, const Layout& part, Eigen::Index k, const CVec& v) {
+  if constexpr (std::is_same_v<MatS, CMat>) {
+    a.col(k) = v;
+  } else {
+    a.col(k) = v.real();
+    if (part[static_cast<std::size_t>(k)] == Part::first) a.col(k + 1) = v.imag();
+  }
+}
+
+// Each mode's vector divided by its norm. A packed column is divided as Eigen divides a complex
+// one by a real scalar, v norm / norm^2, so that the packed basis has the bits of the complex.
+template <class MatS>
+void normalize(MatS& right, const Layout& part) {
+  for (Eigen::Index k = 0; k < right.cols(); ++k) {
+    if (part[static_cast<std::size_t>(k)] == Part::second) continue;
+    const double norm = mode_vector(right, part, k).norm(), square = norm * norm;
+    if (norm <= 0) continue;
+    if constexpr (std::is_same_v<MatS, CMat>) {
+      right.col(k) /= norm;
+    } else {
+      right.col(k) = right.col(k) * norm / square;
+      if (part[static_cast<std::size_t>(k)] == Part::first) right.col(k + 1) = right.col(k + 1) * norm / square;
+    }
+  }
+}
+
+// Moves each real mode or conjugate pair of a real solver's raw output as one unit, keyed by its
+// negative-imaginary member, which goes first. Sorting members one by one can put a member beside
+// the partner of another pair of equal |lambda| (identical trucks, a train's repeated wheelset
+// modes), and pairing by value then joins the wrong members. Returns the raw mode placed k-th.
+std::vector<int> real_mode_order(const CVec& lam, const Layout& raw_part) {
+  const Eigen::Index m = lam.size();
+  std::vector<int> first;  // first raw index of each unit
   std::vector<cplx> keys;
-  std::vector<char> is_pair;
   for (Eigen::Index k = 0; k < m; ++k) {
-    const bool pair = lam(k).imag() != 0 && k + 1 < m && lam(k + 1) == std::conj(lam(k));
-    first.push_back(k);
+    const bool pair = raw_part[static_cast<std::size_t>(k)] == Part::first;
+    first.push_back(static_cast<int>(k));
     keys.push_back(pair ? cplx(lam(k).real(), -std::abs(lam(k).imag())) : lam(k));
-    is_pair.push_back(pair ? 1 : 0);
     if (pair) ++k;
   }
-  std::vector<int> raw;  // raw index placed k-th
+  std::vector<int> raw;
   for (int u : mode_order(Eigen::Map<const CVec>(keys.data(), static_cast<Eigen::Index>(keys.size())))) {
-    const auto f = static_cast<int>(first[static_cast<std::size_t>(u)]);
-    if (!is_pair[static_cast<std::size_t>(u)]) {
+    const int f = first[static_cast<std::size_t>(u)];
+    if (raw_part[static_cast<std::size_t>(f)] == Part::own) {
       raw.push_back(f);
     } else if (lam(f).imag() < 0) {
       raw.push_back(f);
@@ -53,34 +117,51 @@ std::vector<int> real_mode_order(const CVec& lam) {
   return raw;
 }
 
-// Puts raw mode order[k] at position k. Eigen applies a permutation to its own operand in place
-// (cycle by cycle), which two fresh n x n complex copies cannot match (page faults).
-void apply_order(ModalBasis& modes, const std::vector<int>& order) {
-  Eigen::PermutationMatrix<Eigen::Dynamic> p(static_cast<Eigen::Index>(order.size()));
-  for (std::size_t k = 0; k < order.size(); ++k) p.indices()(static_cast<Eigen::Index>(k)) = order[k];
-  modes.right = modes.right * p;  // column k <- column order[k]
-  modes.left = modes.left * p;
-  modes.eigenvalues = p.transpose() * modes.eigenvalues;  // entry k <- entry order[k]
+// Puts entry values_from[k] and column columns_from[k] at k. Eigen applies a permutation to its own
+// operand in place (cycle by cycle), which fresh n x n copies cannot match (page faults).
+template <class MatS>
+void permute(CVec& values, MatS& right, MatS& left, const std::vector<int>& values_from,
+             const std::vector<int>& columns_from) {
+  const auto permutation = [](const std::vector<int>& from) {
+    Eigen::PermutationMatrix<Eigen::Dynamic> p(static_cast<Eigen::Index>(from.size()));
+    for (std::size_t k = 0; k < from.size(); ++k) p.indices()(static_cast<Eigen::Index>(k)) = from[k];
+    return p;
+  };
+  const Eigen::PermutationMatrix<Eigen::Dynamic> columns = permutation(columns_from);
+  right = right * columns;  // column k <- column columns_from[k]
+  left = left * columns;
+  values = permutation(values_from).transpose() * values;  // entry k <- entry values_from[k]
 }
 
-// Makes the members of each conjugate pair of a real D exact conjugates (eigenvalue and right
-// vector; the left column follows once computed). Returns, per position, whether it is the second
-// member of a pair.
-std::vector<bool> make_exact_pairs(ModalBasis& modes) {
-  const Eigen::Index m = modes.eigenvalues.size();
-  std::vector<bool> second(static_cast<std::size_t>(m), false);
-  for (Eigen::Index k = 0; k + 1 < m; ++k) {
-    const cplx a = modes.eigenvalues(k), b = modes.eigenvalues(k + 1);
-    if (a.imag() < 0 && std::abs(b - std::conj(a)) <= 1e-12 * std::abs(a)) {
-      modes.eigenvalues(k + 1) = std::conj(a);
-      modes.right.col(k + 1) = modes.right.col(k).conjugate();
-      second[static_cast<std::size_t>(++k)] = true;
+// Orders the modes (mode_order; a real basis by units, real_mode_order). A pair placed with its
+// raw second member first keeps its packed columns, the imaginary one negated: the ordered basis
+// has the layout packed_layout gives for the ordered eigenvalues.
+template <class MatS>
+void order_basis(CVec& values, MatS& right, MatS& left) {
+  const auto m = static_cast<std::size_t>(values.size());
+  if constexpr (std::is_same_v<MatS, CMat>) {
+    const std::vector<int> order = mode_order(values);
+    permute(values, right, left, order, order);
+  } else {
+    const Layout raw_part = packed_layout(values);
+    const std::vector<int> raw = real_mode_order(values, raw_part);
+    std::vector<int> columns = raw;
+    std::vector<Eigen::Index> negated;
+    for (std::size_t k = 0; k < m; ++k) {
+      if (raw_part[static_cast<std::size_t>(raw[k])] == Part::own) continue;
+      const int f = std::min(raw[k], raw[k + 1]);
+      columns[k] = f;
+      columns[k + 1] = f + 1;
+      if (raw[k] != f) negated.push_back(static_cast<Eigen::Index>(k + 1));
+      ++k;
+    }
+    permute(values, right, left, raw, columns);
+    for (Eigen::Index c : negated) {
+      right.col(c) = -right.col(c);
+      left.col(c) = -left.col(c);
     }
   }
-  return second;
 }
-
-double one_norm(const CMat& a) { return a.cwiseAbs2().cwiseSqrt().colwise().sum().maxCoeff(); }
 
 double off_diagonal_measure(const CMat& X, const CVec& eigenvalues) {
   const Vec magnitude = eigenvalues.cwiseAbs();
@@ -97,6 +178,44 @@ double off_diagonal_measure(const CMat& X, const CVec& eigenvalues) {
 }
 
 }  // namespace
+
+void normalize_packed(Mat& right, const CVec& values) { normalize(right, packed_layout(values)); }
+
+CMat unpack_vectors(const Mat& packed, const CVec& values) {
+  const Layout part = packed_layout(values);
+  CMat out(packed.rows(), packed.cols());
+  for (Eigen::Index k = 0; k < packed.cols(); ++k) {
+    switch (part[static_cast<std::size_t>(k)]) {
+      case Part::own: out.col(k) = packed.col(k).cast<cplx>(); break;
+      case Part::first: out.col(k).real() = packed.col(k), out.col(k).imag() = packed.col(k + 1); break;
+      case Part::second: out.col(k).real() = packed.col(k - 1), out.col(k).imag() = -packed.col(k); break;
+    }
+  }
+  return out;
+}
+
+// With chi_i = a + i s b and psi_j = c + i t d (s, t = -1 for a pair's second member, else 1; no b
+// or d for a real mode), X_ij = (a'Fc - s t b'Fd) + i (t a'Fd + s b'Fc).
+void unpack_check(const Mat& h, const CVec& values, Eigen::Index j0, CMat& x) {
+  const Layout part = packed_layout(values);
+  for (Eigen::Index c = 0; c < h.cols(); ++c) {
+    const Part pj = part[static_cast<std::size_t>(j0 + c)];
+    const bool has_d = pj != Part::own;
+    const double t = pj == Part::second ? -1.0 : 1.0;
+    const auto hc = h.col(pj == Part::second ? c - 1 : c), hd = h.col(pj == Part::first ? c + 1 : c);
+    for (Eigen::Index i = 0; i < h.rows(); ++i) {
+      const Part pi = part[static_cast<std::size_t>(i)];
+      const bool has_b = pi != Part::own;
+      const double s = pi == Part::second ? -1.0 : 1.0;
+      const Eigen::Index a = pi == Part::second ? i - 1 : i, b = pi == Part::first ? i + 1 : i;
+      double real = hc(a), imag = 0;
+      if (has_b && has_d) real -= s * t * hd(b);
+      if (has_d) imag = t * hd(a);
+      if (has_b) imag += s * hc(b);
+      x(i, j0 + c) = cplx(real, imag);
+    }
+  }
+}
 
 std::vector<std::vector<Eigen::Index>> equal_eigenvalue_clusters(const CVec& values,
                                                                  const std::vector<Eigen::Index>& positions,
@@ -130,35 +249,32 @@ std::vector<std::vector<Eigen::Index>> equal_eigenvalue_clusters(const CVec& val
   return groups;
 }
 
-EigenResult finish_basis(const PencilOps& pencil, CVec values, CMat right, CMat left_y, cplx trace, bool real_system,
+template <class MatS>
+EigenResult finish_basis(const PencilOps<MatS>& pencil, CVec values, MatS right, MatS left, cplx trace,
                          EigenBackend used) {
-  const Eigen::Index m = values.size();
+  const Eigen::Index m = values.size(), n = right.rows();
+  constexpr bool packed = std::is_same_v<MatS, Mat>;
+  const auto own = [m] { return Layout(static_cast<std::size_t>(m), Part::own); };
+  normalize(right, packed ? packed_layout(values) : own());
+  order_basis(values, right, left);
+  const Layout part = packed ? packed_layout(values) : own();
+  std::vector<Eigen::Index> firsts;  // modes that are not the second member of a pair
   for (Eigen::Index k = 0; k < m; ++k)
-    if (const double norm = right.col(k).norm(); norm > 0) right.col(k) /= norm;
-  EigenResult r;
-  r.used = used;
-  r.trace = trace;
-  r.modes = {std::move(values), std::move(right), std::move(left_y)};
-  apply_order(r.modes, real_system ? real_mode_order(r.modes.eigenvalues) : mode_order(r.modes.eigenvalues));
-  const std::vector<bool> second =
-      real_system ? make_exact_pairs(r.modes) : std::vector<bool>(static_cast<std::size_t>(m), false);
-  std::vector<Eigen::Index> firsts;  // columns that are not the second member of a pair
-  for (Eigen::Index k = 0; k < m; ++k)
-    if (!second[static_cast<std::size_t>(k)]) firsts.push_back(k);
+    if (part[static_cast<std::size_t>(k)] != Part::second) firsts.push_back(k);
 
-  // w_k = E^T chi_k = conj(y_k) / (y_k^H psi_k) for a simple eigenvalue. Inside a cluster of equal
-  // eigenvalues (identical subsystems agree to 1e-14) y and psi are not mutually biorthogonal, so
-  // a cluster C takes W_C^T = (Y_C^H Psi_C)^-1 Y_C^H; a singular Y_C^H Psi_C marks a defective
-  // eigenvalue: its columns stay zero and the basis does not diagonalize. The second member of a
-  // pair is the conjugate of the first: solved once, copied conjugated.
+  // w_k = E^T chi_k = conj(y_k) / (y_k^H psi_k) for a simple eigenvalue, in place of y. Inside a
+  // cluster of equal eigenvalues (identical subsystems agree to 1e-14) y and psi are not mutually
+  // biorthogonal, so a cluster C takes W_C^T = (Y_C^H Psi_C)^-1 Y_C^H; a singular Y_C^H Psi_C marks a
+  // defective eigenvalue: its w are zero and the basis does not diagonalize. A pair is solved once,
+  // by its first member.
   bool invertible = true;
-  CMat w = CMat::Zero(r.modes.right.rows(), static_cast<Eigen::Index>(firsts.size()));
-  for (const std::vector<Eigen::Index>& cluster : equal_eigenvalue_clusters(r.modes.eigenvalues, firsts, 1e-8)) {
+  for (const std::vector<Eigen::Index>& cluster : equal_eigenvalue_clusters(values, firsts, 1e-8)) {
     const auto k = static_cast<Eigen::Index>(cluster.size());
-    CMat y(w.rows(), k), psi(w.rows(), k);
+    const auto mode = [&](Eigen::Index c) { return firsts[static_cast<std::size_t>(cluster[static_cast<std::size_t>(c)])]; };
+    CMat y(n, k), psi(n, k);
     for (Eigen::Index c = 0; c < k; ++c) {
-      y.col(c) = r.modes.left.col(firsts[static_cast<std::size_t>(cluster[static_cast<std::size_t>(c)])]);
-      psi.col(c) = r.modes.right.col(firsts[static_cast<std::size_t>(cluster[static_cast<std::size_t>(c)])]);
+      y.col(c) = mode_vector(left, part, mode(c));
+      psi.col(c) = mode_vector(right, part, mode(c));
     }
     CMat wt;
     if (k == 1) {  // nearly every eigenvalue
@@ -167,63 +283,66 @@ EigenResult finish_basis(const PencilOps& pencil, CVec values, CMat right, CMat 
       const Eigen::FullPivLU<CMat> s(y.adjoint() * psi);
       if (s.isInvertible() && s.rcond() > kEpsilon) wt = s.solve(CMat(y.adjoint()));
     }
-    if (wt.size() == 0 || !wt.allFinite()) {
-      invertible = false;
-      continue;
-    }
-    for (Eigen::Index c = 0; c < k; ++c) w.col(cluster[static_cast<std::size_t>(c)]) = wt.row(c).transpose();
+    const bool solved = wt.size() > 0 && wt.allFinite();
+    invertible = invertible && solved;
+    for (Eigen::Index c = 0; c < k; ++c)
+      set_mode_vector(left, part, mode(c), solved ? CVec(wt.row(c).transpose()) : CVec(CVec::Zero(n)));
   }
   // cond_1(psi) = ||psi||_1 ||psi^-1||_1 exactly, in O(n^2): psi^-1 = chi^T E has the rows w_k^T (a
   // pair's second member the conjugate of its first, counted twice). Numerically singular like
-  // FullPivLU: 1 / cond below n eps.
-  Vec row_sums = Vec::Zero(w.rows());
-  for (Eigen::Index c = 0; c < w.cols(); ++c) {
-    const Eigen::Index k = firsts[static_cast<std::size_t>(c)];
-    const bool paired = k + 1 < m && second[static_cast<std::size_t>(k + 1)];
-    row_sums += (paired ? 2.0 : 1.0) * w.col(c).cwiseAbs2().cwiseSqrt();
+  // FullPivLU: 1 / cond below n eps. The eigenvalue condition numbers likewise: kappa_k =
+  // ||w_k|| ||psi_k|| / |w_k^T psi_k| (a defective mode's zero w: infinite); a pair shares its.
+  Vec row_sums = Vec::Zero(n);
+  double psi_norm = 0;
+  EigenResult r;
+  r.conditions = Vec::Constant(m, std::numeric_limits<double>::infinity());
+  for (Eigen::Index k : firsts) {
+    const bool pair = part[static_cast<std::size_t>(k)] == Part::first;
+    const CVec w = mode_vector(left, part, k), psi = mode_vector(right, part, k);
+    row_sums += (pair ? 2.0 : 1.0) * w.cwiseAbs2().cwiseSqrt();
+    psi_norm = std::max(psi_norm, psi.cwiseAbs2().cwiseSqrt().sum());
+    const double a = std::abs(cplx(w.transpose() * psi));
+    if (a > 0) r.conditions(k) = w.norm() * psi.norm() / a;
+    if (pair) r.conditions(k + 1) = r.conditions(k);
   }
-  r.condition = invertible ? one_norm(r.modes.right) * row_sums.maxCoeff() : std::numeric_limits<double>::infinity();
+  r.condition = invertible ? psi_norm * row_sums.maxCoeff() : std::numeric_limits<double>::infinity();
   if (!(r.condition < 1.0 / (static_cast<double>(m) * kEpsilon))) invertible = false;
 
-  // Eigenvalue condition numbers in O(n^2) while w still holds E^T chi: kappa_k = ||w_k|| ||psi_k|| /
-  // |w_k^T psi_k| (a defective mode's zero column: infinite). A pair's members share theirs.
-  r.conditions = Vec::Constant(m, std::numeric_limits<double>::infinity());
-  for (Eigen::Index c = 0; c < w.cols(); ++c) {
-    const Eigen::Index k = firsts[static_cast<std::size_t>(c)];
-    const double a = std::abs(cplx(w.col(c).transpose() * r.modes.right.col(k)));
-    if (a > 0) r.conditions(k) = w.col(c).norm() * r.modes.right.col(k).norm() / a;
-    if (k + 1 < m && second[static_cast<std::size_t>(k + 1)]) r.conditions(k + 1) = r.conditions(k);
+  pencil.solve_transposed(left);  // chi = E^-T w
+  if constexpr (packed) {
+    // By blocks of columns (a pair's two together), so that no n x n real product is held.
+    constexpr Eigen::Index kBlock = 64;
+    r.diagonalized.resize(m, m);
+    for (Eigen::Index j0 = 0, j1 = 0; j0 < m; j0 = j1) {
+      j1 = std::min(m, j0 + kBlock);
+      if (part[static_cast<std::size_t>(j1 - 1)] == Part::first) ++j1;
+      unpack_check(pencil.check_product(left, right.middleCols(j0, j1 - j0)), values, j0, r.diagonalized);
+    }
+  } else {
+    r.diagonalized = pencil.check_product(left, right);
   }
-
-  pencil.solve_transposed(w);
-  for (Eigen::Index c = 0; c < w.cols(); ++c) r.modes.left.col(firsts[static_cast<std::size_t>(c)]) = w.col(c);
-  for (Eigen::Index k = 1; k < m; ++k)
-    if (second[static_cast<std::size_t>(k)]) r.modes.left.col(k) = r.modes.left.col(k - 1).conjugate();
-
-  // X = chi^T F psi. For a real F only the first members' columns are multiplied: with i* the
-  // partner of row i (itself for a real mode), X(i, j+1) = chi_i^T F conj(psi_j) = conj(X(i*, j)).
-  CMat psi_first(w.rows(), w.cols());
-  for (Eigen::Index c = 0; c < w.cols(); ++c) psi_first.col(c) = r.modes.right.col(firsts[static_cast<std::size_t>(c)]);
-  const CMat x_first = pencil.check_product(r.modes.left, psi_first);
-  std::vector<Eigen::Index> partner(static_cast<std::size_t>(m));
-  for (Eigen::Index k = 0; k < m; ++k) partner[static_cast<std::size_t>(k)] = second[static_cast<std::size_t>(k)] ? k - 1 : k;
-  for (Eigen::Index k = 0; k + 1 < m; ++k)
-    if (second[static_cast<std::size_t>(k + 1)]) partner[static_cast<std::size_t>(k)] = k + 1;
-  r.diagonalized.resize(m, m);
-  for (Eigen::Index c = 0; c < x_first.cols(); ++c) {
-    const Eigen::Index j = firsts[static_cast<std::size_t>(c)];
-    r.diagonalized.col(j) = x_first.col(c);
-    if (j + 1 < m && second[static_cast<std::size_t>(j + 1)])
-      for (Eigen::Index i = 0; i < m; ++i) r.diagonalized(i, j + 1) = std::conj(x_first(partner[static_cast<std::size_t>(i)], c));
-  }
-  r.off_diagonal = off_diagonal_measure(r.diagonalized, r.modes.eigenvalues);
+  r.off_diagonal = off_diagonal_measure(r.diagonalized, values);
   r.diagonalizes = invertible && r.off_diagonal <= kOrthogonalityTolerance;
   if (r.condition > kConditionWarning)
     r.warnings.push_back("the eigenvector matrix is ill-conditioned (condition estimate " +
                          format_double("%.3e", r.condition) +
                          "): the modes are nearly dependent, and modal superposition may lose digits; "
                          "--response-method direct or --system-method sparse solve without them");
+  r.used = used;
+  r.trace = trace;
+  if constexpr (packed) {
+    r.modes.right = unpack_vectors(right, values);
+    right.resize(0, 0);  // its memory for the next
+    r.modes.left = unpack_vectors(left, values);
+  } else {
+    r.modes.right = std::move(right);
+    r.modes.left = std::move(left);
+  }
+  r.modes.eigenvalues = std::move(values);
   return r;
 }
+
+template EigenResult finish_basis(const PencilOps<Mat>&, CVec, Mat, Mat, cplx, EigenBackend);
+template EigenResult finish_basis(const PencilOps<CMat>&, CVec, CMat, CMat, cplx, EigenBackend);
 
 }  // namespace dynalist::solve::detail

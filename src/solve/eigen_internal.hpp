@@ -31,60 +31,39 @@ Eigen::Index leading_identity(const MatS& a) {
   return h;
 }
 
-// A real linear operation on complex columns x: the real and imaginary parts side by side as 2m
-// real columns, one call of op (Mat -> Mat of the same column count), split again. What a real E or
-// F does to complex vectors, at real-kernel speed.
-template <class X, class Op>
-CMat through_real_parts(const X& x, Op op) {
-  const Eigen::Index m = x.cols();
-  Mat parts(x.rows(), 2 * m);
-  parts << x.real(), x.imag();
-  const Mat done = op(parts);
-  CMat out(done.rows(), m);
-  out.real() = done.leftCols(m);
-  out.imag() = done.rightCols(m);
-  return out;
-}
-
 // What finish_basis needs of the factored pencil; each backend applies it with its own kernels.
+// MatS is Mat for a real system, whose vectors are packed (finish_basis), CMat for a complex one.
+template <class MatS>
 class PencilOps {
  public:
   virtual ~PencilOps() = default;
-  virtual void solve_transposed(CMat& x) const = 0;                        // x <- E^-T x
-  virtual CMat check_product(const CMat& chi, const CMat& psi) const = 0;  // chi^T F psi
+  virtual void solve_transposed(MatS& x) const = 0;                        // x <- E^-T x
+  virtual MatS check_product(const MatS& chi, const MatS& psi) const = 0;  // chi^T F psi
 };
 
 // Right vectors psi and left eigenvectors y (y_k^H D = lambda_k y_k^H), any scale and order -> the
 // ordered, exactly paired, biorthonormal basis chi^T E psi = I, cond_1(psi), and the exact check
-// X = chi^T F psi (= chi^T E D psi).
-EigenResult finish_basis(const PencilOps& pencil, CVec values, CMat right, CMat left_y, cplx trace, bool real_system,
+// X = chi^T F psi (= chi^T E D psi). A complex system gives one column per mode; a real one gives
+// both sets packed as dgeev and Eigen's pseudo-eigenvectors do: a conjugate pair lambda_j,
+// lambda_{j+1} = conj(lambda_j) as the real columns v_j +- i v_{j+1}. finish_basis keeps them
+// packed (the left vectors, their solve and the check in real arithmetic) until the result.
+template <class MatS>
+EigenResult finish_basis(const PencilOps<MatS>& pencil, CVec values, MatS right, MatS left_y, cplx trace,
                          EigenBackend used);
+
+// Packed vectors with their eigenvalues (a pair adjacent and exactly conjugate): each mode's
+// column(s) scaled to a unit complex vector; the complex columns; columns j0, j0 + 1, ... of the
+// complex chi^T F psi into x from h = chi^T F psi_J, the real product with the packed columns
+// J = j0, j0 + 1, ... (a pair's two together).
+void normalize_packed(Mat& right, const CVec& values);
+CMat unpack_vectors(const Mat& packed, const CVec& values);
+void unpack_check(const Mat& h, const CVec& values, Eigen::Index j0, CMat& x);
 
 // Groups of `positions` whose eigenvalues agree within `tolerance` relative to the larger magnitude
 // (transitively). The positions must be in order of increasing |lambda| (modes as ordered).
 std::vector<std::vector<Eigen::Index>> equal_eigenvalue_clusters(const CVec& values,
                                                                  const std::vector<Eigen::Index>& positions,
                                                                  double tolerance);
-
-// One side's eigenvectors of a real matrix in dgeev's layout (a complex pair, positive imaginary
-// part first, as columns v_j +- i v_{j+1}) as complex columns. Eigen's real pseudo-eigenvectors use
-// the same layout. Any matrix expression (the Eigen backend passes V^-1 transposed, not a copy).
-template <class Derived>
-CMat unpack_real_vectors(const Vec& wi, const Eigen::MatrixBase<Derived>& v) {
-  const Eigen::Index n = wi.size();
-  CMat out(v.rows(), n);
-  for (Eigen::Index k = 0; k < n; ++k) {
-    if (wi(k) != 0 && k + 1 < n) {
-      out.col(k).real() = v.col(k);
-      out.col(k).imag() = v.col(k + 1);
-      out.col(k + 1) = out.col(k).conjugate();
-      ++k;
-    } else {
-      out.col(k) = v.col(k).template cast<cplx>();
-    }
-  }
-  return out;
-}
 
 // The LAPACK backend (eigen_lapack.cpp): dgeev/zgeev with both vector sets.
 EigenResult solve_real_lapack(const Mat& E, const Mat& F, const std::string& subject);

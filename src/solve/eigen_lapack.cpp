@@ -72,7 +72,7 @@ Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic> gemm(bool transpose_a,
 // E = blockdiag(I, M) with M (all of E without the identity block) LU-factored; E is singular to
 // working precision when getrf meets a zero pivot or rcond_1(M) < eps. Solves act on the trailing rows.
 template <class Scalar>
-class LapackPencil final : public PencilOps {
+class LapackPencil final : public PencilOps<Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>> {
  public:
   using MatS = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
 
@@ -95,20 +95,9 @@ class LapackPencil final : public PencilOps {
                      to_int(x.rows())),
                "getrs", subject_);
   }
-  void solve_transposed(CMat& x) const override {
-    if constexpr (std::is_same_v<Scalar, double>)
-      x = through_real_parts(x, [&](Mat parts) {
-        solve('T', parts);
-        return parts;
-      });
-    else
-      solve('T', x);
-  }
-  CMat check_product(const CMat& chi, const CMat& psi) const override {
-    if constexpr (std::is_same_v<Scalar, double>)
-      return gemm<cplx>(true, chi, through_real_parts(psi, [&](const Mat& parts) { return gemm<double>(false, f_, parts); }));
-    else
-      return gemm<cplx>(true, chi, gemm<cplx>(false, f_, psi));
+  void solve_transposed(MatS& x) const override { solve('T', x); }
+  MatS check_product(const MatS& chi, const MatS& psi) const override {
+    return gemm<Scalar>(true, chi, gemm<Scalar>(false, f_, psi));
   }
   // Hands M's factors on (the pencil cannot solve afterwards).
   void release_factors(RealSchurForm& s) {
@@ -198,8 +187,7 @@ EigenResult solve_real_lapack(const Mat& E, const Mat& F, const std::string& sub
   check_info(info, "dtrevc3", subject);
   schur->balance_right(vr);
   schur->balance_left(vl);
-  EigenResult r = finish_basis(pencil, schur->eigenvalues, unpack_real_vectors(wi, vr), unpack_real_vectors(wi, vl),
-                               trace, true, EigenBackend::lapack);
+  EigenResult r = finish_basis<Mat>(pencil, schur->eigenvalues, std::move(vr), std::move(vl), trace, EigenBackend::lapack);
   pencil.release_factors(*schur);
   r.schur = std::move(schur);
   return r;
@@ -226,7 +214,7 @@ EigenResult solve_complex_lapack(const CMat& E, const CMat& F, const std::string
   check_geev(LAPACKE_zgeev(LAPACK_COL_MAJOR, 'V', 'V', n, d.data(), n, values.data(), left.data(), n, right.data(), n),
              "zgeev", subject);
   d.resize(0, 0);
-  return finish_basis(pencil, std::move(values), std::move(right), std::move(left), trace, false, EigenBackend::lapack);
+  return finish_basis<CMat>(pencil, std::move(values), std::move(right), std::move(left), trace, EigenBackend::lapack);
 }
 
 }  // namespace detail

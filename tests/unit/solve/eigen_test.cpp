@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "dynalist/core/error.hpp"
+#include "../../../src/solve/eigen_internal.hpp"
 #include "dynalist/solve/eigen.hpp"
 
 using namespace dynalist;
@@ -130,6 +131,33 @@ TEST(SolveReal, RandomNonSymmetricPencilSatisfiesInvariants) {
   EXPECT_NEAR(std::abs(r.trace - cplx((E.inverse() * F).trace(), 0)), 0.0, 1e-10);
   EXPECT_EQ(r.trace.imag(), 0.0);
   EXPECT_GE(r.condition, 1.0);
+}
+
+// A real system's packed vectors (a pair's v_j +- i v_{j+1} in two real columns): their complex
+// columns, and chi^T F psi from the real product of the packed columns against the complex product
+// of the complex columns, entry by entry, for real modes and pairs in either order of their members.
+TEST(PackedVectors, CheckFromTheRealProductEqualsTheComplexProduct) {
+  CVec values(7);
+  values << cplx(-1, 0), cplx(-0.5, -2), cplx(-0.5, 2), cplx(3, 0), cplx(0.25, 4), cplx(0.25, -4), cplx(-2, 0);
+  const Mat chi = random_matrix(9, 7).leftCols(7), psi = random_matrix(9, 8).leftCols(7), F = random_matrix(9, 9);
+  const auto complex_columns = [](const Mat& p) {
+    const cplx i(0, 1);
+    CMat c(p.rows(), p.cols());
+    c.col(0) = p.col(0).cast<cplx>();
+    c.col(1) = p.col(1).cast<cplx>() + i * p.col(2).cast<cplx>();
+    c.col(2) = c.col(1).conjugate();
+    c.col(3) = p.col(3).cast<cplx>();
+    c.col(4) = p.col(4).cast<cplx>() + i * p.col(5).cast<cplx>();
+    c.col(5) = c.col(4).conjugate();
+    c.col(6) = p.col(6).cast<cplx>();
+    return c;
+  };
+  EXPECT_EQ(solve::detail::unpack_vectors(chi, values), complex_columns(chi));
+  const CMat expected = complex_columns(chi).transpose() * F.cast<cplx>() * complex_columns(psi);
+  CMat x(7, 7);  // two blocks of columns, as the solve forms it for a large system
+  solve::detail::unpack_check(chi.transpose() * F * psi.leftCols(3), values, 0, x);
+  solve::detail::unpack_check(chi.transpose() * F * psi.rightCols(4), values, 3, x);
+  EXPECT_LT((x - expected).cwiseAbs().maxCoeff(), 1e-13 * expected.cwiseAbs().maxCoeff());
 }
 
 TEST(SolveComplex, RandomComplexPencilSatisfiesInvariants) {
