@@ -1,14 +1,17 @@
 #include "option_table.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace dynalist::cli::detail {
 namespace {
 
 // args[i]'s option name: the part before '=' of "--opt=value", else all of it.
+// std::find rather than string::find: GCC 12 reports a false stringop-overread on the inlined
+// memchr of the latter.
 std::string option_name(const std::string& arg) {
-  const auto eq = arg.find('=');
-  return arg.rfind("--", 0) == 0 && eq != std::string::npos ? arg.substr(0, eq) : arg;
+  if (arg.rfind("--", 0) != 0) return arg;
+  return {arg.begin(), std::find(arg.begin(), arg.end(), '=')};
 }
 
 const OptionSpec* find(const std::vector<OptionSpec>& table, const std::string& name) {

@@ -37,6 +37,14 @@ bool exceeds(const std::vector<double>& values, const AxisRange& r) {
 }
 
 // y range of a log plot: the fixed scale when both bounds are usable, else automatic.
+// A note about the scale variable `name`. Appended in place: GCC 12 reports a false array-bounds
+// warning on std::string(name) + "..." once this is inlined.
+void note_scale(PlotPage& page, const char* name, const char* text) {
+  std::string note = name;
+  note += text;
+  page.notes.push_back(std::move(note));
+}
+
 void log_y(PlotPage& page, const std::vector<double>& values, const Scale& s, const char* name) {
   page.y = auto_log_range(values, kHeadroomDecades);
   if (std::none_of(values.begin(), values.end(), [](double v) { return v > 0 && std::isfinite(v); }))
@@ -50,9 +58,9 @@ void log_y(PlotPage& page, const std::vector<double>& values, const Scale& s, co
   if (s.lo > 0 && s.hi > 0 && s.lo != s.hi) {
     page.y = {std::min(s.lo, s.hi), std::max(s.lo, s.hi), true};
     page.y_fixed = true;
-    if (exceeds(values, page.y)) page.notes.push_back(std::string(name) + " fixed scale: curve clipped");
+    if (exceeds(values, page.y)) note_scale(page, name, " fixed scale: curve clipped");
   } else {
-    page.notes.push_back(std::string(name) + " ignored (a log scale needs two positive bounds)");
+    note_scale(page, name, " ignored (a log scale needs two positive bounds)");
   }
 }
 
@@ -62,9 +70,9 @@ void linear_y(PlotPage& page, const std::vector<double>& values, const Scale& s,
   if (s.lo != s.hi) {
     page.y = {std::min(s.lo, s.hi), std::max(s.lo, s.hi), false};
     page.y_fixed = true;
-    if (exceeds(values, page.y)) page.notes.push_back(std::string(name) + " fixed scale: curve clipped");
+    if (exceeds(values, page.y)) note_scale(page, name, " fixed scale: curve clipped");
   } else {
-    page.notes.push_back(std::string(name) + " ignored (equal bounds)");
+    note_scale(page, name, " ignored (equal bounds)");
   }
 }
 
