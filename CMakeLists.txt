@@ -220,6 +220,12 @@ if(DYNALIST_TESTS)
       COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DOUT=${CMAKE_BINARY_DIR}/deb-test -P ${CMAKE_SOURCE_DIR}/tests/install/deb_test.cmake)
   endif()
 
+  # The sparse path's least-damped modes against numpy's dense eigenvalues read from its TAPE12
+  # (needs Debian's python3-numpy; skipped without it, failed under CI=true).
+  add_test(NAME least_damped_matches_numpy
+    COMMAND bash ${CMAKE_SOURCE_DIR}/tests/numpy/least_damped_numpy_test.sh $<TARGET_FILE:dynalist> ${CMAKE_SOURCE_DIR})
+  set_tests_properties(least_damped_matches_numpy PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+
   # `dynalist study --slurm` on a real one-node Slurm cluster the test starts and stops (needs root and
   # the slurm-wlm and munge packages; skipped without them, failed under CI=true).
   add_test(NAME study_slurm_matches_local

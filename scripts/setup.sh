@@ -19,10 +19,11 @@ fi
 now() { date +%s.%N; }
 took() { awk -v a="$1" -v b="$(now)" 'BEGIN { printf "%.1f s", b - a }'; }
 
-# What the program needs to build and run; the tests and benchmarks need two more.
+# What the program needs to build and run; the tests and benchmarks need more (GoogleTest, Google
+# Benchmark, a one-node Slurm cluster, numpy for the check of the sparse path).
 packages=(build-essential cmake pkg-config libeigen3-dev libsuitesparse-dev libcairo2-dev
           nlohmann-json3-dev libopenblas-dev liblapacke-dev libarpack2-dev fonts-dejavu-core)
-((main_job)) || packages+=(libgtest-dev libbenchmark-dev slurm-wlm munge)
+((main_job)) || packages+=(libgtest-dev libbenchmark-dev slurm-wlm munge python3-numpy)
 t=$(now)
 missing=()
 for p in "${packages[@]}"; do
