@@ -145,15 +145,14 @@ void schur_of_balanced(Mat& d, RealSchurForm& s, Vec& wr, Vec& wi, const std::st
 }
 
 
-// D = E^-1 F's trace and the balanced Schur form with T's eigenvalues (real and imaginary parts in
-// wr, wi as dgeev gives them); the pencil keeps M's factors until release_factors.
+// D = E^-1 F's trace and the balanced Schur form with T's eigenvalues (in dgeev's order); the
+// pencil keeps M's factors until release_factors.
 std::shared_ptr<RealSchurForm> schur_of_pencil(const LapackPencil<double>& pencil, const Mat& F,
-                                               const std::string& subject, cplx& trace, Vec& wr, Vec& wi) {
+                                               const std::string& subject, cplx& trace) {
   Mat d = dynamic_matrix(pencil, F, subject);
   trace = cplx(d.trace(), 0);
   auto schur = std::make_shared<RealSchurForm>();
-  wr = Vec(d.rows());
-  wi = Vec(d.rows());
+  Vec wr(d.rows()), wi(d.rows());
   schur_of_balanced(d, *schur, wr, wi, subject);
   schur->eigenvalues = CVec(wr.size());
   schur->eigenvalues.real() = wr;
@@ -169,9 +168,8 @@ EigenResult solve_real_lapack(const Mat& E, const Mat& F, const std::string& sub
   check_pencil(E, F, subject);
   LapackPencil<double> pencil(E, F, subject);
   cplx trace;
-  Vec wr, wi;
-  std::shared_ptr<RealSchurForm> schur = schur_of_pencil(pencil, F, subject, trace, wr, wi);
-  const lapack_int n = to_int(wr.size());
+  std::shared_ptr<RealSchurForm> schur = schur_of_pencil(pencil, F, subject, trace);
+  const lapack_int n = to_int(schur->eigenvalues.size());
   // Both vector sets from T, back-transformed by Q and then by the balancing, as dgeev does.
   Mat vl = schur->q, vr = schur->q;
   lapack_int used = 0, info = 0, query = -1;
@@ -197,8 +195,7 @@ std::shared_ptr<const RealSchurForm> real_schur_form(const Mat& E, const Mat& F,
   check_pencil(E, F, subject);
   LapackPencil<double> pencil(E, F, subject);
   cplx trace;
-  Vec wr, wi;
-  std::shared_ptr<RealSchurForm> schur = schur_of_pencil(pencil, F, subject, trace, wr, wi);
+  std::shared_ptr<RealSchurForm> schur = schur_of_pencil(pencil, F, subject, trace);
   pencil.release_factors(*schur);
   return schur;
 }
