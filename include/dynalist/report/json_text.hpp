@@ -11,8 +11,7 @@ namespace dynalist::report {
 
 // Hands `sink` the bytes of j.dump(indent, ' ', false, nlohmann::json::error_handler_t::replace),
 // the same bytes in the same order, in pieces of about 64 KiB (indent < 0: no whitespace).
-// Numbers go through nlohmann's own shortest round-trip formatting, and every string that is not
-// plain printable ASCII through nlohmann's escaping, so the text cannot differ from dump's.
+// It is dump's own serializer writing into a 64 KiB buffer instead of one string.
 void write_json_text(const nlohmann::json& j, int indent, const std::function<void(std::string_view)>& sink);
 
 }  // namespace dynalist::report
