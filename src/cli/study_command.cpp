@@ -21,6 +21,7 @@
 #include "dynalist/request/sweep_parameters.hpp"
 #include "dynalist/study/study.hpp"
 #include "sweep_options.hpp"
+#include "system_method_options.hpp"
 
 namespace dynalist::cli {
 namespace {
@@ -41,12 +42,16 @@ std::string read_text(const std::string& path, bool deck) {
   return s.str();
 }
 
-study::PointEngine sweep_engine() {
+// The plan's sweep: the dense system at each speed, or its K rightmost modes by the sparse path.
+study::PointEngine sweep_engine(const study::Plan& plan) {
   study::PointEngine e;
-  e.sample = [](const std::vector<deck::Case>& cases, double v) { return sweep_sample(cases, v); };
-  e.sensitivities = [](const std::vector<deck::Case>& cases, double v, int column) {
+  const int count = plan.least_damped;
+  e.sample = [count](const std::vector<deck::Case>& cases, double v) {
+    return count > 0 ? sparse_sweep_sample(cases, v, count) : sweep_sample(cases, v);
+  };
+  e.sensitivities = [count](const std::vector<deck::Case>& cases, double v, int column) {
     std::vector<study::SensitivityRow> rows;
-    for (const Sensitivity& s : sensitivities(cases, v, column))
+    for (const Sensitivity& s : count > 0 ? sparse_sensitivities(cases, v, column, count) : sensitivities(cases, v, column))
       rows.push_back({s.parameter.name, s.parameter.value, s.derivative.real(), s.derivative.imag(), s.relative});
     return rows;
   };
@@ -157,10 +162,10 @@ int task_threads(const StudyOptions& o) {
 }
 
 int run_study(const StudyOptions& o, std::ostream& out, std::ostream& err) {
-  const study::PointEngine engine = sweep_engine();
   const auto progress = make_stderr_progress(o.quiet);
   if (o.task >= 0) {
     const study::Study s = open_planned(o.out);
+    const study::PointEngine engine = sweep_engine(s.plan());
     const auto first = static_cast<std::size_t>(o.task) * s.plan().chunk;
     if (first >= s.plan().points())
       throw InputError(SourceLoc{"--task", 0, 0}, "the plan has " + std::to_string(s.plan().tasks()) + " tasks (0 to " + std::to_string(s.plan().tasks() - 1) + ")");
@@ -190,12 +195,14 @@ int run_study(const StudyOptions& o, std::ostream& out, std::ostream& err) {
   plan.steps = o.steps;
   plan.tolerance = o.tolerance;
   plan.sensitivities = o.sensitivities;
+  plan.least_damped = o.system_method == SystemMethod::sparse ? o.least_damped : 0;
   plan.look = study::parse_look(o.look);
   plan.at_speed = o.at_speed;
   plan.chunk = o.chunk > 0 ? static_cast<std::size_t>(o.chunk) : 1;
   const std::string dir = fs::absolute(o.out).lexically_normal().string();
   study::Study s(plan, dir);
   if (!plan.look.empty()) check_study_response(s.deck(), plan.look, plan.at_speed);
+  const study::PointEngine engine = sweep_engine(plan);
 
   if (!o.slurm) {
     s.write_plan();
@@ -223,6 +230,7 @@ int run_study(const StudyOptions& o, std::ostream& out, std::ostream& err) {
 std::string study_usage() {
   return "usage: dynalist study --vary 'NAME=LO:HI:N[:log]' ... --out DIR [--from V0 --to V1 --steps N]\n"
          "                      [--tolerance T] [--threads N] [--no-sensitivities] [--quiet]\n"
+         "                      [--system-method dense|sparse] [--least-damped K]\n"
          "                      [--look U[,U...] ... --at-speed V] DECK\n"
          "       dynalist study --slurm [--chunk K] [--wait] [--sbatch-args 'ARGS'] --vary ... --out DIR DECK\n"
          "       dynalist study --task I DIR        (one chunk of a planned study, for any scheduler)\n"
@@ -230,6 +238,8 @@ std::string study_usage() {
          "       dynalist study --list-parameters DECK\n"
          "Runs the speed sweep of `dynalist sweep` at every point of the grid (the product of the\n"
          "axes, last fastest) and writes the critical speeds to DIR/results.csv and DIR/results.json;\n"
+         "--system-method sparse tracks the K rightmost modes of the sparse system at each speed, as\n"
+         "`dynalist sweep` does (for long trains);\n"
          "--look adds the response RMS of those system u-coordinates at speed V from the deck's\n"
          "Segment 4 case (columns rms_uU).\n";
 }
@@ -237,6 +247,7 @@ std::string study_usage() {
 ParsedStudy parse_study_options(const std::vector<std::string>& args) {
   ParsedStudy p;
   auto& o = p.options;
+  bool least_damped_given = false;
   using namespace detail;
   std::vector<std::string> positional;
   CommandSyntax syntax{
@@ -274,6 +285,8 @@ ParsedStudy parse_study_options(const std::vector<std::string>& args) {
       },
       [](const std::string& a) { return "unknown study option " + a; }};
   for (auto& spec : sweep_range_options(o.from, o.to, o.tolerance, o.steps)) syntax.options.push_back(std::move(spec));
+  for (auto& spec : system_method_options(o.system_method, o.least_damped, least_damped_given))
+    syntax.options.push_back(std::move(spec));
   p.error = parse_command_line(args, syntax);
   if (!p.error.empty() || p.help) return p;
   const bool planned = o.task >= 0 || o.assemble;
@@ -285,6 +298,8 @@ ParsedStudy parse_study_options(const std::vector<std::string>& args) {
   if (o.vary.empty()) p.error = "give at least one --vary 'NAME=LO:HI:N'";
   else if (o.out.empty()) p.error = "give the study folder (--out DIR)";
   else if (!(p.error = check_sweep_range(o.from, o.to, o.tolerance)).empty()) return p;
+  else if (!(p.error = check_system_method(o.system_method, least_damped_given)).empty()) return p;
+  else if (o.least_damped < 1) p.error = "--least-damped must be at least 1 in a study (the modes tracked at each speed)";
   else if ((o.wait || o.chunk > 0 || !o.sbatch_args.empty()) && !o.slurm) p.error = "--wait, --chunk and --sbatch-args go with --slurm";
   else if (o.look.empty() != (o.at_speed == 0)) p.error = "--look and --at-speed go together (the response RMS of LOOK coordinates at one speed)";
   return p;

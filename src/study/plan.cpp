@@ -48,6 +48,10 @@ nlohmann::json results_part(const Plan& p) {
     j["look"] = p.look;
     j["at_speed"] = p.at_speed;
   }
+  if (p.least_damped > 0) {
+    j["system_method"] = "sparse";
+    j["least_damped"] = p.least_damped;
+  }
   return j;
 }
 
@@ -167,6 +171,12 @@ Plan read_plan_json(const std::string& text, const std::string& file) {
     if (j.contains("look")) {
       p.look = j.at("look").get<std::vector<int>>();
       p.at_speed = j.at("at_speed").get<double>();
+    }
+    if (j.contains("system_method")) {
+      if (j.at("system_method").get<std::string>() != "sparse")
+        throw DataFileError(file, "system_method is 'sparse' or absent (the dense system)");
+      p.least_damped = j.at("least_damped").get<int>();
+      if (p.least_damped < 1) throw DataFileError(file, "least_damped must be at least 1");
     }
     p.chunk = j.at("chunk").get<std::size_t>();
     if (p.chunk < 1) throw DataFileError(file, "the chunk must be at least one point");

@@ -218,7 +218,9 @@ std::string results_json(const Plan& plan, const std::string& title, const std::
   nlohmann::json j = {{"program", "dynalist"}, {"command", "study"},      {"deck", plan.deck_name},
                       {"title", title},        {"axes", axes},            {"from", plan.from},
                       {"to", plan.to},         {"steps", plan.steps},     {"tolerance", plan.tolerance},
+                      {"system_method", plan.least_damped > 0 ? "sparse" : "dense"},
                       {"points", rows},        {"plots", plots}};
+  if (plan.least_damped > 0) j["least_damped"] = plan.least_damped;
   if (!plan.look.empty()) {
     nlohmann::json columns = nlohmann::json::array();
     for (int u : plan.look) columns.push_back(rms_column(u));

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "dynalist/cli/sweep.hpp"
+
 namespace dynalist::cli {
 
 struct StudyOptions {
@@ -15,6 +17,8 @@ struct StudyOptions {
   double tolerance = 1e-6;
   int threads = 0;  // 0: every core (a --task: SLURM_CPUS_PER_TASK, else 1)
   bool sensitivities = true, quiet = false, list_parameters = false;
+  SystemMethod system_method = SystemMethod::dense;  // --system-method, as in `dynalist sweep`
+  int least_damped = kSweepLeastDamped;              // --least-damped K (sparse only)
   // The response RMS of these LOOK coordinates (each a number or a comma list) at at_speed.
   std::vector<std::string> look;
   double at_speed = 0;  // 0: not given

@@ -33,6 +33,9 @@ struct Plan {
   int steps = 50;
   double tolerance = 1e-6;
   bool sensitivities = true;
+  // 0: the sweep solves the dense system at each speed; K > 0: the sparse system path, the K
+  // rightmost modes (`--system-method sparse --least-damped K`).
+  int least_damped = 0;
   // The response RMS of these system u-coordinates (1-based) at speed at_speed, from the deck's
   // Segment 4 case; none: no RMS columns.
   std::vector<int> look;
@@ -44,8 +47,9 @@ struct Plan {
   // The axis values of grid point `index`, the last axis fastest.
   std::vector<double> values(std::size_t index) const;
   // A hash of everything that decides the results (not the chunk): a point file written under
-  // another plan is not reused. look and at_speed enter only when look is given, so a plan
-  // without them hashes (and is written) as if those options did not exist.
+  // another plan is not reused. look and at_speed enter only when look is given, and the system
+  // method only when it is sparse, so a plan without them hashes (and is written) as if those
+  // options did not exist.
   std::string fingerprint() const;
 };
 

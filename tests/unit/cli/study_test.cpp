@@ -10,6 +10,7 @@
 #include <map>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
@@ -229,6 +230,57 @@ TEST(StudyCommand, UnknownNamesAndOptionsAreInputErrors) {
   EXPECT_NE(out.find("dynalist study: error: give at least one --vary 'NAME=LO:HI:N'"), std::string::npos) << out;
   out = run("study --wait --vary 'a=1:2:2' --out x " + kSample1, status);
   EXPECT_NE(out.find("dynalist study: error: --wait, --chunk and --sbatch-args go with --slurm"), std::string::npos) << out;
+}
+
+// --system-method sparse on a 2-car train: the point's critical speed is the dense study's (the
+// bisection tolerance apart), the plan names the method, and a task run from the plan alone gives
+// the same results (it sweeps the sparse system too: its mode numbers are of the 10 tracked).
+TEST(StudyCommand, ASparseStudyMatchesTheDenseOneAndItsPlanKeepsTheMethod) {
+  dynalist::testing::TempFolder tmp("study");
+  const std::string deck = (tmp / "train2.dat").string();
+  int status = -1;
+  std::string out = run("train-deck --cars 2 --coupler-stiffness 1e5 -o " + deck, status);
+  ASSERT_EQ(status, 0) << out;
+  // One point and a coarse tolerance keep it cheap: the grid and the sweep are tested above.
+  const std::string grid = "study --quiet --from 600 --to 700 --steps 2 --tolerance 1e-4 --no-sensitivities --vary "
+                           "'case 2 wheelset * cone=0.02:0.02:1' ";
+  const std::string dense = (tmp / "dense").string(), sparse = (tmp / "sparse").string();
+  out = run(grid + "--out " + dense + " " + deck, status);
+  ASSERT_EQ(status, 0) << out;
+  out = run(grid + "--system-method sparse --least-damped 10 --out " + sparse + " " + deck, status);
+  ASSERT_EQ(status, 0) << out;
+  const nlohmann::json d = nlohmann::json::parse(dynalist::testing::read_file(dense + "/results.json"));
+  const nlohmann::json s = nlohmann::json::parse(dynalist::testing::read_file(sparse + "/results.json"));
+  EXPECT_EQ(d["system_method"], "dense");
+  EXPECT_FALSE(d.contains("least_damped"));
+  EXPECT_EQ(s["system_method"], "sparse");
+  EXPECT_EQ(s["least_damped"], 10);
+  ASSERT_EQ(s["points"].size(), 1u);
+  ASSERT_EQ(s["points"][0]["kind"], "critical");
+  const double expected = d["points"][0]["critical_speed"].get<double>();
+  EXPECT_NEAR(s["points"][0]["critical_speed"].get<double>(), expected, 2e-4 * expected);
+  EXPECT_NEAR(expected, 690.84, 0.1);
+  EXPECT_LE(s["points"][0]["mode"].get<int>(), 10);
+  const nlohmann::json plan = nlohmann::json::parse(dynalist::testing::read_file(sparse + "/plan.json"));
+  EXPECT_EQ(plan["system_method"], "sparse");
+  EXPECT_EQ(plan["least_damped"], 10);
+  EXPECT_FALSE(nlohmann::json::parse(dynalist::testing::read_file(dense + "/plan.json")).contains("system_method"));
+
+  const std::string csv = dynalist::testing::read_file(sparse + "/results.csv");
+  fs::remove_all(sparse + "/points");
+  out = run("study --quiet --task 0 " + sparse, status);
+  ASSERT_EQ(status, 0) << out;
+  out = run("study --assemble " + sparse, status);
+  ASSERT_EQ(status, 0) << out;
+  EXPECT_EQ(dynalist::testing::read_file(sparse + "/results.csv"), csv);
+
+  // Usage errors (exit 1) before anything is read or solved.
+  for (const auto& [args, message] : {std::pair<std::string, std::string>{"--least-damped 4", "applies to --system-method sparse only"},
+                                      {"--system-method sparse --least-damped 0", "must be at least 1 in a study"}}) {
+    out = run("study " + args + " --vary 'a=1:2:2' --out x " + deck, status);
+    EXPECT_EQ(status, 1) << args;
+    EXPECT_NE(out.find("dynalist study: error: --least-damped " + message), std::string::npos) << out;
+  }
 }
 
 // `text` with its one occurrence of `from` replaced by `to`.

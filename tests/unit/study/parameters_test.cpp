@@ -227,6 +227,27 @@ TEST(StudyPlan, TheFingerprintFollowsLookAndSpeed) {
   EXPECT_THROW(read_plan_json(edited, "plan.json"), DataFileError);
 }
 
+// The sparse system path and its mode count decide the results; a dense plan's file and
+// fingerprint have no trace of them (folders made before the option existed still resume).
+TEST(StudyPlan, TheFingerprintFollowsTheSystemMethod) {
+  const Plan p = small_plan("a=1:2:2");
+  EXPECT_EQ(plan_json(p).find("system_method"), std::string::npos);
+  EXPECT_EQ(plan_json(p).find("least_damped"), std::string::npos);
+  Plan q = p;
+  q.least_damped = 10;
+  const std::string ten = q.fingerprint();
+  EXPECT_NE(ten, p.fingerprint());
+  q.least_damped = 12;
+  EXPECT_NE(q.fingerprint(), ten);
+  q.least_damped = 10;
+  const Plan back = read_plan_json(plan_json(q), "plan.json");
+  EXPECT_EQ(back.least_damped, 10);
+  EXPECT_EQ(back.fingerprint(), ten);
+  std::string edited = plan_json(q);
+  edited.replace(edited.find("\"sparse\""), 8, "\"dense\"");
+  EXPECT_THROW(read_plan_json(edited, "plan.json"), DataFileError);
+}
+
 TEST(StudyPlan, TheFileReadsBackAndRejectsEdits) {
   Plan p = small_plan("a=1:2:2:log");
   p.steps = 20;
