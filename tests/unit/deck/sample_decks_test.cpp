@@ -1,5 +1,5 @@
 // The five sample decks parse, and the values they give are the manual's (Section 6,
-// Figure 9, ocr-repairs.md).
+// Figure 9, with the scan's damage repaired as decks/ holds it).
 #include <gtest/gtest.h>
 
 #include "dynalist/deck/deck.hpp"

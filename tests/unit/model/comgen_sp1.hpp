@@ -1,5 +1,6 @@
-// Sample Problem 1's COMGEN cards (ocr-repairs.md), built as decoded records, for the
-// model and report tests. Card numbers follow the SP1 deck so error locations are realistic.
+// Sample Problem 1's COMGEN cards (decks/sample1.dat, the manual's Figure 9 with its scan
+// repaired), built as decoded records, for the model and report tests. Card numbers follow the
+// SP1 deck so error locations are realistic.
 #pragma once
 #include <array>
 

@@ -1,5 +1,5 @@
-// Sample Problem 1's components and SYN input, hand-built from ocr-repairs.md (independent of
-// COMGEN), shared by the synthesis and Segment 3 listing tests.
+// Sample Problem 1's components and SYN input, hand-built from the manual's Figure 9 and
+// Section 6 (independent of COMGEN), shared by the synthesis and Segment 3 listing tests.
 #pragma once
 #include <initializer_list>
 #include <utility>
@@ -11,7 +11,7 @@ namespace dynalist::solve::sp1 {
 
 using model::ComponentModel;
 
-// ---- Sample Problem 1 models, built by hand from ocr-repairs.md ----
+// ---- Sample Problem 1 models, built by hand from the manual's cards ----
 
 // Adds k * (a . p)^2 / 2 energy: k a a^T.
 inline void add_element(Mat& m, const Vec& a, double k) { m += k * a * a.transpose(); }
