@@ -1,5 +1,5 @@
 // Numerical faults of the dense eigen solution are reported as NumericalError naming the subject,
-// on both backends (issue 8): mismatched matrices, non-finite input, a dynamic matrix that
+// on both backends: mismatched matrices, non-finite input, a dynamic matrix that
 // overflows.
 #include <gtest/gtest.h>
 
