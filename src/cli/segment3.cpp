@@ -99,8 +99,7 @@ void run_segment3(RunContext& ctx, const deck::Case& c) {
   solve::SystemModes modes = solve::system_modes(system);
   time.emplace(stage_times(), "blocks");
   progress_stage(ctx, 3, "modal data");
-  modes.modal = solve::system_modal_data(system, modes, modes.eigen.warnings);
-  modes.eigen.schur.reset();  // only the blocks need the Schur form: its memory goes now
+  modes.modal = solve::take_modal_data(system, modes, modes.eigen.warnings);
   const int nu = system.nu;
   system = solve::SystemModel();  // nor are E, F, to_u and force_to_state needed past the modal data
   for (const auto& w : modes.eigen.warnings) ctx.diags.warn("system", w);
@@ -108,6 +107,10 @@ void run_segment3(RunContext& ctx, const deck::Case& c) {
   modes.modal.component_names = syn.names;
   time.emplace(stage_times(), "M.D.F.");
   ctx.tapes.write_mdf(modes.modal);
+  // The listing and JSON read the u-vectors and the blocks' modes and conditions alone.
+  modes.u_vectors = std::move(modes.modal.u_vectors);
+  modes.modal.force_projection = CMat();
+  for (solve::ModalBlock& b : modes.modal.blocks) b.matrix = b.u_basis = b.projection = CMat();
 
   time.emplace(stage_times(), "listing");
   progress_stage(ctx, 3, "listing");

@@ -163,13 +163,14 @@ void order_basis(CVec& values, MatS& right, MatS& left) {
   }
 }
 
-double off_diagonal_measure(const CMat& X, const CVec& eigenvalues) {
-  const Vec magnitude = eigenvalues.cwiseAbs();
-  const double floor = kOrthogonalityTolerance * magnitude.maxCoeff();
+// max over i != j of |X_ij| / max(|lambda_i|, |lambda_j|, floor) for the columns j0, j0 + 1, ... of X
+// held in x (the measure of X is the largest over its blocks of columns, the same number).
+double off_diagonal_measure(const CMat& x, Eigen::Index j0, const Vec& magnitude, double floor) {
   double worst = 0;
-  for (Eigen::Index j = 0; j < X.cols(); ++j)
-    for (Eigen::Index i = 0; i < X.rows(); ++i) {
-      const double a = std::sqrt(std::norm(X(i, j)));
+  for (Eigen::Index c = 0; c < x.cols(); ++c)
+    for (Eigen::Index i = 0; i < x.rows(); ++i) {
+      const Eigen::Index j = j0 + c;
+      const double a = std::sqrt(std::norm(x(i, c)));
       if (i == j || a == 0) continue;
       const double scale = std::max({magnitude(i), magnitude(j), floor});
       worst = std::max(worst, scale > 0 ? a / scale : std::numeric_limits<double>::infinity());
@@ -196,7 +197,7 @@ CMat unpack_vectors(const Mat& packed, const CVec& values) {
 
 // With chi_i = a + i s b and psi_j = c + i t d (s, t = -1 for a pair's second member, else 1; no b
 // or d for a real mode), X_ij = (a'Fc - s t b'Fd) + i (t a'Fd + s b'Fc).
-void unpack_check(const Mat& h, const CVec& values, Eigen::Index j0, CMat& x) {
+void unpack_check(const Mat& h, const CVec& values, Eigen::Index j0, Eigen::Ref<CMat> x) {
   const Layout part = packed_layout(values);
   for (Eigen::Index c = 0; c < h.cols(); ++c) {
     const Part pj = part[static_cast<std::size_t>(j0 + c)];
@@ -212,7 +213,7 @@ void unpack_check(const Mat& h, const CVec& values, Eigen::Index j0, CMat& x) {
       if (has_b && has_d) real -= s * t * hd(b);
       if (has_d) imag = t * hd(a);
       if (has_b) imag += s * hc(b);
-      x(i, j0 + c) = cplx(real, imag);
+      x(i, c) = cplx(real, imag);
     }
   }
 }
@@ -309,20 +310,38 @@ EigenResult finish_basis(const PencilOps<MatS>& pencil, CVec values, MatS right,
   if (!(r.condition < 1.0 / (static_cast<double>(m) * kEpsilon))) invertible = false;
 
   pencil.solve_transposed(left);  // chi = E^-T w
+  // The check X = chi^T F psi. A packed basis forms it by blocks of columns (a pair's two together),
+  // so that no n x n real product is held; X itself is kept only when the basis does not
+  // diagonalize, the one case the listing prints it. Its measure is the largest over the blocks,
+  // so a second pass forms the same X when it is kept.
+  const Vec magnitude = values.cwiseAbs();
+  const double floor = kOrthogonalityTolerance * magnitude.maxCoeff();
   if constexpr (packed) {
-    // By blocks of columns (a pair's two together), so that no n x n real product is held.
-    constexpr Eigen::Index kBlock = 64;
-    r.diagonalized.resize(m, m);
-    for (Eigen::Index j0 = 0, j1 = 0; j0 < m; j0 = j1) {
-      j1 = std::min(m, j0 + kBlock);
-      if (part[static_cast<std::size_t>(j1 - 1)] == Part::first) ++j1;
-      unpack_check(pencil.check_product(left, right.middleCols(j0, j1 - j0)), values, j0, r.diagonalized);
-    }
+    const auto check = [&](bool keep) {
+      constexpr Eigen::Index kBlock = 64;
+      if (keep) r.diagonalized.resize(m, m);
+      for (Eigen::Index j0 = 0, j1 = 0; j0 < m; j0 = j1) {
+        j1 = std::min(m, j0 + kBlock);
+        if (part[static_cast<std::size_t>(j1 - 1)] == Part::first) ++j1;
+        const Mat h = pencil.check_product(left, right.middleCols(j0, j1 - j0));
+        if (keep) {
+          unpack_check(h, values, j0, r.diagonalized.middleCols(j0, j1 - j0));
+        } else {
+          CMat x(m, j1 - j0);
+          unpack_check(h, values, j0, x);
+          r.off_diagonal = std::max(r.off_diagonal, off_diagonal_measure(x, j0, magnitude, floor));
+        }
+      }
+    };
+    check(false);
+    r.diagonalizes = invertible && r.off_diagonal <= kOrthogonalityTolerance;
+    if (!r.diagonalizes) check(true);
   } else {
     r.diagonalized = pencil.check_product(left, right);
+    r.off_diagonal = off_diagonal_measure(r.diagonalized, 0, magnitude, floor);
+    r.diagonalizes = invertible && r.off_diagonal <= kOrthogonalityTolerance;
+    if (r.diagonalizes) r.diagonalized.resize(0, 0);
   }
-  r.off_diagonal = off_diagonal_measure(r.diagonalized, values);
-  r.diagonalizes = invertible && r.off_diagonal <= kOrthogonalityTolerance;
   if (r.condition > kConditionWarning)
     r.warnings.push_back("the eigenvector matrix is ill-conditioned (condition estimate " +
                          format_double("%.3e", r.condition) +

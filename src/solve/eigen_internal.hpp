@@ -43,21 +43,22 @@ class PencilOps {
 
 // Right vectors psi and left eigenvectors y (y_k^H D = lambda_k y_k^H), any scale and order -> the
 // ordered, exactly paired, biorthonormal basis chi^T E psi = I, cond_1(psi), and the exact check
-// X = chi^T F psi (= chi^T E D psi). A complex system gives one column per mode; a real one gives
-// both sets packed as dgeev and Eigen's pseudo-eigenvectors do: a conjugate pair lambda_j,
-// lambda_{j+1} = conj(lambda_j) as the real columns v_j +- i v_{j+1}. finish_basis keeps them
-// packed (the left vectors, their solve and the check in real arithmetic) until the result.
+// X = chi^T F psi (= chi^T E D psi), kept only when the basis does not diagonalize. A complex
+// system gives one column per mode; a real one gives both sets packed as dgeev and Eigen's
+// pseudo-eigenvectors do: a conjugate pair lambda_j, lambda_{j+1} = conj(lambda_j) as the real
+// columns v_j +- i v_{j+1}. finish_basis keeps them packed (the left vectors, their solve and the
+// check in real arithmetic) until the result.
 template <class MatS>
 EigenResult finish_basis(const PencilOps<MatS>& pencil, CVec values, MatS right, MatS left_y, cplx trace,
                          EigenBackend used);
 
 // Packed vectors with their eigenvalues (a pair adjacent and exactly conjugate): each mode's
 // column(s) scaled to a unit complex vector; the complex columns; columns j0, j0 + 1, ... of the
-// complex chi^T F psi into x from h = chi^T F psi_J, the real product with the packed columns
+// complex chi^T F psi into x (those columns alone) from h = chi^T F psi_J, the real product with the packed columns
 // J = j0, j0 + 1, ... (a pair's two together).
 void normalize_packed(Mat& right, const CVec& values);
 CMat unpack_vectors(const Mat& packed, const CVec& values);
-void unpack_check(const Mat& h, const CVec& values, Eigen::Index j0, CMat& x);
+void unpack_check(const Mat& h, const CVec& values, Eigen::Index j0, Eigen::Ref<CMat> x);
 
 // Groups of `positions` whose eigenvalues agree within `tolerance` relative to the larger magnitude
 // (transitively). The positions must be in order of increasing |lambda| (modes as ordered).

@@ -84,16 +84,35 @@ SystemModes system_modes(const SystemModel& system, const EigenOptions& options)
   return out;
 }
 
-ModalData system_modal_data(const SystemModel& system, const SystemModes& modes, std::vector<std::string>& warnings) {
-  const ModalBasis& basis = modes.eigen.modes;
+namespace {
+
+// The M.D.F. content but for the u-vectors and the blocks.
+ModalData projected(const SystemModel& system, const ModalBasis& basis) {
   ModalData md = system.assembled;  // phi, beta, M, C, K, names, truncated
   md.system = true;
   md.nu = system.nu;
   md.truncated = system.truncated;
   md.eigenvalues = basis.eigenvalues;
-  md.u_vectors = modes.u_vectors;
   md.force_projection = modal_projection(basis, system.E, system.force_to_state, "system");
+  return md;
+}
+
+}  // namespace
+
+ModalData system_modal_data(const SystemModel& system, const SystemModes& modes, std::vector<std::string>& warnings) {
+  ModalData md = projected(system, modes.eigen.modes);
+  md.u_vectors = modes.u_vectors;
   md.blocks = near_defective_blocks(system.E, system.F, modes.eigen, system.to_u, system.force_to_state, warnings);
+  return md;
+}
+
+ModalData take_modal_data(const SystemModel& system, SystemModes& modes, std::vector<std::string>& warnings) {
+  ModalData md = projected(system, modes.eigen.modes);
+  md.u_vectors = std::move(modes.u_vectors);
+  modes.eigen.modes.right = CMat();  // the blocks read the eigenvalues, conditions and Schur form alone
+  modes.eigen.modes.left = CMat();
+  md.blocks = near_defective_blocks(system.E, system.F, modes.eigen, system.to_u, system.force_to_state, warnings);
+  modes.eigen.schur.reset();
   return md;
 }
 

@@ -55,7 +55,7 @@ struct EigenResult {
   bool diagonalizes = false;  // chi^T E D psi is diagonal within kOrthogonalityTolerance
   // max over i != j of |X_ij| / max(|lambda_i|, |lambda_j|, tolerance * max|lambda|), X = chi^T E D psi.
   double off_diagonal = 0;
-  CMat diagonalized;                  // X, the matrix the listing prints when it does not diagonalize
+  CMat diagonalized;                  // X when the basis does not diagonalize (the listing prints it); else empty
   double condition = 1;               // cond_1 of the right eigenvector matrix psi
   std::vector<std::string> warnings;  // an ill-conditioned eigenvector matrix (for Diagnostics)
   EigenBackend requested = EigenBackend::automatic;  // the backend the options asked for

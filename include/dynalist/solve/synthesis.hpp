@@ -106,6 +106,10 @@ SystemModes system_modes(const SystemModel& system, const EigenOptions& options 
 // The M.D.F. content of solved modes: force projection and near-defective blocks (whose warnings
 // are appended to `warnings`).
 ModalData system_modal_data(const SystemModel& system, const SystemModes& modes, std::vector<std::string>& warnings);
+// The same, taking from `modes` what it no longer needs: the u-vectors move into the result, the
+// state vectors psi and chi are released once the force projection is formed and the Schur form
+// after the blocks (Segment 3, whose listing and JSON read the eigenvalues and the eigen summary).
+ModalData take_modal_data(const SystemModel& system, SystemModes& modes, std::vector<std::string>& warnings);
 // Both: the modes with `modal` filled, its warnings among the eigen warnings (Segment 3).
 SystemModes solve_system(const SystemModel& system, const EigenOptions& options = {});
 

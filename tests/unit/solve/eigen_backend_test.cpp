@@ -2,6 +2,7 @@
 // same modes: eigenvalues, biorthogonality, trace, ordering, exact pairs; dispatch and failures.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -57,10 +58,10 @@ void expect_invariants(const EigenResult& r, const CMat& E, const CMat& F) {
   for (Eigen::Index k = 1; k < m; ++k)
     EXPECT_LE(std::abs(r.modes.eigenvalues(k - 1)), std::abs(r.modes.eigenvalues(k)) * (1 + 1e-10));
   EXPECT_TRUE(r.diagonalizes) << "off-diagonal " << r.off_diagonal;
-  // chi^T F psi is diagonal Lambda, and the result holds that product (formed here independently).
+  // chi^T F psi is diagonal Lambda (formed here independently); the result holds it only when it is not.
   const CMat check = r.modes.left.transpose() * F * r.modes.right;
   EXPECT_LT((check.diagonal() - r.modes.eigenvalues).norm(), 1e-9 * (1 + r.modes.eigenvalues.norm()));
-  EXPECT_LT((r.diagonalized - check).norm(), 1e-9 * (1 + check.norm()));
+  EXPECT_EQ(r.diagonalized.size(), 0);
   EXPECT_LE(r.off_diagonal, solve::kOrthogonalityTolerance);
 }
 
@@ -174,6 +175,46 @@ TEST(EigenLapack, DefectiveMatrixDoesNotDiagonalizeOnEitherPath) {
     const EigenResult r = solve::solve_real(E, F, "t", with(b));
     EXPECT_FALSE(r.diagonalizes) << solve::backend_name(r.used);
     EXPECT_FALSE(r.warnings.empty()) << solve::backend_name(r.used);  // ill-conditioned eigenvector matrix
+  }
+}
+
+// The check X = chi^T F psi is kept only for a basis that does not diagonalize; a real one of more
+// than one block of columns forms it by blocks (twice: once for its measure, once to keep it). Kept,
+// it is the product formed here, and its measure is the one reported. A Jordan block at 0 beside 70
+// damped oscillators.
+TEST(EigenResult, CheckMatrixIsKeptWhenTheBasisDoesNotDiagonalize) {
+  const int oscillators = 70, n = 4 + 2 * oscillators;
+  Mat E = Mat::Identity(n, n), F = Mat::Zero(n, n);
+  F(0, 2) = 1;
+  F(1, 3) = 1;
+  F(3, 1) = -4;
+  for (int k = 0; k < oscillators; ++k) {
+    const int p = 4 + 2 * k;
+    F(p, p + 1) = 1;
+    F(p + 1, p) = -(1.0 + k);
+    F(p + 1, p + 1) = -0.1;
+  }
+  const auto measure = [](const EigenResult& r) {
+    const Vec magnitude = r.modes.eigenvalues.cwiseAbs();
+    const double floor = solve::kOrthogonalityTolerance * magnitude.maxCoeff();
+    double worst = 0;
+    for (Eigen::Index j = 0; j < r.diagonalized.cols(); ++j)
+      for (Eigen::Index i = 0; i < r.diagonalized.rows(); ++i)
+        if (i != j && r.diagonalized(i, j) != cplx(0, 0))
+          worst = std::max(worst, std::abs(r.diagonalized(i, j)) / std::max({magnitude(i), magnitude(j), floor}));
+    return worst;
+  };
+  for (EigenBackend b : {EigenBackend::eigen, EigenBackend::lapack}) {
+    const EigenResult real = solve::solve_real(E, F, "t", with(b));
+    const EigenResult complex = solve::solve_complex(E.cast<cplx>(), F.cast<cplx>(), "t", with(b));
+    for (const EigenResult* r : {&real, &complex}) {
+      ASSERT_FALSE(r->diagonalizes) << solve::backend_name(b);
+      ASSERT_EQ(r->diagonalized.rows(), n);
+      ASSERT_EQ(r->diagonalized.cols(), n);
+      const CMat check = r->modes.left.transpose() * F.cast<cplx>() * r->modes.right;
+      EXPECT_LT((r->diagonalized - check).norm(), 1e-9 * (1 + check.norm())) << solve::backend_name(b);
+      EXPECT_EQ(r->off_diagonal, measure(*r)) << solve::backend_name(b);
+    }
   }
 }
 

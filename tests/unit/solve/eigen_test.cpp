@@ -105,8 +105,7 @@ TEST(SolveReal, TwoDofChainMatchesClosedFormOnBothBackends) {
       expect_invariants(*r, E.cast<cplx>(), F.cast<cplx>());
       EXPECT_TRUE(r->diagonalizes);
       EXPECT_LT(r->off_diagonal, 1e-13);
-      ASSERT_EQ(r->diagonalized.rows(), 4);
-      EXPECT_LT((r->diagonalized.diagonal() - r->modes.eigenvalues).norm(), 1e-13);
+      EXPECT_EQ(r->diagonalized.size(), 0);  // formed only for a basis that does not diagonalize
     }
   }
 }
@@ -155,8 +154,8 @@ TEST(PackedVectors, CheckFromTheRealProductEqualsTheComplexProduct) {
   EXPECT_EQ(solve::detail::unpack_vectors(chi, values), complex_columns(chi));
   const CMat expected = complex_columns(chi).transpose() * F.cast<cplx>() * complex_columns(psi);
   CMat x(7, 7);  // two blocks of columns, as the solve forms it for a large system
-  solve::detail::unpack_check(chi.transpose() * F * psi.leftCols(3), values, 0, x);
-  solve::detail::unpack_check(chi.transpose() * F * psi.rightCols(4), values, 3, x);
+  solve::detail::unpack_check(chi.transpose() * F * psi.leftCols(3), values, 0, x.leftCols(3));
+  solve::detail::unpack_check(chi.transpose() * F * psi.rightCols(4), values, 3, x.rightCols(4));
   EXPECT_LT((x - expected).cwiseAbs().maxCoeff(), 1e-13 * expected.cwiseAbs().maxCoeff());
 }
 
