@@ -183,6 +183,7 @@ if(DYNALIST_TESTS)
   dynalist_tests(deck)
   dynalist_tests(model)
   dynalist_tests(solve)
+  target_include_directories(solve_tests PRIVATE ${LAPACKE_INCLUDE_DIR})  # the reordering test calls trsen
   dynalist_tests(request)
   dynalist_tests(study)
   dynalist_tests(datafile)

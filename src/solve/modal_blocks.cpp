@@ -2,9 +2,9 @@
 // from one Schur form B^-1 D B = Q T Q^H of D = E^-1 F, not from the computed eigenvectors, whose
 // span is itself lost. For a real D it is the one the LAPACK eigen solve computed on its way
 // (RealSchurForm, B its balancing), or the same steps here after an Eigen solve; for a complex D
-// zgees (B = I). Cluster by cluster, trsen moves its eigenvalues to just below those of the
-// clusters before it (the first to the top left), two trsyl calls separate it from the rows above
-// and below (schur_block), and then
+// zgees (B = I). Cluster by cluster, a windowed reordering (schur_reorder.hpp) gathers its
+// eigenvalues at the cluster's first row of T, two trsyl3 calls separate it from the rows above and
+// below (schur_block), and then
 //   (iW I - D)^-1 restricted to the cluster = V (iW I - T_bb)^-1 W,  V = B Q [Y; I; 0],
 //   W = [0  I  X] Q^H B^-1,
 // all backward stable, with no vector inverted; the state forcing E^-1 g enters as (W E^-1) g.
@@ -12,6 +12,7 @@
 
 #define lapack_complex_float std::complex<float>
 #define lapack_complex_double std::complex<double>
+#include <cblas.h>
 #include <lapacke.h>
 
 #include <Eigen/LU>
@@ -20,6 +21,7 @@
 #include <cmath>
 #include <functional>
 #include <numeric>
+#include <optional>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -27,6 +29,7 @@
 #include "dynalist/core/error.hpp"
 #include "dynalist/core/format.hpp"
 #include "eigen_internal.hpp"
+#include "schur_reorder.hpp"
 
 namespace dynalist::solve {
 namespace {
@@ -49,44 +52,35 @@ std::vector<std::vector<int>> clusters_of(const CVec& lam, const std::vector<cha
 
 lapack_int to_int(Eigen::Index v) { return static_cast<lapack_int>(v); }
 
-// A complex D's Schur form (zgees). The reordering and Sylvester routines below have a real and a
-// complex version behind one name, so the cluster steps are written once: a real D keeps its real
-// Schur form, where a conjugate pair sits in one 2 x 2 block and dtrsen moves both members together.
+// A complex D's Schur form (zgees). The reordering and the Sylvester routines below have a real and
+// a complex version behind one name, so the cluster steps are written once: a real D keeps its real
+// Schur form, where a conjugate pair sits in one 2 x 2 block and moves whole.
 lapack_int gees(CMat& t, CMat& q, CVec& w) {
   const lapack_int n = to_int(t.rows());
   lapack_int sdim = 0;
   w = CVec(n);
   return LAPACKE_zgees(LAPACK_COL_MAJOR, 'V', 'N', nullptr, n, t.data(), n, &sdim, w.data(), q.data(), n);
 }
-// Through LAPACKE_dtrsen_work with our own workspace: LAPACKE_dtrsen passes no IWORK for job 'N',
-// and LAPACK's dtrsen stores IWORK(1) regardless (a segmentation fault).
-// w: T's eigenvalues in their new diagonal order (also after a reordering that stopped early).
-lapack_int trsen(const std::vector<lapack_logical>& select, Mat& t, Mat& q, CVec& w, lapack_int& m) {
-  const lapack_int n = to_int(t.rows());
-  Vec wr(n), wi(n), work(std::max<lapack_int>(1, n));
-  std::vector<lapack_int> iwork(1);
-  double s = 0, sep = 0;
-  const lapack_int info =
-      LAPACKE_dtrsen_work(LAPACK_COL_MAJOR, 'N', 'V', select.data(), n, t.data(), n, q.data(), n, wr.data(), wi.data(),
-                          &m, &s, &sep, work.data(), to_int(work.size()), iwork.data(), 1);
-  w = CVec(n);
-  for (lapack_int i = 0; i < n; ++i) w(i) = cplx(wr(i), wi(i));
-  return info;
-}
-lapack_int trsen(const std::vector<lapack_logical>& select, CMat& t, CMat& q, CVec& w, lapack_int& m) {
-  const lapack_int n = to_int(t.rows());
-  w = CVec(n);
-  double s = 0, sep = 0;
-  return LAPACKE_ztrsen(LAPACK_COL_MAJOR, 'N', 'V', select.data(), n, t.data(), n, q.data(), n, w.data(), &m, &s, &sep);
-}
 // Solves T11 X - X T22 = scale * C in place of C (m x rest, leading dimension m).
 lapack_int trsyl(lapack_int m, lapack_int rest, const double* t11, const double* t22, lapack_int ldt, double* c,
                  double* scale) {
-  return LAPACKE_dtrsyl(LAPACK_COL_MAJOR, 'N', 'N', -1, m, rest, t11, ldt, t22, ldt, c, m, scale);
+  return LAPACKE_dtrsyl3(LAPACK_COL_MAJOR, 'N', 'N', -1, m, rest, t11, ldt, t22, ldt, c, m, scale);
 }
 lapack_int trsyl(lapack_int m, lapack_int rest, const cplx* t11, const cplx* t22, lapack_int ldt, cplx* c,
                  double* scale) {
-  return LAPACKE_ztrsyl(LAPACK_COL_MAJOR, 'N', 'N', -1, m, rest, t11, ldt, t22, ldt, c, m, scale);
+  return LAPACKE_ztrsyl3(LAPACK_COL_MAJOR, 'N', 'N', -1, m, rest, t11, ldt, t22, ldt, c, m, scale);
+}
+// c += a op(b) with op(b) = b^H (adjoint) or b, all column-major with their leading dimensions.
+void add_product(lapack_int rows, lapack_int cols, lapack_int inner, const double* a, lapack_int lda, const double* b,
+                 lapack_int ldb, bool adjoint, double* c, lapack_int ldc) {
+  cblas_dgemm(CblasColMajor, CblasNoTrans, adjoint ? CblasTrans : CblasNoTrans, rows, cols, inner, 1.0, a, lda, b, ldb,
+              1.0, c, ldc);
+}
+void add_product(lapack_int rows, lapack_int cols, lapack_int inner, const cplx* a, lapack_int lda, const cplx* b,
+                 lapack_int ldb, bool adjoint, cplx* c, lapack_int ldc) {
+  const cplx one(1, 0);
+  cblas_zgemm(CblasColMajor, CblasNoTrans, adjoint ? CblasConjTrans : CblasNoTrans, rows, cols, inner, &one, a, lda, b,
+              ldb, &one, c, ldc);
 }
 
 // The complex Schur form of D (B = I), computed once for all clusters.
@@ -115,16 +109,14 @@ struct SchurSource {
   std::function<void(MatT&)> solve_e_transposed;  // x <- E^-T x
 };
 
-// Schur eigenvalues that belong to the cluster: those whose nearest computed eigenvalue is a member
-// (the two solvers agree on a near-defective eigenvalue only to eps times its condition number).
-std::vector<lapack_logical> select_cluster(const CVec& w, const CVec& lam, const std::vector<char>& member) {
-  std::vector<lapack_logical> select(static_cast<std::size_t>(w.size()), 0);
-  for (Eigen::Index i = 0; i < w.size(); ++i) {
-    Eigen::Index nearest = 0;
-    (lam.array() - w(i)).abs().minCoeff(&nearest);
-    select[static_cast<std::size_t>(i)] = member[static_cast<std::size_t>(nearest)] ? 1 : 0;
-  }
-  return select;
+// For each of T's rows, the computed eigenvalue nearest to the Schur eigenvalue it holds: a row belongs
+// to a cluster when that one is a member (the two solvers agree on a near-defective eigenvalue only
+// to eps times its condition number).
+std::vector<Eigen::Index> nearest_modes(const CVec& w, const CVec& lam) {
+  std::vector<Eigen::Index> nearest(static_cast<std::size_t>(w.size()), 0);
+  for (Eigen::Index i = 0; i < w.size(); ++i)
+    (lam.array() - w(i)).abs().minCoeff(&nearest[static_cast<std::size_t>(i)]);
+  return nearest;
 }
 
 // A real D's cluster and its mirror image (the conjugates) are one block in the real Schur form.
@@ -171,36 +163,51 @@ struct SchurBlock {
   bool ok = false;
 };
 
-// One working copy of the Schur form for all clusters. Each cluster's eigenvalues are moved (trsen)
-// to just below those of the clusters placed before it, which trsen leaves where they are, so no
-// eigenvalue is moved past a placed cluster again and T and Q are copied once, not per cluster.
+// One working copy of the Schur form for all clusters. The eigen solve's Schur form already holds
+// a long train's clusters in a few runs of rows each, so each cluster is gathered where its first
+// row is: its members move up (reorder_schur, trsen's reordering by windows) to just below that
+// row, past only the rows between them. The clusters are gathered in the order of their first rows;
+// gathering one moves other rows down in their order, so no eigenvalue moves past a gathered cluster
+// and T and Q are copied once, not per cluster.
 template <class MatT>
 struct ReorderedSchur {
   MatT t, q;
-  CVec w;                   // T's eigenvalues in its current diagonal order
-  Eigen::Index placed = 0;  // the clusters placed so far hold T's leading `placed` rows
+  std::vector<Eigen::Index> nearest;  // nearest_modes of T's rows in their current order
 };
 
-// The cluster selected by `member`, moved to rows s .. s+m-1 of T (s = the rows placed before):
+// The first of the rows `nearest` assigns to a member of the cluster (n if none).
+Eigen::Index first_row(const std::vector<Eigen::Index>& nearest, const std::vector<char>& member) {
+  const auto it = std::find_if(nearest.begin(), nearest.end(),
+                               [&](Eigen::Index k) { return member[static_cast<std::size_t>(k)] != 0; });
+  return it - nearest.begin();
+}
+
+// The cluster selected by `member`, gathered into rows s .. s+m-1 of T, s its first row:
 //   T = [T_aa T_ab T_ac; 0 T_bb T_bc; 0 0 T_cc],  T_bb the cluster's m x m block.
 // Its right invariant subspace is Q [Y; I; 0] with T_aa Y - Y T_bb = -T_ab, its left one
 // [0 I X] Q^H with T_bb X - X T_cc = T_bc (so that the two are biorthonormal), hence
 //   V = B Q [Y; I; 0],  W = [0 I X] Q^H B^-1.
-// For the first cluster (s = 0) there is no Y and this is the top-left block alone.
+// With s = 0 there is no Y and this is the top-left block alone.
 template <class MatT>
-SchurBlock<MatT> schur_block(const SchurSource<MatT>& schur, ReorderedSchur<MatT>& r, const CVec& lam,
-                             const std::vector<char>& member, Eigen::Index m) {
+SchurBlock<MatT> schur_block(const SchurSource<MatT>& schur, ReorderedSchur<MatT>& r, const std::vector<char>& member,
+                             Eigen::Index m) {
   const lapack_int n = to_int(r.t.rows());
   SchurBlock<MatT> out;
-  std::vector<lapack_logical> select = select_cluster(r.w, lam, member);
-  std::fill(select.begin(), select.begin() + r.placed, lapack_logical{1});
-  lapack_int selected = 0;
-  CVec w;
-  const lapack_int reordered = trsen(select, r.t, r.q, w, selected);
-  r.w = std::move(w);  // what trsen did stays a Schur form of D, also when it stopped early
-  if (reordered != 0 || selected != r.placed + m) return out;
-  const lapack_int s = to_int(r.placed), k = to_int(m), rest = n - s - k;
-  r.placed += m;
+  Eigen::Index first = first_row(r.nearest, member);
+  if constexpr (std::is_same_v<MatT, Mat>)
+    if (first > 0 && first < n && r.t(first, first - 1) != 0.0) --first;  // a pair's block starts a row higher
+  // The rows above `first` count as selected: they are in place and the reordering leaves them.
+  std::vector<char> select(static_cast<std::size_t>(n), 0);
+  for (lapack_int i = 0; i < n; ++i)
+    select[static_cast<std::size_t>(i)] =
+        i < first || member[static_cast<std::size_t>(r.nearest[static_cast<std::size_t>(i)])];
+  const detail::SchurReorderResult moved = detail::reorder_schur(select, r.t, r.q);
+  // What the reordering did stays a Schur form of D, also when it stopped early.
+  std::vector<Eigen::Index> nearest(r.nearest.size());
+  for (std::size_t i = 0; i < nearest.size(); ++i) nearest[i] = r.nearest[static_cast<std::size_t>(moved.from[i])];
+  r.nearest = std::move(nearest);
+  if (!moved.complete || moved.selected != first + m) return out;
+  const lapack_int s = to_int(first), k = to_int(m), rest = n - s - k;
   const MatT& t = r.t;
   const MatT& q = r.q;
   const auto at = [&](lapack_int row, lapack_int col) { return t.data() + row + static_cast<std::ptrdiff_t>(col) * n; };
@@ -218,12 +225,15 @@ SchurBlock<MatT> schur_block(const SchurSource<MatT>& schur, ReorderedSchur<MatT
     y /= scale;
   }
   out.b = t.block(s, s, k, k);
+  // V = Q [Y; I; 0] and conj(W^T) = Q [0  I  X]^H (before the balancing), by BLAS gemm.
   out.v = q.middleCols(s, k);
-  if (s > 0) out.v.noalias() += q.leftCols(s) * y;
+  if (s > 0) add_product(n, k, s, q.data(), n, y.data(), s, false, out.v.data(), n);
   schur.balance_right(out.v);
   // Z^T = E^-T W^T = E^-T B^-T conj(Q) [0  I  X]^T.
-  MatT zt = q.middleCols(s, k).conjugate();
-  if (rest > 0) zt.noalias() += q.rightCols(rest).conjugate() * x.transpose();
+  MatT zt = q.middleCols(s, k);
+  if (rest > 0)
+    add_product(n, k, rest, q.data() + static_cast<std::ptrdiff_t>(s + k) * n, n, x.data(), k, true, zt.data(), n);
+  if constexpr (!std::is_same_v<MatT, Mat>) zt = zt.conjugate().eval();
   schur.balance_left(zt);
   schur.solve_e_transposed(zt);
   out.z = zt.transpose();
@@ -297,20 +307,32 @@ void blocks_from_schur(const SchurSource<MatT>& schur, const std::vector<std::ve
   using SpMatT = Eigen::SparseMatrix<typename MatT::Scalar>;
   const SpMatT e = e_dense.sparseView(), f = f_dense.sparseView();
   const double e_norm = e_dense.norm(), f_norm = f_dense.norm();
-  ReorderedSchur<MatT> reordered{schur.t, schur.q, schur.w};
+  ReorderedSchur<MatT> reordered{schur.t, schur.q, nearest_modes(schur.w, lam)};
   const BlockFactor<MatT> u_of(to_u), forced_by(forcing);
-  for (const std::vector<int>& cluster : clusters) {
+  const std::size_t count = clusters.size();
+  std::vector<std::vector<char>> members(count, std::vector<char>(static_cast<std::size_t>(lam.size()), 0));
+  std::vector<Eigen::Index> first(count);
+  for (std::size_t c = 0; c < count; ++c) {
+    for (int k : clusters[c]) members[c][static_cast<std::size_t>(k)] = 1;
+    first[c] = first_row(reordered.nearest, members[c]);
+  }
+  std::vector<std::size_t> order(count);
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return first[a] < first[b]; });
+  // Gathered in the order of their first rows; blocks and warnings are given in the clusters' order.
+  std::vector<std::optional<ModalBlock>> made(count);
+  std::vector<std::string> failed(count);
+  for (const std::size_t c : order) {
+    const std::vector<int>& cluster = clusters[c];
     const auto m = static_cast<Eigen::Index>(cluster.size());
-    std::vector<char> member(static_cast<std::size_t>(lam.size()), 0);
     cplx sum(0, 0);
     double scale = 0, worst = 0;
     for (int k : cluster) {
-      member[static_cast<std::size_t>(k)] = 1;
       sum += lam(k);
       scale = std::max(scale, std::abs(lam(k)));
       worst = std::max(worst, kappa(k));
     }
-    const SchurBlock<MatT> sb = schur_block(schur, reordered, lam, member, m);
+    const SchurBlock<MatT> sb = schur_block(schur, reordered, members[c], m);
     double residual = INFINITY, trace_error = INFINITY;
     if (sb.ok) {
       const double size = std::max(f_norm + e_norm * sb.b.norm(), 1e-300);
@@ -319,10 +341,9 @@ void blocks_from_schur(const SchurSource<MatT>& schur, const std::vector<std::ve
       trace_error = std::abs(cplx(sb.b.trace()) - sum) / (static_cast<double>(m) * std::max(scale, 1e-300));
     }
     if (!(residual < 1e-10) || !(trace_error < 1e-8)) {
-      warnings.push_back("modes " + one_based_list(cluster) + " are nearly defective (eigenvalue condition " +
-                         format_double("%.3e", worst) +
-                         ") but their invariant subspace could not be separated (residual " +
-                         format_double("%.1e", residual) + "); the modal response keeps their separate terms");
+      failed[c] = ("modes " + one_based_list(cluster) + " are nearly defective (eigenvalue condition " +
+                   format_double("%.3e", worst) + ") but their invariant subspace could not be separated (residual " +
+                   format_double("%.1e", residual) + "); the modal response keeps their separate terms");
       continue;
     }
     ModalBlock block;
@@ -331,8 +352,13 @@ void blocks_from_schur(const SchurSource<MatT>& schur, const std::vector<std::ve
     block.u_basis = u_of.times(sb.v);
     block.projection = forced_by.times_on_the_left(sb.z);
     block.condition = worst;
-    blocks.push_back(std::move(block));
+    made[c] = std::move(block);
   }
+  for (std::size_t c = 0; c < count; ++c)
+    if (made[c])
+      blocks.push_back(std::move(*made[c]));
+    else
+      warnings.push_back(std::move(failed[c]));
 }
 
 }  // namespace
