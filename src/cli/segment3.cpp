@@ -96,7 +96,9 @@ void run_segment3(RunContext& ctx, const deck::Case& c) {
   // solve_system in its two stages, timed apart.
   time.emplace(stage_times(), "eigen");
   progress_stage(ctx, 3, "system eigenvalues");
-  solve::SystemModes modes = solve::system_modes(system);
+  solve::EigenOptions options;
+  options.keep_check = print_flags(c.start).inovec != 1;  // the listing prints X with the eigenvectors
+  solve::SystemModes modes = solve::system_modes(system, options);
   time.emplace(stage_times(), "blocks");
   progress_stage(ctx, 3, "modal data");
   modes.modal = solve::take_modal_data(system, modes, modes.eigen.warnings);

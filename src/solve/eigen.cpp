@@ -74,7 +74,7 @@ void decompose(Solver& es, const MatS& d, const std::string& subject) {
     throw NumericalError(subject, "the QR algorithm did not converge for the dynamic matrix");
 }
 
-EigenResult solve_real_eigen(const Mat& E, const Mat& F, const std::string& subject) {
+EigenResult solve_real_eigen(const Mat& E, const Mat& F, const std::string& subject, bool keep_check) {
   detail::check_pencil(E, F, subject);
   const EigenPencil<double> pencil(E, F, subject);
   const Mat D = pencil.dynamic_matrix(subject);
@@ -87,10 +87,10 @@ EigenResult solve_real_eigen(const Mat& E, const Mat& F, const std::string& subj
   Mat left = inverse_or_pseudo_inverse(right).transpose();
   detail::normalize_packed(right, es.eigenvalues());
   return detail::finish_basis<Mat>(pencil, es.eigenvalues(), std::move(right), std::move(left), cplx(D.trace(), 0),
-                                   EigenBackend::eigen);
+                                   EigenBackend::eigen, keep_check);
 }
 
-EigenResult solve_complex_eigen(const CMat& E, const CMat& F, const std::string& subject) {
+EigenResult solve_complex_eigen(const CMat& E, const CMat& F, const std::string& subject, bool keep_check) {
   detail::check_pencil(E, F, subject);
   const EigenPencil<cplx> pencil(E, F, subject);
   const CMat D = pencil.dynamic_matrix(subject);
@@ -98,7 +98,7 @@ EigenResult solve_complex_eigen(const CMat& E, const CMat& F, const std::string&
   decompose(es, D, subject);
   CMat left = inverse_or_pseudo_inverse(es.eigenvectors()).adjoint();  // y_k = (row k of Psi^-1)^H
   return detail::finish_basis<CMat>(pencil, es.eigenvalues(), es.eigenvectors(), std::move(left), D.trace(),
-                                    EigenBackend::eigen);
+                                    EigenBackend::eigen, keep_check);
 }
 
 // The one place the backend is decided. Eigen is the faster below the crossovers (measured in
@@ -108,13 +108,15 @@ EigenResult solve_complex_eigen(const CMat& E, const CMat& F, const std::string&
 // their own. A near-defective result (cond(psi) above 1e6, or a basis that does not diagonalize)
 // is therefore redone by LAPACK, as the near-defective blocks of the modal response need.
 template <class MatS, class EigenSolve, class LapackSolve>
-EigenResult dispatch(const MatS& E, const MatS& F, const std::string& subject, EigenBackend requested,
+EigenResult dispatch(const MatS& E, const MatS& F, const std::string& subject, const EigenOptions& options,
                      EigenSolve eigen_solve, LapackSolve lapack_solve) {
+  const EigenBackend requested = options.backend;
+  const bool keep = options.keep_check;
   constexpr bool real_system = std::is_same_v<typename MatS::Scalar, double>;
   const EigenBackend start = choose_backend(E.rows(), real_system, requested);
-  EigenResult r = start == EigenBackend::lapack ? lapack_solve(E, F, subject) : eigen_solve(E, F, subject);
+  EigenResult r = start == EigenBackend::lapack ? lapack_solve(E, F, subject, keep) : eigen_solve(E, F, subject, keep);
   if (requested == EigenBackend::automatic && start == EigenBackend::eigen && (r.condition > 1e6 || !r.diagonalizes))
-    r = lapack_solve(E, F, subject);
+    r = lapack_solve(E, F, subject, keep);
   r.requested = requested;
   return r;
 }
@@ -136,11 +138,11 @@ EigenBackend choose_backend(Eigen::Index n, bool real_system, EigenBackend reque
 }
 
 EigenResult solve_real(const Mat& E, const Mat& F, const std::string& subject, const EigenOptions& options) {
-  return dispatch(E, F, subject, options.backend, solve_real_eigen, detail::solve_real_lapack);
+  return dispatch(E, F, subject, options, solve_real_eigen, detail::solve_real_lapack);
 }
 
 EigenResult solve_complex(const CMat& E, const CMat& F, const std::string& subject, const EigenOptions& options) {
-  return dispatch(E, F, subject, options.backend, solve_complex_eigen, detail::solve_complex_lapack);
+  return dispatch(E, F, subject, options, solve_complex_eigen, detail::solve_complex_lapack);
 }
 
 std::vector<int> mode_order(const CVec& eigenvalues) {

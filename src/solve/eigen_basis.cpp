@@ -252,7 +252,7 @@ std::vector<std::vector<Eigen::Index>> equal_eigenvalue_clusters(const CVec& val
 
 template <class MatS>
 EigenResult finish_basis(const PencilOps<MatS>& pencil, CVec values, MatS right, MatS left, cplx trace,
-                         EigenBackend used) {
+                         EigenBackend used, bool keep_check) {
   const Eigen::Index m = values.size(), n = right.rows();
   constexpr bool packed = std::is_same_v<MatS, Mat>;
   const auto own = [m] { return Layout(static_cast<std::size_t>(m), Part::own); };
@@ -312,8 +312,8 @@ EigenResult finish_basis(const PencilOps<MatS>& pencil, CVec values, MatS right,
   pencil.solve_transposed(left);  // chi = E^-T w
   // The check X = chi^T F psi. A packed basis forms it by blocks of columns (a pair's two together),
   // so that no n x n real product is held; X itself is kept only when the basis does not
-  // diagonalize, the one case the listing prints it. Its measure is the largest over the blocks,
-  // so a second pass forms the same X when it is kept.
+  // diagonalize and keep_check (the listing prints it then). Its measure is the largest over the
+  // blocks, so a second pass forms the same X when it is kept.
   const Vec magnitude = values.cwiseAbs();
   const double floor = kOrthogonalityTolerance * magnitude.maxCoeff();
   if constexpr (packed) {
@@ -335,12 +335,12 @@ EigenResult finish_basis(const PencilOps<MatS>& pencil, CVec values, MatS right,
     };
     check(false);
     r.diagonalizes = invertible && r.off_diagonal <= kOrthogonalityTolerance;
-    if (!r.diagonalizes) check(true);
+    if (!r.diagonalizes && keep_check) check(true);
   } else {
     r.diagonalized = pencil.check_product(left, right);
     r.off_diagonal = off_diagonal_measure(r.diagonalized, 0, magnitude, floor);
     r.diagonalizes = invertible && r.off_diagonal <= kOrthogonalityTolerance;
-    if (r.diagonalizes) r.diagonalized.resize(0, 0);
+    if (r.diagonalizes || !keep_check) r.diagonalized.resize(0, 0);
   }
   if (r.condition > kConditionWarning)
     r.warnings.push_back("the eigenvector matrix is ill-conditioned (condition estimate " +
@@ -361,7 +361,7 @@ EigenResult finish_basis(const PencilOps<MatS>& pencil, CVec values, MatS right,
   return r;
 }
 
-template EigenResult finish_basis(const PencilOps<Mat>&, CVec, Mat, Mat, cplx, EigenBackend);
-template EigenResult finish_basis(const PencilOps<CMat>&, CVec, CMat, CMat, cplx, EigenBackend);
+template EigenResult finish_basis(const PencilOps<Mat>&, CVec, Mat, Mat, cplx, EigenBackend, bool);
+template EigenResult finish_basis(const PencilOps<CMat>&, CVec, CMat, CMat, cplx, EigenBackend, bool);
 
 }  // namespace dynalist::solve::detail

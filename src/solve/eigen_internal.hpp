@@ -43,14 +43,14 @@ class PencilOps {
 
 // Right vectors psi and left eigenvectors y (y_k^H D = lambda_k y_k^H), any scale and order -> the
 // ordered, exactly paired, biorthonormal basis chi^T E psi = I, cond_1(psi), and the exact check
-// X = chi^T F psi (= chi^T E D psi), kept only when the basis does not diagonalize. A complex
+// X = chi^T F psi (= chi^T E D psi), kept when the basis does not diagonalize and keep_check. A complex
 // system gives one column per mode; a real one gives both sets packed as dgeev and Eigen's
 // pseudo-eigenvectors do: a conjugate pair lambda_j, lambda_{j+1} = conj(lambda_j) as the real
 // columns v_j +- i v_{j+1}. finish_basis keeps them packed (the left vectors, their solve and the
 // check in real arithmetic) until the result.
 template <class MatS>
 EigenResult finish_basis(const PencilOps<MatS>& pencil, CVec values, MatS right, MatS left_y, cplx trace,
-                         EigenBackend used);
+                         EigenBackend used, bool keep_check);
 
 // Packed vectors with their eigenvalues (a pair adjacent and exactly conjugate): each mode's
 // column(s) scaled to a unit complex vector; the complex columns; columns j0, j0 + 1, ... of the
@@ -67,8 +67,8 @@ std::vector<std::vector<Eigen::Index>> equal_eigenvalue_clusters(const CVec& val
                                                                  double tolerance);
 
 // The LAPACK backend (eigen_lapack.cpp): dgeev/zgeev with both vector sets.
-EigenResult solve_real_lapack(const Mat& E, const Mat& F, const std::string& subject);
-EigenResult solve_complex_lapack(const CMat& E, const CMat& F, const std::string& subject);
+EigenResult solve_real_lapack(const Mat& E, const Mat& F, const std::string& subject, bool keep_check);
+EigenResult solve_complex_lapack(const CMat& E, const CMat& F, const std::string& subject, bool keep_check);
 // The Schur form of E^-1 F as solve_real_lapack keeps it, for a system the Eigen backend solved.
 std::shared_ptr<const RealSchurForm> real_schur_form(const Mat& E, const Mat& F, const std::string& subject);
 // C = A^T B (plain transpose) by BLAS.

@@ -164,7 +164,7 @@ std::shared_ptr<RealSchurForm> schur_of_pencil(const LapackPencil<double>& penci
 
 CMat transpose_times(const CMat& a, const CMat& b) { return gemm<cplx>(true, a, b); }
 
-EigenResult solve_real_lapack(const Mat& E, const Mat& F, const std::string& subject) {
+EigenResult solve_real_lapack(const Mat& E, const Mat& F, const std::string& subject, bool keep_check) {
   check_pencil(E, F, subject);
   LapackPencil<double> pencil(E, F, subject);
   cplx trace;
@@ -185,7 +185,8 @@ EigenResult solve_real_lapack(const Mat& E, const Mat& F, const std::string& sub
   check_info(info, "dtrevc3", subject);
   schur->balance_right(vr);
   schur->balance_left(vl);
-  EigenResult r = finish_basis<Mat>(pencil, schur->eigenvalues, std::move(vr), std::move(vl), trace, EigenBackend::lapack);
+  EigenResult r = finish_basis<Mat>(pencil, schur->eigenvalues, std::move(vr), std::move(vl), trace, EigenBackend::lapack,
+                                    keep_check);
   pencil.release_factors(*schur);
   r.schur = std::move(schur);
   return r;
@@ -200,7 +201,7 @@ std::shared_ptr<const RealSchurForm> real_schur_form(const Mat& E, const Mat& F,
   return schur;
 }
 
-EigenResult solve_complex_lapack(const CMat& E, const CMat& F, const std::string& subject) {
+EigenResult solve_complex_lapack(const CMat& E, const CMat& F, const std::string& subject, bool keep_check) {
   check_pencil(E, F, subject);
   const LapackPencil<cplx> pencil(E, F, subject);
   CMat d = dynamic_matrix(pencil, F, subject);
@@ -211,7 +212,8 @@ EigenResult solve_complex_lapack(const CMat& E, const CMat& F, const std::string
   check_geev(LAPACKE_zgeev(LAPACK_COL_MAJOR, 'V', 'V', n, d.data(), n, values.data(), left.data(), n, right.data(), n),
              "zgeev", subject);
   d.resize(0, 0);
-  return finish_basis<CMat>(pencil, std::move(values), std::move(right), std::move(left), trace, EigenBackend::lapack);
+  return finish_basis<CMat>(pencil, std::move(values), std::move(right), std::move(left), trace, EigenBackend::lapack,
+                            keep_check);
 }
 
 }  // namespace detail

@@ -18,6 +18,9 @@ const char* backend_name(EigenBackend backend);  // "automatic", "eigen", "lapac
 
 struct EigenOptions {
   EigenBackend backend = EigenBackend::automatic;
+  // Keep the check X = chi^T E D psi of a basis that does not diagonalize (EigenResult::diagonalized,
+  // which the listing prints with the eigenvectors); false: its measure alone, no n x n matrix.
+  bool keep_check = true;
 };
 
 struct ModalBasis {
@@ -55,7 +58,7 @@ struct EigenResult {
   bool diagonalizes = false;  // chi^T E D psi is diagonal within kOrthogonalityTolerance
   // max over i != j of |X_ij| / max(|lambda_i|, |lambda_j|, tolerance * max|lambda|), X = chi^T E D psi.
   double off_diagonal = 0;
-  CMat diagonalized;                  // X when the basis does not diagonalize (the listing prints it); else empty
+  CMat diagonalized;                  // X when the basis does not diagonalize and keep_check; else empty
   double condition = 1;               // cond_1 of the right eigenvector matrix psi
   std::vector<std::string> warnings;  // an ill-conditioned eigenvector matrix (for Diagnostics)
   EigenBackend requested = EigenBackend::automatic;  // the backend the options asked for

@@ -178,9 +178,9 @@ TEST(EigenLapack, DefectiveMatrixDoesNotDiagonalizeOnEitherPath) {
   }
 }
 
-// The check X = chi^T F psi is kept only for a basis that does not diagonalize; a real one of more
-// than one block of columns forms it by blocks (twice: once for its measure, once to keep it). Kept,
-// it is the product formed here, and its measure is the one reported. A Jordan block at 0 beside 70
+// The check X = chi^T F psi is kept only for a basis that does not diagonalize (and only when asked);
+// a real one of more than one block of columns forms it by blocks (twice: once for its measure, once
+// to keep it). Kept, it is the product formed here, and its measure is the one reported. A Jordan block at 0 beside 70
 // damped oscillators.
 TEST(EigenResult, CheckMatrixIsKeptWhenTheBasisDoesNotDiagonalize) {
   const int oscillators = 70, n = 4 + 2 * oscillators;
@@ -215,6 +215,13 @@ TEST(EigenResult, CheckMatrixIsKeptWhenTheBasisDoesNotDiagonalize) {
       EXPECT_LT((r->diagonalized - check).norm(), 1e-9 * (1 + check.norm())) << solve::backend_name(b);
       EXPECT_EQ(r->off_diagonal, measure(*r)) << solve::backend_name(b);
     }
+    // Not kept when asked not to: the same measure without the matrix.
+    EigenOptions measure_only = with(b);
+    measure_only.keep_check = false;
+    const EigenResult bare = solve::solve_real(E, F, "t", measure_only);
+    EXPECT_FALSE(bare.diagonalizes);
+    EXPECT_EQ(bare.diagonalized.size(), 0);
+    EXPECT_EQ(bare.off_diagonal, real.off_diagonal) << solve::backend_name(b);
   }
 }
 
