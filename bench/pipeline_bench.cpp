@@ -228,7 +228,7 @@ void train_dgeev_both(benchmark::State& state, int cars) {
   p.run(1);
   const solve::SystemModel system = p.system();
   if (!system.real) throw std::runtime_error("the train's system is not real");
-  Mat e = system.E.real(), d = system.F.real();
+  Mat e = system.E.re, d = system.F.re;
   const auto n = static_cast<lapack_int>(e.rows());
   std::vector<lapack_int> pivots(static_cast<std::size_t>(n));
   lapack_int info = LAPACKE_dgetrf(LAPACK_COL_MAJOR, n, n, e.data(), n, pivots.data());

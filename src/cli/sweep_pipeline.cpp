@@ -180,8 +180,8 @@ std::vector<Sensitivity> sensitivities(const std::vector<deck::Case>& cases, dou
       at,
       [&](const std::vector<deck::Case>& plus, const std::vector<deck::Case>& minus, double h) {
         const solve::SystemModel sp = frozen(plus), sm = frozen(minus);
-        const CMat dE = (sp.E - sm.E) / (2.0 * h), dF = (sp.F - sm.F) / (2.0 * h);
-        return solve::eigenvalue_derivative(base.system.E, chi, psi, lambda, dE, dF);
+        const CMat dE = (sp.E.complex() - sm.E.complex()) / (2.0 * h), dF = (sp.F.complex() - sm.F.complex()) / (2.0 * h);
+        return solve::eigenvalue_derivative(base.system.E.complex(), chi, psi, lambda, dE, dF);
       },
       progress);
 }

@@ -69,12 +69,17 @@ std::vector<solve::ModalBlock> read_blocks(ByteReader& r, long ncolt, long nu) {
 // reads them back.
 std::vector<unsigned char> sealed(const solve::ModalData& mdf) {
   ByteWriter w;
-  // The dense matrices are nearly all of it: reserved at once rather than grown by doubling.
-  std::size_t dense =
-      static_cast<std::size_t>(mdf.eigenvalues.size() + mdf.u_vectors.size() + mdf.force_projection.size());
+  // Reserved at once rather than grown by doubling (a doubling would hold twice the payload): the
+  // dense matrices are nearly all of it, 16 bytes a complex entry; a sparse entry is 16 bytes too,
+  // a block's mode number 4, and 4096 bytes more hold the title, the names and the sizes.
+  std::size_t bytes = 16 * static_cast<std::size_t>(mdf.eigenvalues.size() + mdf.u_vectors.size() +
+                                                    mdf.force_projection.size());
   for (const solve::ModalBlock& b : mdf.blocks)
-    dense += static_cast<std::size_t>(b.matrix.size() + b.u_basis.size() + b.projection.size());
-  w.reserve(16 * dense + 4096);
+    bytes += 16 * static_cast<std::size_t>(b.matrix.size() + b.u_basis.size() + b.projection.size()) +
+             4 * b.modes.size() + 64;
+  for (const SpMat* m : {&mdf.phi, &mdf.beta, &mdf.mass, &mdf.damping, &mdf.stiffness})
+    bytes += 16 * static_cast<std::size_t>(m->nonZeros());
+  w.reserve(bytes + 4096);
   w.boolean(mdf.system);
   w.string(mdf.title);
   w.doubles(mdf.component_names);

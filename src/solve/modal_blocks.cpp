@@ -273,25 +273,26 @@ CMat times_complex(const MatT& a, const CMat& b) {
 template <class MatT>
 class BlockFactor {
  public:
-  explicit BlockFactor(const CMat& a) : dense_(a) {
+  explicit BlockFactor(const CMat& a) : dense_(&a) {
     if constexpr (std::is_same_v<MatT, Mat>) {
       real_ = a.imag().isZero(0.0);
       if (real_) sparse_ = a.real().sparseView();
     }
   }
+  explicit BlockFactor(const Mat& a) : real_(true), sparse_(a.sparseView()) {}
   CMat times(const MatT& b) const {  // a b
     if constexpr (std::is_same_v<MatT, Mat>)
       if (real_) return (sparse_ * b).template cast<cplx>();
-    return complex_times(dense_, b);
+    return complex_times(*dense_, b);
   }
   CMat times_on_the_left(const MatT& b) const {  // b a
     if constexpr (std::is_same_v<MatT, Mat>)
       if (real_) return (b * sparse_).template cast<cplx>();
-    return times_complex(b, dense_);
+    return times_complex(b, *dense_);
   }
 
  private:
-  const CMat& dense_;
+  const CMat* dense_ = nullptr;
   bool real_ = false;
   SpMat sparse_;
 };
@@ -299,9 +300,9 @@ class BlockFactor {
 // One block per cluster. The checks are backward errors of the pencil: F V = E V T11 and
 // Z F = T11 Z E, relative to ||F|| + ||E|| ||T11||, and the block's trace against the (well
 // conditioned) sum of the cluster's eigenvalues.
-template <class MatT>
+template <class MatT, class MatG>
 void blocks_from_schur(const SchurSource<MatT>& schur, const std::vector<std::vector<int>>& clusters, const CVec& lam,
-                       const Vec& kappa, const MatT& e_dense, const MatT& f_dense, const CMat& forcing, const CMat& to_u,
+                       const Vec& kappa, const MatT& e_dense, const MatT& f_dense, const MatG& forcing, const MatG& to_u,
                        std::vector<std::string>& warnings, std::vector<ModalBlock>& blocks) {
   // E and F of a long train hold a few non-zeros per row: the checks cost O(nnz m), not O(n^2 m).
   using SpMatT = Eigen::SparseMatrix<typename MatT::Scalar>;
@@ -374,34 +375,59 @@ Vec eigenvalue_conditions(const CMat& E, const ModalBasis& basis) {
   return kappa;
 }
 
-std::vector<ModalBlock> near_defective_blocks(const CMat& E, const CMat& F, const EigenResult& eigen, const CMat& to_u,
-                                              const CMat& force_to_state, std::vector<std::string>& warnings,
-                                              const ModalBlockOptions& options) {
-  const ModalBasis& basis = eigen.modes;
-  const CVec& lam = basis.eigenvalues;
-  const Vec kappa = eigen.conditions.size() == lam.size() ? eigen.conditions : eigenvalue_conditions(E, basis);
+namespace {
+
+// The clusters that hold a mode whose eigenvalue condition number exceeds the threshold.
+std::vector<std::vector<int>> seeded_clusters(const CVec& lam, const Vec& kappa, const ModalBlockOptions& options) {
   std::vector<char> seed(static_cast<std::size_t>(kappa.size()), 0);
   for (Eigen::Index k = 0; k < kappa.size(); ++k)
     seed[static_cast<std::size_t>(k)] = !(kappa(k) <= options.condition_threshold);
-  std::vector<ModalBlock> blocks;
-  if (std::none_of(seed.begin(), seed.end(), [](char s) { return s != 0; })) return blocks;
-  std::vector<std::vector<int>> clusters = clusters_of(lam, seed, options.cluster_radius);
-  if (clusters.empty()) return blocks;
+  if (std::none_of(seed.begin(), seed.end(), [](char s) { return s != 0; })) return {};
+  return clusters_of(lam, seed, options.cluster_radius);
+}
 
-  const bool real = E.imag().isZero(0.0) && F.imag().isZero(0.0);
-  if (real) {
-    const Mat e = E.real(), f = F.real();
-    const std::shared_ptr<const RealSchurForm> s = eigen.schur ? eigen.schur : detail::real_schur_form(e, f, "system");
-    const SchurSource<Mat> source{s->t, s->q, s->eigenvalues, [&](Mat& x) { s->balance_right(x); },
-                                  [&](Mat& x) { s->balance_left(x); }, [&](Mat& x) { s->solve_e_transposed(x); }};
-    blocks_from_schur(source, with_conjugates(lam, clusters), lam, kappa, e, f, force_to_state, to_u, warnings, blocks);
-  } else {
-    const Eigen::PartialPivLU<CMat> e_lu(E);
-    const ComplexSchur s = schur_of(e_lu.solve(F));
-    const auto same = [](CMat&) {};
-    const SchurSource<CMat> source{s.t, s.q, s.w, same, same, [&](CMat& x) { x = e_lu.transpose().solve(x); }};
-    blocks_from_schur(source, clusters, lam, kappa, E, F, force_to_state, to_u, warnings, blocks);
-  }
+// A real D's blocks from the real Schur form (the eigen solve's, or computed here).
+template <class MatG>
+std::vector<ModalBlock> real_blocks(const Mat& e, const Mat& f, const EigenResult& eigen, const Vec& kappa,
+                                    const std::vector<std::vector<int>>& clusters, const MatG& to_u,
+                                    const MatG& force_to_state, std::vector<std::string>& warnings) {
+  std::vector<ModalBlock> blocks;
+  const CVec& lam = eigen.modes.eigenvalues;
+  const std::shared_ptr<const RealSchurForm> s = eigen.schur ? eigen.schur : detail::real_schur_form(e, f, "system");
+  const SchurSource<Mat> source{s->t, s->q, s->eigenvalues, [&](Mat& x) { s->balance_right(x); },
+                                [&](Mat& x) { s->balance_left(x); }, [&](Mat& x) { s->solve_e_transposed(x); }};
+  blocks_from_schur(source, with_conjugates(lam, clusters), lam, kappa, e, f, force_to_state, to_u, warnings, blocks);
+  return blocks;
+}
+
+}  // namespace
+
+std::vector<ModalBlock> near_defective_blocks(const Mat& E, const Mat& F, const EigenResult& eigen, const Mat& to_u,
+                                              const Mat& force_to_state, std::vector<std::string>& warnings,
+                                              const ModalBlockOptions& options) {
+  const Vec kappa = eigen.conditions.size() == eigen.modes.eigenvalues.size()
+                        ? eigen.conditions
+                        : eigenvalue_conditions(E.cast<cplx>(), eigen.modes);
+  const std::vector<std::vector<int>> clusters = seeded_clusters(eigen.modes.eigenvalues, kappa, options);
+  if (clusters.empty()) return {};
+  return real_blocks(E, F, eigen, kappa, clusters, to_u, force_to_state, warnings);
+}
+
+std::vector<ModalBlock> near_defective_blocks(const CMat& E, const CMat& F, const EigenResult& eigen, const CMat& to_u,
+                                              const CMat& force_to_state, std::vector<std::string>& warnings,
+                                              const ModalBlockOptions& options) {
+  const CVec& lam = eigen.modes.eigenvalues;
+  const Vec kappa = eigen.conditions.size() == lam.size() ? eigen.conditions : eigenvalue_conditions(E, eigen.modes);
+  const std::vector<std::vector<int>> clusters = seeded_clusters(lam, kappa, options);
+  if (clusters.empty()) return {};
+  if (E.imag().isZero(0.0) && F.imag().isZero(0.0))
+    return real_blocks(Mat(E.real()), Mat(F.real()), eigen, kappa, clusters, to_u, force_to_state, warnings);
+  std::vector<ModalBlock> blocks;
+  const Eigen::PartialPivLU<CMat> e_lu(E);
+  const ComplexSchur s = schur_of(e_lu.solve(F));
+  const auto same = [](CMat&) {};
+  const SchurSource<CMat> source{s.t, s.q, s.w, same, same, [&](CMat& x) { x = e_lu.transpose().solve(x); }};
+  blocks_from_schur(source, clusters, lam, kappa, E, F, force_to_state, to_u, warnings, blocks);
   return blocks;
 }
 

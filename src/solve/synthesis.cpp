@@ -188,16 +188,17 @@ void combine_dense(const Stacked& st, const SynthesisInput& in, SystemModel& sys
     for (int k = 0; k < nrowg; ++k) wt.col(zdv[static_cast<std::size_t>(k)]) -= coef.col(k);
   }
 
-  sys.E = wt * ez * b;
-  sys.F = wt * fz * b;
-  sys.to_u = disp * b;
-  sys.force_to_state = wt * force_z;
-  if (sys.real) {  // exact zeros, so solve_real sees the same numbers
-    sys.E = sys.E.real().cast<cplx>();
-    sys.F = sys.F.real().cast<cplx>();
-    sys.to_u = sys.to_u.real().cast<cplx>();
-    sys.force_to_state = sys.force_to_state.real().cast<cplx>();
-  }
+  // A real system's imaginary parts are exact zeros: its real parts are the system.
+  const auto put = [&](SystemMatrix& m, CMat value) {
+    if (sys.real)
+      m.re = value.real();
+    else
+      m.cx = std::move(value);
+  };
+  put(sys.E, wt * ez * b);
+  put(sys.F, wt * fz * b);
+  put(sys.to_u, disp * b);
+  put(sys.force_to_state, wt * force_z);
 }
 
 // ---- block-wise products (large systems) ----
@@ -235,12 +236,18 @@ Sparse<T> from_triplets(Eigen::Index rows, Eigen::Index cols, const Triplets<T>&
   return m;
 }
 
+// m, dense, into the part of `to` of its arithmetic.
 template <class T>
-CMat to_dense_complex(const Sparse<T>& m) {
-  CMat d = CMat::Zero(m.rows(), m.cols());
+void put_dense(SystemMatrix& to, const Sparse<T>& m) {
+  Dense<T>& d = [&]() -> Dense<T>& {
+    if constexpr (std::is_same_v<T, double>)
+      return to.re;
+    else
+      return to.cx;
+  }();
+  d = Dense<T>::Zero(m.rows(), m.cols());
   for (Eigen::Index j = 0; j < m.outerSize(); ++j)
     for (typename Sparse<T>::InnerIterator it(m, j); it; ++it) d(it.row(), j) = it.value();
-  return d;
 }
 
 // The columns `cols` of a sparse matrix, dense (rows x cols.size()).
@@ -337,13 +344,20 @@ void combine_blockwise(const Stacked& st, const SynthesisInput& in, SystemModel&
     });
   }
   const Sparse<T> b = from_triplets(nz, nw, tb), wt = from_triplets(nw, nz, twt);
-  sys.E = to_dense_complex<T>(Sparse<T>(wt * Sparse<T>(ez * b)));
-  sys.F = to_dense_complex<T>(Sparse<T>(wt * Sparse<T>(fz * b)));
-  sys.to_u = to_dense_complex<T>(Sparse<T>(disp * b));
-  sys.force_to_state = to_dense_complex<T>(Sparse<T>(wt * force_z));
+  put_dense<T>(sys.E, Sparse<T>(wt * Sparse<T>(ez * b)));
+  put_dense<T>(sys.F, Sparse<T>(wt * Sparse<T>(fz * b)));
+  put_dense<T>(sys.to_u, Sparse<T>(disp * b));
+  put_dense<T>(sys.force_to_state, Sparse<T>(wt * force_z));
 }
 
 }  // namespace
+
+CMat SystemMatrix::complex() const { return cx.size() > 0 || re.size() == 0 ? cx : CMat(re.cast<cplx>()); }
+
+CSpMat SystemMatrix::sparse() const {
+  if (cx.size() > 0 || re.size() == 0) return cx.sparseView();
+  return SpMat(re.sparseView()).cast<cplx>();
+}
 
 SystemModel detail::synthesize_with(const std::vector<ComponentData>& cdf, const SynthesisInput& in, Products products) {
   if (const auto problems = check_synthesis(cdf, in); !problems.empty())

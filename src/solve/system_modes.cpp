@@ -2,6 +2,7 @@
 // (docs/theory.md, Segment 3/4): P row k = chi_k^T (force_to_state) / a_k with
 // a_k = chi_k^T E psi_k.
 #include <cmath>
+#include <type_traits>
 #include <vector>
 
 #include "dynalist/core/error.hpp"
@@ -19,20 +20,28 @@ namespace {
 bool sparse_products(Eigen::Index n) { return n >= detail::kBlockwiseFrom; }
 
 // Divides row k by chi_k^T E psi_k (1 when the basis is already normalised;
-// guards rounding).
-CMat modal_projection(const ModalBasis& basis, const CMat& e, const CMat& force_to_state, const std::string& subject) {
-  const bool sparse = sparse_products(e.rows());
-  CMat p = sparse ? CMat(basis.left.transpose() * CSpMat(force_to_state.sparseView()))
-                  : CMat(basis.left.transpose() * force_to_state);
-  const CMat e_psi = sparse ? CMat(CSpMat(e.sparseView()) * basis.right) : CMat();
+// guards rounding). E and force_to_state both dense (CMat) or both sparse (CSpMat: E psi_k one
+// column at a time, so that no n x n product is held).
+template <class MatE>
+CMat modal_projection(const ModalBasis& basis, const MatE& e, const MatE& force_to_state, const std::string& subject) {
+  CMat p = basis.left.transpose() * force_to_state;
   for (Eigen::Index k = 0; k < p.rows(); ++k) {
-    const cplx a = sparse ? cplx(basis.left.col(k).transpose() * e_psi.col(k))
-                          : cplx(basis.left.col(k).transpose() * e * basis.right.col(k));
+    cplx a;
+    if constexpr (std::is_same_v<MatE, CSpMat>)
+      a = basis.left.col(k).transpose() * CVec(e * basis.right.col(k));
+    else
+      a = basis.left.col(k).transpose() * e * basis.right.col(k);
     if (!(std::abs(a) > 0.0) || !std::isfinite(std::abs(a)))
       throw NumericalError(subject, "mode " + std::to_string(k + 1) + " has a zero left-right normalisation");
     p.row(k) /= a;
   }
   return p;
+}
+
+CMat modal_projection(const ModalBasis& basis, const SystemMatrix& e, const SystemMatrix& force_to_state,
+                      const std::string& subject) {
+  if (sparse_products(basis.right.rows())) return modal_projection(basis, e.sparse(), force_to_state.sparse(), subject);
+  return modal_projection(basis, e.complex(), force_to_state.complex(), subject);
 }
 
 // Two conjugate pairs of equal magnitude (identical trucks) can come out of the
@@ -76,15 +85,21 @@ void keep_pairs_adjacent(EigenResult& r) {
 SystemModes system_modes(const SystemModel& system, const EigenOptions& options) {
   SystemModes out;
   if (system.ncolt == 0) throw NumericalError("system", "the synthesised system has no degrees of freedom (NCOLT = 0)");
-  out.eigen = system.real ? solve_real(system.E.real(), system.F.real(), "system", options)
-                          : solve_complex(system.E, system.F, "system", options);
+  out.eigen = system.real ? solve_real(system.E.re, system.F.re, "system", options)
+                          : solve_complex(system.E.cx, system.F.cx, "system", options);
   keep_pairs_adjacent(out.eigen);
-  out.u_vectors = sparse_products(system.ncolt) ? CMat(CSpMat(system.to_u.sparseView()) * out.eigen.modes.right)
-                                                : CMat(system.to_u * out.eigen.modes.right);
+  out.u_vectors = sparse_products(system.ncolt) ? CMat(system.to_u.sparse() * out.eigen.modes.right)
+                                                : CMat(system.to_u.complex() * out.eigen.modes.right);
   return out;
 }
 
 namespace {
+
+std::vector<ModalBlock> system_blocks(const SystemModel& system, const EigenResult& eigen, std::vector<std::string>& warnings) {
+  if (system.real)
+    return near_defective_blocks(system.E.re, system.F.re, eigen, system.to_u.re, system.force_to_state.re, warnings);
+  return near_defective_blocks(system.E.cx, system.F.cx, eigen, system.to_u.cx, system.force_to_state.cx, warnings);
+}
 
 // The M.D.F. content but for the u-vectors and the blocks.
 ModalData projected(const SystemModel& system, const ModalBasis& basis) {
@@ -102,7 +117,7 @@ ModalData projected(const SystemModel& system, const ModalBasis& basis) {
 ModalData system_modal_data(const SystemModel& system, const SystemModes& modes, std::vector<std::string>& warnings) {
   ModalData md = projected(system, modes.eigen.modes);
   md.u_vectors = modes.u_vectors;
-  md.blocks = near_defective_blocks(system.E, system.F, modes.eigen, system.to_u, system.force_to_state, warnings);
+  md.blocks = system_blocks(system, modes.eigen, warnings);
   return md;
 }
 
@@ -111,7 +126,7 @@ ModalData take_modal_data(const SystemModel& system, SystemModes& modes, std::ve
   md.u_vectors = std::move(modes.u_vectors);
   modes.eigen.modes.right = CMat();  // the blocks read the eigenvalues, conditions and Schur form alone
   modes.eigen.modes.left = CMat();
-  md.blocks = near_defective_blocks(system.E, system.F, modes.eigen, system.to_u, system.force_to_state, warnings);
+  md.blocks = system_blocks(system, modes.eigen, warnings);
   modes.eigen.schur.reset();
   return md;
 }
@@ -141,7 +156,10 @@ ModalData component_modal_data(const model::ComponentModel& component, const Com
   e.bottomRightCorner(nf, nf) = component.mass.bottomRightCorner(nf, nf);
   Mat g = Mat::Zero(2 * nf, component.nu);
   g.bottomRows(nf) = component.phi.rightCols(nf).transpose();
-  md.force_projection = modal_projection(modes.eigen.modes, e.cast<cplx>(), g.cast<cplx>(), subject);
+  const CMat ec = e.cast<cplx>(), gc = g.cast<cplx>();
+  md.force_projection = sparse_products(ec.rows())
+                            ? modal_projection(modes.eigen.modes, CSpMat(ec.sparseView()), CSpMat(gc.sparseView()), subject)
+                            : modal_projection(modes.eigen.modes, ec, gc, subject);
 
   Mat beta = Mat::Zero(n, nf);
   beta.bottomRows(nf).setIdentity();

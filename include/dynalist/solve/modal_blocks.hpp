@@ -36,5 +36,9 @@ Vec eigenvalue_conditions(const CMat& E, const ModalBasis& basis);
 std::vector<ModalBlock> near_defective_blocks(const CMat& E, const CMat& F, const EigenResult& eigen, const CMat& to_u,
                                               const CMat& force_to_state, std::vector<std::string>& warnings,
                                               const ModalBlockOptions& options = {});
+// The same for a real system, in real arithmetic throughout (the same blocks as its complex form).
+std::vector<ModalBlock> near_defective_blocks(const Mat& E, const Mat& F, const EigenResult& eigen, const Mat& to_u,
+                                              const Mat& force_to_state, std::vector<std::string>& warnings,
+                                              const ModalBlockOptions& options = {});
 
 }  // namespace dynalist::solve

@@ -56,15 +56,26 @@ struct SynthesisProblem {
   std::string message;
 };
 
+// A dense matrix of the synthesised system: real for a real system (no component modes, so its
+// imaginary parts are exact zeros), complex otherwise; the other part is empty. A real system is
+// solved, projected and blocked in real arithmetic; complex() and sparse() give either part in
+// complex form for the callers that work in complex arithmetic (small systems, the sensitivities).
+struct SystemMatrix {
+  Mat re;
+  CMat cx;
+  CMat complex() const;    // a dense complex copy
+  CSpMat sparse() const;   // complex, its exact zeros dropped (as sparseView)
+};
+
 struct SystemModel {
   int nu = 0;      // NUNCOT
   int np = 0;      // NCTOTS
   int ncolt = 0;   // state dimension of the synthesised system
   std::vector<int> u_offset, p_offset;  // first system u / p (0-based) of each assembled component
-  CMat E, F;       // E_s, F_s (NCOLT x NCOLT)
-  CMat to_u;       // NUNCOT x NCOLT: system state -> physical u displacement
-  CMat force_to_state;  // NCOLT x NUNCOT: g_s = force_to_state * F_u
-  bool real = false;    // no component modes: E, F are real (imaginary parts exactly zero)
+  SystemMatrix E, F;         // E_s, F_s (NCOLT x NCOLT)
+  SystemMatrix to_u;         // NUNCOT x NCOLT: system state -> physical u displacement
+  SystemMatrix force_to_state;  // NCOLT x NUNCOT: g_s = force_to_state * F_u
+  bool real = false;         // no component modes: the matrices are real (held in their re parts)
   bool truncated = false;
   ModalData assembled;  // phi, beta, M, C, K filled; modal part empty
 };

@@ -36,14 +36,16 @@ void expect_same_system(const std::vector<ComponentData>& cdf, const SynthesisIn
   const SystemModel blockwise = detail::synthesize_with(cdf, in, Products::blockwise);
   ASSERT_EQ(blockwise.ncolt, dense.ncolt) << what;
   EXPECT_EQ(blockwise.real, dense.real) << what;
-  EXPECT_LT(relative_difference(dense.E, blockwise.E), 1e-13) << what;
-  EXPECT_LT(relative_difference(dense.F, blockwise.F), 1e-13) << what;
-  EXPECT_LT(relative_difference(dense.to_u, blockwise.to_u), 1e-13) << what;
-  EXPECT_LT(relative_difference(dense.force_to_state, blockwise.force_to_state), 1e-13) << what;
-  if (blockwise.real) {
-    EXPECT_EQ(blockwise.E.imag().cwiseAbs().maxCoeff(), 0.0) << what;
-    EXPECT_EQ(blockwise.F.imag().cwiseAbs().maxCoeff(), 0.0) << what;
-  }
+  EXPECT_LT(relative_difference(dense.E.complex(), blockwise.E.complex()), 1e-13) << what;
+  EXPECT_LT(relative_difference(dense.F.complex(), blockwise.F.complex()), 1e-13) << what;
+  EXPECT_LT(relative_difference(dense.to_u.complex(), blockwise.to_u.complex()), 1e-13) << what;
+  EXPECT_LT(relative_difference(dense.force_to_state.complex(), blockwise.force_to_state.complex()), 1e-13) << what;
+  // A real system's matrices are held real, a complex one's complex, by either way of forming them.
+  for (const SystemModel* s : {&dense, &blockwise})
+    for (const SystemMatrix* m : {&s->E, &s->F, &s->to_u, &s->force_to_state}) {
+      EXPECT_EQ(m->re.size() > 0, s->real) << what;
+      EXPECT_EQ(m->cx.size() > 0, !s->real) << what;
+    }
 }
 
 TEST(SynthesisBlockwise, MatchesTheDenseProducts) {
@@ -75,10 +77,10 @@ TEST(SynthesisBlockwise, AutomaticChoiceFollowsTheSize) {
   const std::vector<ComponentData> cdf = {without_modes(carbody()), without_modes(truck(8))};
   const SynthesisInput small = sp1_syn();
   const SystemModel s = synthesize(cdf, small);
-  EXPECT_EQ(s.E, detail::synthesize_with(cdf, small, Products::dense).E);
+  EXPECT_EQ(s.E.re, detail::synthesize_with(cdf, small, Products::dense).E.re);
   const int copies = detail::kBlockwiseFrom / 40 + 1;  // 40 stacked z-coordinates per vehicle
   const SynthesisInput large = repeated(small, copies, 23, 20);
-  EXPECT_EQ(synthesize(cdf, large).E, detail::synthesize_with(cdf, large, Products::blockwise).E);
+  EXPECT_EQ(synthesize(cdf, large).E.re, detail::synthesize_with(cdf, large, Products::blockwise).E.re);
 }
 
 }  // namespace

@@ -65,9 +65,9 @@ TEST(SparseAssembly, SparseGGivesTheDenseNumbersExactly) {
   EXPECT_EQ(constraint_rows(sparse_in), 4);
   EXPECT_EQ(Mat(constraint_matrix(sparse_in, 23)), dense_in.g);
   const SystemModel a = synthesize(cdf, dense_in), b = synthesize(cdf, sparse_in);
-  EXPECT_EQ(a.E, b.E);
-  EXPECT_EQ(a.F, b.F);
-  EXPECT_EQ(a.force_to_state, b.force_to_state);
+  EXPECT_EQ(a.E.complex(), b.E.complex());
+  EXPECT_EQ(a.F.complex(), b.F.complex());
+  EXPECT_EQ(a.force_to_state.complex(), b.force_to_state.complex());
   EXPECT_EQ(Mat(a.assembled.beta), Mat(b.assembled.beta));
 }
 

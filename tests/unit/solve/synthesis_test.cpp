@@ -88,7 +88,7 @@ double max_relative_gap(const CVec& a, const CVec& b) {
   return worst;
 }
 
-cplx trace_of(const SystemModel& s) { return s.E.lu().solve(s.F).trace(); }
+cplx trace_of(const SystemModel& s) { return s.E.complex().lu().solve(s.F.complex()).trace(); }
 
 // ---- (d) Direct Sub-Systems on Sample Problem 1 against Appendix C ----
 TEST(Synthesis, SampleProblem1DirectSubSystemsMatchesAppendixC) {
@@ -135,10 +135,10 @@ TEST(Synthesis, SampleProblem1DirectSubSystemsMatchesAppendixC) {
   // Each eigenpair satisfies F psi = lambda E psi and chi^T E psi = I (also after re-pairing).
   const ModalBasis& mb = modes.eigen.modes;
   for (Eigen::Index k = 0; k < lam.size(); ++k) {
-    const CVec r = sys.F * mb.right.col(k) - lam[k] * (sys.E * mb.right.col(k));
-    EXPECT_LT(r.norm(), 1e-9 * std::abs(lam[k]) * (sys.E * mb.right.col(k)).norm()) << "mode " << k + 1;
+    const CVec r = sys.F.complex() * mb.right.col(k) - lam[k] * (sys.E.complex() * mb.right.col(k));
+    EXPECT_LT(r.norm(), 1e-9 * std::abs(lam[k]) * (sys.E.complex() * mb.right.col(k)).norm()) << "mode " << k + 1;
   }
-  const CMat bio = mb.left.transpose() * sys.E * mb.right;
+  const CMat bio = mb.left.transpose() * sys.E.complex() * mb.right;
   EXPECT_LT((bio - CMat::Identity(32, 32)).cwiseAbs().maxCoeff(), 1e-8);
   // Conjugate partners are adjacent (one table row per complex mode): rows 13/14 are two
   // equal-magnitude pairs (the two trucks).
