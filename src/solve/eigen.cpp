@@ -74,7 +74,7 @@ void decompose(Solver& es, const MatS& d, const std::string& subject) {
     throw NumericalError(subject, "the QR algorithm did not converge for the dynamic matrix");
 }
 
-EigenResult solve_real_eigen(const Mat& E, const Mat& F, const std::string& subject, bool keep_check) {
+EigenResult solve_real_eigen(const Mat& E, const Mat& F, const std::string& subject, const EigenOptions& options) {
   detail::check_pencil(E, F, subject);
   const EigenPencil<double> pencil(E, F, subject);
   const Mat D = pencil.dynamic_matrix(subject);
@@ -87,10 +87,10 @@ EigenResult solve_real_eigen(const Mat& E, const Mat& F, const std::string& subj
   Mat left = inverse_or_pseudo_inverse(right).transpose();
   detail::normalize_packed(right, es.eigenvalues());
   return detail::finish_basis<Mat>(pencil, es.eigenvalues(), std::move(right), std::move(left), cplx(D.trace(), 0),
-                                   EigenBackend::eigen, keep_check);
+                                   EigenBackend::eigen, options.keep_check);
 }
 
-EigenResult solve_complex_eigen(const CMat& E, const CMat& F, const std::string& subject, bool keep_check) {
+EigenResult solve_complex_eigen(const CMat& E, const CMat& F, const std::string& subject, const EigenOptions& options) {
   detail::check_pencil(E, F, subject);
   const EigenPencil<cplx> pencil(E, F, subject);
   const CMat D = pencil.dynamic_matrix(subject);
@@ -98,7 +98,7 @@ EigenResult solve_complex_eigen(const CMat& E, const CMat& F, const std::string&
   decompose(es, D, subject);
   CMat left = inverse_or_pseudo_inverse(es.eigenvectors()).adjoint();  // y_k = (row k of Psi^-1)^H
   return detail::finish_basis<CMat>(pencil, es.eigenvalues(), es.eigenvectors(), std::move(left), D.trace(),
-                                    EigenBackend::eigen, keep_check);
+                                    EigenBackend::eigen, options.keep_check);
 }
 
 // The one place the backend is decided. Eigen is the faster below the crossovers (measured in
@@ -111,12 +111,12 @@ template <class MatS, class EigenSolve, class LapackSolve>
 EigenResult dispatch(const MatS& E, const MatS& F, const std::string& subject, const EigenOptions& options,
                      EigenSolve eigen_solve, LapackSolve lapack_solve) {
   const EigenBackend requested = options.backend;
-  const bool keep = options.keep_check;
   constexpr bool real_system = std::is_same_v<typename MatS::Scalar, double>;
   const EigenBackend start = choose_backend(E.rows(), real_system, requested);
-  EigenResult r = start == EigenBackend::lapack ? lapack_solve(E, F, subject, keep) : eigen_solve(E, F, subject, keep);
+  EigenResult r =
+      start == EigenBackend::lapack ? lapack_solve(E, F, subject, options) : eigen_solve(E, F, subject, options);
   if (requested == EigenBackend::automatic && start == EigenBackend::eigen && (r.condition > 1e6 || !r.diagonalizes))
-    r = lapack_solve(E, F, subject, keep);
+    r = lapack_solve(E, F, subject, options);
   r.requested = requested;
   return r;
 }

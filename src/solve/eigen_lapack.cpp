@@ -164,14 +164,15 @@ std::shared_ptr<RealSchurForm> schur_of_pencil(const LapackPencil<double>& penci
 
 CMat transpose_times(const CMat& a, const CMat& b) { return gemm<cplx>(true, a, b); }
 
-EigenResult solve_real_lapack(const Mat& E, const Mat& F, const std::string& subject, bool keep_check) {
+EigenResult solve_real_lapack(const Mat& E, const Mat& F, const std::string& subject, const EigenOptions& options) {
   check_pencil(E, F, subject);
   LapackPencil<double> pencil(E, F, subject);
   cplx trace;
   std::shared_ptr<RealSchurForm> schur = schur_of_pencil(pencil, F, subject, trace);
   const lapack_int n = to_int(schur->eigenvalues.size());
-  // Both vector sets from T, back-transformed by Q and then by the balancing, as dgeev does.
-  Mat vl = schur->q, vr = schur->q;
+  // Both vector sets from T, back-transformed by Q and then by the balancing, as dgeev does; the
+  // right ones in place of Q unless the Schur form is kept.
+  Mat vl = schur->q, vr = options.keep_schur ? schur->q : std::move(schur->q);
   lapack_int used = 0, info = 0, query = -1;
   double size = 0;
   lapack_logical unused_select = 0;
@@ -185,10 +186,13 @@ EigenResult solve_real_lapack(const Mat& E, const Mat& F, const std::string& sub
   check_info(info, "dtrevc3", subject);
   schur->balance_right(vr);
   schur->balance_left(vl);
+  if (!options.keep_schur) schur->t = Mat();
   EigenResult r = finish_basis<Mat>(pencil, schur->eigenvalues, std::move(vr), std::move(vl), trace, EigenBackend::lapack,
-                                    keep_check);
-  pencil.release_factors(*schur);
-  r.schur = std::move(schur);
+                                    options.keep_check);
+  if (options.keep_schur) {
+    pencil.release_factors(*schur);
+    r.schur = std::move(schur);
+  }
   return r;
 }
 
@@ -201,7 +205,7 @@ std::shared_ptr<const RealSchurForm> real_schur_form(const Mat& E, const Mat& F,
   return schur;
 }
 
-EigenResult solve_complex_lapack(const CMat& E, const CMat& F, const std::string& subject, bool keep_check) {
+EigenResult solve_complex_lapack(const CMat& E, const CMat& F, const std::string& subject, const EigenOptions& options) {
   check_pencil(E, F, subject);
   const LapackPencil<cplx> pencil(E, F, subject);
   CMat d = dynamic_matrix(pencil, F, subject);
@@ -213,7 +217,7 @@ EigenResult solve_complex_lapack(const CMat& E, const CMat& F, const std::string
              "zgeev", subject);
   d.resize(0, 0);
   return finish_basis<CMat>(pencil, std::move(values), std::move(right), std::move(left), trace, EigenBackend::lapack,
-                            keep_check);
+                            options.keep_check);
 }
 
 }  // namespace detail

@@ -85,8 +85,10 @@ void keep_pairs_adjacent(EigenResult& r) {
 SystemModes system_modes(const SystemModel& system, const EigenOptions& options) {
   SystemModes out;
   if (system.ncolt == 0) throw NumericalError("system", "the synthesised system has no degrees of freedom (NCOLT = 0)");
-  out.eigen = system.real ? solve_real(system.E.re, system.F.re, "system", options)
-                          : solve_complex(system.E.cx, system.F.cx, "system", options);
+  EigenOptions o = options;
+  o.keep_schur = true;  // for the near-defective blocks, which would compute it again
+  out.eigen = system.real ? solve_real(system.E.re, system.F.re, "system", o)
+                          : solve_complex(system.E.cx, system.F.cx, "system", o);
   keep_pairs_adjacent(out.eigen);
   out.u_vectors = sparse_products(system.ncolt) ? CMat(system.to_u.sparse() * out.eigen.modes.right)
                                                 : CMat(system.to_u.complex() * out.eigen.modes.right);

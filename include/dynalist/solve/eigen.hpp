@@ -21,6 +21,10 @@ struct EigenOptions {
   // Keep the check X = chi^T E D psi of a basis that does not diagonalize (EigenResult::diagonalized,
   // which the listing prints with the eigenvectors); false: its measure alone, no n x n matrix.
   bool keep_check = true;
+  // Keep the LAPACK backend's real Schur form of a real system (EigenResult::schur) for the
+  // near-defective blocks (system_modes asks for it); without it the solve forms its right vectors
+  // in place of Q and frees T before the vectors are finished, as dgeev does.
+  bool keep_schur = false;
 };
 
 struct ModalBasis {
@@ -53,7 +57,7 @@ struct EigenResult {
   // kappa_k = ||E^T chi_k|| ||psi_k|| / |chi_k^T E psi_k|, each mode's eigenvalue condition number
   // (1 for a normal D): how much of the modal sum a mode's term can cancel.
   Vec conditions;
-  std::shared_ptr<const RealSchurForm> schur;  // the LAPACK backend's, for a real system; else empty
+  std::shared_ptr<const RealSchurForm> schur;  // the LAPACK backend's for a real system if keep_schur; else empty
   cplx trace{0, 0};           // trace of D (must equal the sum of eigenvalues)
   bool diagonalizes = false;  // chi^T E D psi is diagonal within kOrthogonalityTolerance
   // max over i != j of |X_ij| / max(|lambda_i|, |lambda_j|, tolerance * max|lambda|), X = chi^T E D psi.

@@ -225,6 +225,27 @@ TEST(EigenResult, CheckMatrixIsKeptWhenTheBasisDoesNotDiagonalize) {
   }
 }
 
+// Without the Schur form kept, the LAPACK solve forms its right vectors in place of Q: the same bits.
+TEST(EigenLapack, KeepingTheSchurFormChangesNoResult) {
+  const int n = 40;
+  Mat E = Mat::Identity(n, n), F(n, n);
+  std::mt19937 gen(5);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int r = 0; r < n; ++r)
+    for (int c = 0; c < n; ++c) F(r, c) = u(gen);
+  EigenOptions bare = with(EigenBackend::lapack), kept = bare;
+  kept.keep_schur = true;
+  const EigenResult a = solve::solve_real(E, F, "t", bare), b = solve::solve_real(E, F, "t", kept);
+  EXPECT_FALSE(a.schur);
+  ASSERT_TRUE(b.schur);
+  EXPECT_EQ(b.schur->t.rows(), n);
+  EXPECT_EQ(a.modes.eigenvalues, b.modes.eigenvalues);
+  EXPECT_EQ(a.modes.right, b.modes.right);
+  EXPECT_EQ(a.modes.left, b.modes.left);
+  EXPECT_EQ(a.conditions, b.conditions);
+  EXPECT_EQ(a.off_diagonal, b.off_diagonal);
+}
+
 // Two free masses joined by a 1e-12 spring (tests/bad/numerical/ill_conditioned_modes.dat): the
 // rigid-body Jordan block at 0 splits by rounding, and the Eigen path's psi^-1 can look modestly
 // conditioned (7e5 here) while the basis fails its check. The automatic solve redoes it by LAPACK,

@@ -257,6 +257,7 @@ TEST(ModalBlocks, KeptSchurFormReproducesTheDynamicMatrix) {
     for (int c = n / 2; c < n; ++c) e(r, c) = (r == c ? 3.0 : 0.1 * u(gen));
   EigenOptions o;
   o.backend = EigenBackend::lapack;
+  o.keep_schur = true;
   const EigenResult r = solve_real(e, f, "test", o);
   ASSERT_TRUE(r.schur);
   const RealSchurForm& s = *r.schur;
@@ -282,7 +283,9 @@ TEST(ModalBlocks, KeptSchurFormReproducesTheDynamicMatrix) {
 // Without a kept Schur form (an Eigen solve) the blocks take the same steps on their own.
 TEST(ModalBlocks, BlocksWithoutAKeptSchurFormAgree) {
   const RealNearDefective sys(1e-14);
-  const EigenResult kept = solve_real(sys.e.real(), sys.f.real(), "test");
+  EigenOptions o;
+  o.keep_schur = true;
+  const EigenResult kept = solve_real(sys.e.real(), sys.f.real(), "test", o);
   ASSERT_TRUE(kept.schur);
   EigenResult own = kept;
   own.schur.reset();
