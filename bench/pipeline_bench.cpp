@@ -97,28 +97,29 @@ cli::Options bench_options(Path path) {
   return o;
 }
 
-// One in-process run of a deck: what `dynalist --no-plots` holds, with the listing discarded.
+// One in-process run of a deck: what `dynalist --no-plots` holds, with the listing discarded; with
+// `json`, the JSON written to a file in the run's folder as `--json F` writes it.
 class Pipeline {
  public:
-  Pipeline(const DeckSource& src, Path path)
+  Pipeline(const DeckSource& src, Path path, bool json = false)
       : options_(bench_options(path)),
         deck_(deck::parse_deck(src.text, src.name + ".dat", diags_)),
         fs_(datafile::write_behind(datafile::real_file_system())),  // as the CLI does
         tapes_(folder_.str(), *fs_),
-        ctx_{options_, deck_, listing_, diags_, tapes_, cases_, nullptr, 0} {
+        json_(json ? (folder_ / "results.json").string() : std::string(), null_, false),
+        ctx_{options_, deck_, listing_, diags_, tapes_, json_, nullptr, 0} {
     tapes_.lock({.writes = true});
   }
-  // Runs the cases of the given NTYPE (in deck order); the JSON of earlier runs is dropped first.
+  // Runs the cases of the given NTYPE (in deck order).
   void run(int ntype) {
-    cases_ = nlohmann::json::array();
     for (const auto& c : deck_.cases)
       if (c.ntype == ntype) run_case(c);
   }
   void run_all() {
-    cases_ = nlohmann::json::array();
     for (const auto& c : deck_.cases) run_case(c);
   }
-  const nlohmann::json& cases() const { return cases_; }
+  // The rest of the JSON document, as a run ends.
+  void finish_json() { json_.finish({{"program", "dynalist"}, {"status", 0}}); }
   // The synthesised system of the first Segment 3 case, from the C.D.F. the Segment 1 cases wrote.
   solve::SystemModel system() {
     for (const auto& c : deck_.cases)
@@ -150,7 +151,7 @@ class Pipeline {
   report::Listing listing_{null_};
   std::unique_ptr<datafile::FileSystem> fs_;
   datafile::Tapes tapes_;
-  nlohmann::json cases_ = nlohmann::json::array();
+  cli::ResultsJson json_;
   cli::RunContext ctx_;
 };
 
@@ -247,10 +248,9 @@ void train_dgeev_both(benchmark::State& state, int cars) {
 // Parse to listing and JSON text, no plots: what `dynalist --no-plots --json F DECK` does in-process.
 void whole_deck(benchmark::State& state, const DeckSource& src, Path path) {
   for (auto _ : state) {
-    Pipeline p(src, path);
+    Pipeline p(src, path, true);
     p.run_all();
-    std::string json = p.cases().dump(2);
-    benchmark::DoNotOptimize(json.data());
+    p.finish_json();
   }
   label_sizes(state, src);
 }

@@ -25,9 +25,7 @@
 #include "dynalist/cli/sweep.hpp"
 #include "dynalist/cli/train_deck_command.hpp"
 #include "dynalist/core/blas_threads.hpp"
-#include "dynalist/core/output_file.hpp"
 #include "dynalist/report/check_echo.hpp"
-#include "dynalist/report/json_text.hpp"
 
 namespace dynalist::cli {
 namespace {
@@ -75,7 +73,8 @@ int run(int argc, char** argv, std::ostream& out, std::ostream& err) {
   Diagnostics diags;
   std::size_t printed = 0;
   nlohmann::json results = {{"program", "dynalist"}, {"version", "0.1.0"}, {"deck", options.deck}};
-  nlohmann::json cases = nlohmann::json::array();
+  // Each case's object is written as the case ends (and kept only for the CSV tables).
+  ResultsJson cases(options.json, out, !options.csv.empty());
   ExitStatus status = ExitStatus::ok;
   std::string error_text;
 
@@ -228,7 +227,7 @@ int run(int argc, char** argv, std::ostream& out, std::ostream& err) {
     // The tables of the cases run, as in the JSON (a run stopped by an error has those before it).
     const StageTimes::Scope t(stage_times(), "CSV");
     try {
-      write_csv_tables(options.csv, cases);
+      write_csv_tables(options.csv, cases.kept());
     } catch (const DataFileError& e) {
       also(ExitStatus::datafile_error, e.formatted());
     }
@@ -241,21 +240,11 @@ int run(int argc, char** argv, std::ostream& out, std::ostream& err) {
   // tapes lock, an output-path check, an unreadable deck) leaves the previous JSON as it was.
   if (!options.json.empty() && listing) {
     const StageTimes::Scope t(stage_times(), "JSON");
-    results["cases"] = std::move(cases);  // the last use: a long train's cases are tens of megabytes
     results["diagnostics"] = diagnostics_json(diags);
     results["status"] = static_cast<int>(status);
     if (!error_text.empty()) results["error"] = error_text;
     try {
-      // Written as it is formed: a long train's JSON is tens of megabytes.
-      if (options.json == kStandardOutput) {
-        report::write_json_text(results, 2, [&](std::string_view piece) { out << piece; });
-        out << '\n' << std::flush;  // the caller's standard output writer reports a failed write
-      } else {
-        core::OutputFile file(options.json);
-        report::write_json_text(results, 2, [&](std::string_view piece) { file.write(piece); });
-        file.write("\n");
-        file.commit();
-      }
+      cases.finish(results);  // the cases are written already
     } catch (const DataFileError& e) {
       if (error_text.find(e.formatted()) == std::string::npos) err << e.formatted() << '\n';  // not twice
       if (status == ExitStatus::ok) status = ExitStatus::datafile_error;

@@ -66,7 +66,7 @@ void run_segment1(RunContext& ctx, const deck::Case& c) {
   report::print_segment1(ctx.listing, printed, flags);
   nlohmann::json j = report::segment1_json(printed);
   j["case"] = ctx.case_number;
-  ctx.json_cases.push_back(std::move(j));
+  ctx.json_cases.add(std::move(j));
 }
 
 }  // namespace dynalist::cli

@@ -37,7 +37,7 @@ void run_segment2(RunContext& ctx, const deck::Case& c) {
     j["kept"] = kept;
     j["cdf_tape"] = latest;
   }
-  ctx.json_cases.push_back(std::move(j));
+  ctx.json_cases.add(std::move(j));
 }
 
 }  // namespace dynalist::cli

@@ -75,7 +75,7 @@ void run_sparse(RunContext& ctx, const deck::Case& c, const request::SynRequest&
   j["case"] = ctx.case_number;
   j["ntype"] = 3;
   j["mdf_tape"] = 12;
-  ctx.json_cases.push_back(std::move(j));
+  ctx.json_cases.add(std::move(j));
 }
 
 }  // namespace
@@ -129,7 +129,7 @@ void run_segment3(RunContext& ctx, const deck::Case& c) {
   j["case"] = ctx.case_number;
   j["ntype"] = 3;
   j["mdf_tape"] = 12;
-  ctx.json_cases.push_back(std::move(j));
+  ctx.json_cases.add(std::move(j));
 }
 
 }  // namespace dynalist::cli

@@ -82,7 +82,7 @@ void run_segment4(RunContext& ctx, const deck::Case& c) {
   j["method_reason"] = automatic_direct                                        ? "sparse M.D.F. (no modes)"
                        : shake.request.method == solve::ResponseMethod::direct ? "--response-method direct"
                                                                                : "default";
-  ctx.json_cases.push_back(std::move(j));
+  ctx.json_cases.add(std::move(j));
 
   draw_plots(ctx, c, shake, result);
 }

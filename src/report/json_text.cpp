@@ -38,11 +38,13 @@ class PieceWriter final : public nlohmann::detail::output_adapter_protocol<char>
 
 }  // namespace
 
-void write_json_text(const nlohmann::json& j, int indent, const std::function<void(std::string_view)>& sink) {
+void write_json_text(const nlohmann::json& j, int indent, const std::function<void(std::string_view)>& sink,
+                     unsigned depth) {
   auto writer = std::make_shared<PieceWriter>(sink);
   nlohmann::detail::serializer<nlohmann::json> serializer(writer, ' ', nlohmann::json::error_handler_t::replace);
   // As basic_json::dump: a negative indent means no whitespace at all.
-  serializer.dump(j, indent >= 0, false, indent >= 0 ? static_cast<unsigned>(indent) : 0U);
+  const unsigned step = indent >= 0 ? static_cast<unsigned>(indent) : 0U;
+  serializer.dump(j, indent >= 0, false, step, depth * step);
   writer->flush();
 }
 

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "dynalist/cli/options.hpp"
+#include "dynalist/cli/results_json.hpp"
 #include "dynalist/core/error.hpp"
 #include "dynalist/core/progress.hpp"
 #include "dynalist/datafile/tapes.hpp"
@@ -24,7 +25,7 @@ struct RunContext {
   report::Listing& listing;
   Diagnostics& diags;
   datafile::Tapes& tapes;
-  nlohmann::json& json_cases;  // array; each segment appends its case object
+  ResultsJson& json_cases;  // each segment hands its case object over (written out, then freed)
   std::unique_ptr<plot::PlotSink> plots;  // opened on the first plot request
   int case_number = 0;                    // 1-based, for labels
   core::Progress& progress = core::no_progress();  // segment and case, frequency k of N (stderr only)
