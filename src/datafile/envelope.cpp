@@ -26,17 +26,27 @@ std::uint64_t le64(const unsigned char* p) {
 }
 }  // namespace
 
-std::vector<unsigned char> seal(FileKind kind, const std::vector<unsigned char>& payload) {
-  ByteWriter w;
-  w.reserve(header_size + payload.size() + trailer_size);  // one allocation: an M.D.F. can be tens of megabytes
+void begin_sealed(ByteWriter& w, FileKind kind) {
   w.raw(magic, sizeof magic);
   w.raw(tag(kind), 4);
   w.u32(format_version);
-  w.u64(payload.size());
-  w.raw(payload.data(), payload.size());
+  w.u64(0);  // the payload length, set by finish_sealed
+}
+
+void finish_sealed(ByteWriter& w) {
   auto& bytes = w.bytes();
+  const std::uint64_t length = bytes.size() - header_size;
+  for (std::size_t i = 0; i < 8; ++i) bytes[16 + i] = static_cast<unsigned char>(length >> (8 * i));
   const std::uint32_t crc = crc32c(bytes.data(), bytes.size());
   w.u32(crc);
+}
+
+std::vector<unsigned char> seal(FileKind kind, const std::vector<unsigned char>& payload) {
+  ByteWriter w;
+  w.reserve(header_size + payload.size() + trailer_size);  // one allocation
+  begin_sealed(w, kind);
+  w.raw(payload.data(), payload.size());
+  finish_sealed(w);
   return std::move(w.bytes());
 }
 

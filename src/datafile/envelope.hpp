@@ -5,12 +5,19 @@
 #include <string>
 #include <vector>
 
+#include "byte_io.hpp"
+
 namespace dynalist::datafile::detail {
 
 enum class FileKind { cdf, mdf };
 
 // Prepends the header and appends the CRC-32C.
 std::vector<unsigned char> seal(FileKind kind, const std::vector<unsigned char>& payload);
+// The same in one buffer, for a payload too large to copy (an M.D.F. of a long train is tens of
+// megabytes): begin_sealed writes the header into an empty w, the caller writes the payload after
+// it, and finish_sealed sets the header's payload length and appends the CRC-32C.
+void begin_sealed(ByteWriter& w, FileKind kind);
+void finish_sealed(ByteWriter& w);
 
 struct PayloadView {
   const unsigned char* data;

@@ -35,7 +35,8 @@ void write_blocks(ByteWriter& w, const std::vector<solve::ModalBlock>& blocks) {
   }
 }
 
-std::vector<solve::ModalBlock> read_blocks(ByteReader& r, long ncolt, long nu) {
+// keep = false: each block is checked and dropped (the read-back check of encode).
+std::vector<solve::ModalBlock> read_blocks(ByteReader& r, long ncolt, long nu, bool keep) {
   const int count = r.count("block count");
   std::vector<char> taken(static_cast<std::size_t>(ncolt), 0);
   std::vector<solve::ModalBlock> blocks;
@@ -60,13 +61,12 @@ std::vector<solve::ModalBlock> read_blocks(ByteReader& r, long ncolt, long nu) {
     block.projection = r.cmatrix(name + " projection");
     expect_dims(r, name + " projection", block.projection.rows(), block.projection.cols(), m, nu);
     block.condition = r.f64("block condition");
-    blocks.push_back(std::move(block));
+    if (keep) blocks.push_back(std::move(block));
   }
   return blocks;
 }
 
-// The sealed M.D.F. bytes; the payload they were made from is freed on return, before encode
-// reads them back.
+// The sealed M.D.F. bytes, the payload written in place after the header.
 std::vector<unsigned char> sealed(const solve::ModalData& mdf) {
   ByteWriter w;
   // Reserved at once rather than grown by doubling (a doubling would hold twice the payload): the
@@ -79,7 +79,8 @@ std::vector<unsigned char> sealed(const solve::ModalData& mdf) {
              4 * b.modes.size() + 64;
   for (const SpMat* m : {&mdf.phi, &mdf.beta, &mdf.mass, &mdf.damping, &mdf.stiffness})
     bytes += 16 * static_cast<std::size_t>(m->nonZeros());
-  w.reserve(bytes + 4096);
+  w.reserve(header_size + bytes + 4096 + trailer_size);
+  detail::begin_sealed(w, detail::FileKind::mdf);
   w.boolean(mdf.system);
   w.string(mdf.title);
   w.doubles(mdf.component_names);
@@ -94,22 +95,14 @@ std::vector<unsigned char> sealed(const solve::ModalData& mdf) {
   w.sparse(mdf.damping);
   w.sparse(mdf.stiffness);
   write_blocks(w, mdf.blocks);
-  return detail::seal(detail::FileKind::mdf, w.bytes());
+  detail::finish_sealed(w);
+  return std::move(w.bytes());
 }
 
-}  // namespace
-
-std::vector<unsigned char> encode(const solve::ModalData& mdf) {
-  std::vector<unsigned char> bytes = sealed(mdf);
-  try {
-    (void)decode_mdf(bytes, "M.D.F.");
-  } catch (const DataFileError& e) {
-    throw DataFileError("M.D.F.", std::string("cannot write: ") + e.what());
-  }
-  return bytes;
-}
-
-solve::ModalData decode_mdf(const std::vector<unsigned char>& bytes, const std::string& file_label) {
+// Every check decode_mdf makes. keep = false is encode's read-back check: each dense matrix is
+// dropped once it has been checked, so the check holds one matrix at a time beside the file's bytes
+// instead of a second copy of the modal data.
+solve::ModalData decode(const std::vector<unsigned char>& bytes, const std::string& file_label, bool keep) {
   const detail::PayloadView payload = detail::open_sealed(bytes, detail::FileKind::mdf, file_label);
   ByteReader r(payload.data, payload.size, file_label);
   solve::ModalData d;
@@ -121,8 +114,10 @@ solve::ModalData decode_mdf(const std::vector<unsigned char>& bytes, const std::
   const long ncolt = d.eigenvalues.size();
   d.u_vectors = r.cmatrix("u-vectors");
   expect_dims(r, "the u-vector matrix", d.u_vectors.rows(), d.u_vectors.cols(), d.nu, ncolt);
+  if (!keep) d.u_vectors = CMat();
   d.force_projection = r.cmatrix("force projection");
   expect_dims(r, "the force projection", d.force_projection.rows(), d.force_projection.cols(), ncolt, d.nu);
+  if (!keep) d.force_projection = CMat();
   d.truncated = r.boolean("truncation flag");
   // The assembled-system block is either absent (all 0 x 0) or consistent
   // throughout; each shape is checked before its entries are read.
@@ -141,11 +136,27 @@ solve::ModalData decode_mdf(const std::vector<unsigned char>& bytes, const std::
     expect_dims(r, names[k], s.rows, s.cols, nctots, nctots);
     *targets[k] = r.sparse_entries(s, names[k]);
   }
-  if (payload.version >= 2) d.blocks = read_blocks(r, ncolt, d.nu);
+  if (payload.version >= 2) d.blocks = read_blocks(r, ncolt, d.nu, keep);
   if (r.remaining() != 0)
     r.fail(std::to_string(r.remaining()) + " unexplained bytes after the " +
            (payload.version >= 2 ? "near-defective blocks" : "stiffness matrix"));
   return d;
+}
+
+}  // namespace
+
+std::vector<unsigned char> encode(const solve::ModalData& mdf) {
+  std::vector<unsigned char> bytes = sealed(mdf);
+  try {
+    (void)decode(bytes, "M.D.F.", false);
+  } catch (const DataFileError& e) {
+    throw DataFileError("M.D.F.", std::string("cannot write: ") + e.what());
+  }
+  return bytes;
+}
+
+solve::ModalData decode_mdf(const std::vector<unsigned char>& bytes, const std::string& file_label) {
+  return decode(bytes, file_label, true);
 }
 
 }  // namespace dynalist::datafile

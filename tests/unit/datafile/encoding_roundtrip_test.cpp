@@ -75,6 +75,19 @@ TEST(MdfEncoding, SystemWithSparseMatricesRoundTripsBitExact) {
   EXPECT_EQ(encode(back), bytes);
 }
 
+// The M.D.F. is sealed in the buffer its payload is written to: the header's length and the
+// trailing CRC-32C are still those of the finished file.
+TEST(MdfEncoding, SealedInPlaceWithTheDocumentedHeader) {
+  const auto bytes = encode(sample_mdf());
+  EXPECT_EQ(std::string(bytes.begin(), bytes.begin() + 8), "DYNALIST");
+  EXPECT_EQ(bytes[12], 2);
+  std::uint64_t length = 0;
+  for (int i = 7; i >= 0; --i) length = length << 8 | bytes[16 + static_cast<std::size_t>(i)];
+  EXPECT_EQ(length, bytes.size() - header_size - trailer_size);
+  const std::uint32_t crc = crc32c(bytes.data(), bytes.size() - 4);
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(bytes[bytes.size() - 4 + static_cast<std::size_t>(i)], (crc >> (8 * i)) & 0xFF);
+}
+
 TEST(MdfEncoding, SingleComponentWithoutAssembledBlockRoundTrips) {
   solve::ModalData mdf = sample_mdf();
   mdf.system = false;
@@ -101,6 +114,19 @@ TEST(Encoding, RefusesToWriteWhatItCouldNotRead) {
   solve::ModalData mdf = sample_mdf();
   mdf.beta = testing::sparse_from(3, 2, {});
   EXPECT_EQ(testing::refusal([&] { (void)encode(mdf); }), "cannot write: beta is 3 x 2, expected 4 x 2");
+
+  // The read-back check drops each dense matrix once checked, but still checks all of them.
+  mdf = sample_mdf();
+  mdf.u_vectors(2, 1) = cplx(0, std::numeric_limits<double>::infinity());
+  EXPECT_NE(testing::refusal([&] { (void)encode(mdf); }).find("non-finite"), std::string::npos);
+  mdf = sample_mdf();
+  mdf.force_projection = CMat::Zero(3, 3);
+  EXPECT_EQ(testing::refusal([&] { (void)encode(mdf); }),
+            "cannot write: the force projection is 3 x 3, expected 2 x 3");
+  mdf = sample_mdf();
+  mdf.blocks[0].projection = CMat::Zero(2, 2);
+  EXPECT_EQ(testing::refusal([&] { (void)encode(mdf); }),
+            "cannot write: block 1 projection is 2 x 2, expected 2 x 3");
 }
 
 }  // namespace
