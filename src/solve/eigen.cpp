@@ -48,7 +48,9 @@ class EigenPencil final : public detail::PencilOps<Eigen::Matrix<Scalar, Eigen::
     auto rows = x.bottomRows(x.rows() - h_);
     rows = lu_.transpose().solve(rows).eval();
   }
-  MatS check_product(const MatS& chi, const MatS& psi) const override { return chi.transpose() * (f_ * psi); }
+  void check_product(const MatS& chi, Eigen::Ref<const MatS> psi, MatS& x) const override {
+    x.noalias() = chi.transpose() * (f_ * psi);
+  }
 
  private:
   const MatS& f_;

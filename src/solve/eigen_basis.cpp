@@ -317,17 +317,19 @@ EigenResult finish_basis(const PencilOps<MatS>& pencil, CVec values, MatS right,
   const Vec magnitude = values.cwiseAbs();
   const double floor = kOrthogonalityTolerance * magnitude.maxCoeff();
   if constexpr (packed) {
+    Mat h;  // a block of the real product, and of X below: their storage serves every block
+    CMat x;
     const auto check = [&](bool keep) {
       constexpr Eigen::Index kBlock = 64;
       if (keep) r.diagonalized.resize(m, m);
       for (Eigen::Index j0 = 0, j1 = 0; j0 < m; j0 = j1) {
         j1 = std::min(m, j0 + kBlock);
         if (part[static_cast<std::size_t>(j1 - 1)] == Part::first) ++j1;
-        const Mat h = pencil.check_product(left, right.middleCols(j0, j1 - j0));
+        pencil.check_product(left, right.middleCols(j0, j1 - j0), h);
         if (keep) {
           unpack_check(h, values, j0, r.diagonalized.middleCols(j0, j1 - j0));
         } else {
-          CMat x(m, j1 - j0);
+          x.resize(m, j1 - j0);
           unpack_check(h, values, j0, x);
           r.off_diagonal = std::max(r.off_diagonal, off_diagonal_measure(x, j0, magnitude, floor));
         }
@@ -337,7 +339,7 @@ EigenResult finish_basis(const PencilOps<MatS>& pencil, CVec values, MatS right,
     r.diagonalizes = invertible && r.off_diagonal <= kOrthogonalityTolerance;
     if (!r.diagonalizes && keep_check) check(true);
   } else {
-    r.diagonalized = pencil.check_product(left, right);
+    pencil.check_product(left, right, r.diagonalized);
     r.off_diagonal = off_diagonal_measure(r.diagonalized, 0, magnitude, floor);
     r.diagonalizes = invertible && r.off_diagonal <= kOrthogonalityTolerance;
     if (r.diagonalizes || !keep_check) r.diagonalized.resize(0, 0);

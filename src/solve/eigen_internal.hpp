@@ -38,7 +38,8 @@ class PencilOps {
  public:
   virtual ~PencilOps() = default;
   virtual void solve_transposed(MatS& x) const = 0;                        // x <- E^-T x
-  virtual MatS check_product(const MatS& chi, const MatS& psi) const = 0;  // chi^T F psi
+  // x <- chi^T F psi; x (and the pencil's own F psi) keep their storage from call to call.
+  virtual void check_product(const MatS& chi, Eigen::Ref<const MatS> psi, MatS& x) const = 0;
 };
 
 // Right vectors psi and left eigenvectors y (y_k^H D = lambda_k y_k^H), any scale and order -> the

@@ -50,23 +50,28 @@ lapack_int getrs(char t, lapack_int n, lapack_int m, const double* a, const lapa
 lapack_int getrs(char t, lapack_int n, lapack_int m, const cplx* a, const lapack_int* p, cplx* b, lapack_int ldb) {
   return LAPACKE_zgetrs(LAPACK_COL_MAJOR, t, n, m, a, n, p, b, ldb);
 }
-// C = op(A) B, op = transpose or not.
+// C = op(A) B, op = transpose or not, into c with leading dimension ldc.
 template <class Scalar>
-Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic> gemm(bool transpose_a,
-                                                           const Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>& a,
-                                                           const Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>& b) {
+void gemm(bool transpose_a, const Eigen::Ref<const Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>>& a,
+          const Eigen::Ref<const Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>>& b, Scalar* c, lapack_int ldc) {
   const lapack_int rows = to_int(transpose_a ? a.cols() : a.rows()), inner = to_int(transpose_a ? a.rows() : a.cols());
-  Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic> c(rows, b.cols());
   const CBLAS_TRANSPOSE op = transpose_a ? CblasTrans : CblasNoTrans;
   if constexpr (std::is_same_v<Scalar, double>) {
-    cblas_dgemm(CblasColMajor, op, CblasNoTrans, rows, to_int(b.cols()), inner, 1.0, a.data(), to_int(a.rows()),
-                b.data(), to_int(b.rows()), 0.0, c.data(), rows);
+    cblas_dgemm(CblasColMajor, op, CblasNoTrans, rows, to_int(b.cols()), inner, 1.0, a.data(), to_int(a.outerStride()),
+                b.data(), to_int(b.outerStride()), 0.0, c, ldc);
   } else {
     const cplx one(1, 0), zero(0, 0);
-    cblas_zgemm(CblasColMajor, op, CblasNoTrans, rows, to_int(b.cols()), inner, &one, a.data(), to_int(a.rows()),
-                b.data(), to_int(b.rows()), &zero, c.data(), rows);
+    cblas_zgemm(CblasColMajor, op, CblasNoTrans, rows, to_int(b.cols()), inner, &one, a.data(), to_int(a.outerStride()),
+                b.data(), to_int(b.outerStride()), &zero, c, ldc);
   }
-  return c;
+}
+// c = op(A) B, c resized (its storage kept when its size is).
+template <class Scalar>
+void gemm(bool transpose_a, const Eigen::Ref<const Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>>& a,
+          const Eigen::Ref<const Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>>& b,
+          Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>& c) {
+  c.resize(transpose_a ? a.cols() : a.rows(), b.cols());
+  gemm<Scalar>(transpose_a, a, b, c.data(), to_int(c.rows()));
 }
 
 // E = blockdiag(I, M) with M (all of E without the identity block) LU-factored; E is singular to
@@ -78,6 +83,7 @@ class LapackPencil final : public PencilOps<Eigen::Matrix<Scalar, Eigen::Dynamic
 
   LapackPencil(const MatS& e, const MatS& f, const std::string& subject)
       : f_(f), subject_(subject), h_(leading_identity(e)), lu_(e.bottomRightCorner(e.rows() - h_, e.cols() - h_)) {
+    f_shifts_ = h_ > 0 && f.topLeftCorner(h_, h_).isZero(0.0) && f.topRightCorner(h_, h_) == MatS::Identity(h_, h_);
     const lapack_int b = to_int(lu_.rows());
     pivots_.resize(static_cast<std::size_t>(b));
     const double norm = lu_.cwiseAbs().colwise().sum().maxCoeff();
@@ -96,8 +102,18 @@ class LapackPencil final : public PencilOps<Eigen::Matrix<Scalar, Eigen::Dynamic
                "getrs", subject_);
   }
   void solve_transposed(MatS& x) const override { solve('T', x); }
-  MatS check_product(const MatS& chi, const MatS& psi) const override {
-    return gemm<Scalar>(true, chi, gemm<Scalar>(false, f_, psi));
+  // With F's first h rows [0 I] exactly (the first-order form's q' = q'), F psi's first h rows are
+  // psi's last h, copied, and only F's last rows multiply: the same numbers as the whole product.
+  void check_product(const MatS& chi, Eigen::Ref<const MatS> psi, MatS& x) const override {
+    const Eigen::Index n = f_.rows();
+    if (f_shifts_) {
+      product_.resize(n, psi.cols());
+      product_.topRows(h_) = psi.bottomRows(h_);
+      gemm<Scalar>(false, f_.bottomRows(n - h_), psi, product_.data() + h_, to_int(n));
+    } else {
+      gemm<Scalar>(false, f_, psi, product_);
+    }
+    gemm<Scalar>(true, chi, product_, x);
   }
   // Hands M's factors on (the pencil cannot solve afterwards).
   void release_factors(RealSchurForm& s) {
@@ -110,8 +126,10 @@ class LapackPencil final : public PencilOps<Eigen::Matrix<Scalar, Eigen::Dynamic
   const MatS& f_;
   const std::string& subject_;
   Eigen::Index h_;
+  bool f_shifts_ = false;  // F = [0 I; F_21 F_22] with E's identity block
   MatS lu_;
   std::vector<lapack_int> pivots_;
+  mutable MatS product_;  // F psi of check_product
 };
 
 // D = E^-1 F, checked.
@@ -162,7 +180,11 @@ std::shared_ptr<RealSchurForm> schur_of_pencil(const LapackPencil<double>& penci
 
 }  // namespace
 
-CMat transpose_times(const CMat& a, const CMat& b) { return gemm<cplx>(true, a, b); }
+CMat transpose_times(const CMat& a, const CMat& b) {
+  CMat c;
+  gemm<cplx>(true, a, b, c);
+  return c;
+}
 
 EigenResult solve_real_lapack(const Mat& E, const Mat& F, const std::string& subject, const EigenOptions& options) {
   check_pencil(E, F, subject);

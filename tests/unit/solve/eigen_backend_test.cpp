@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <utility>
 
 #include "dynalist/core/error.hpp"
 #include "dynalist/solve/eigen.hpp"
@@ -181,18 +182,26 @@ TEST(EigenLapack, DefectiveMatrixDoesNotDiagonalizeOnEitherPath) {
 // The check X = chi^T F psi is kept only for a basis that does not diagonalize (and only when asked);
 // a real one of more than one block of columns forms it by blocks (twice: once for its measure, once
 // to keep it). Kept, it is the product formed here, and its measure is the one reported. A Jordan block at 0 beside 70
-// damped oscillators.
+// damped oscillators, interleaved, and in the first-order form E = blockdiag(I, M), F = [0 I; -K -C]
+// (whose F psi the LAPACK backend forms from psi's rows and F's last rows; the Eigen backend multiplies).
 TEST(EigenResult, CheckMatrixIsKeptWhenTheBasisDoesNotDiagonalize) {
-  const int oscillators = 70, n = 4 + 2 * oscillators;
-  Mat E = Mat::Identity(n, n), F = Mat::Zero(n, n);
-  F(0, 2) = 1;
-  F(1, 3) = 1;
-  F(3, 1) = -4;
+  const int oscillators = 70, n = 4 + 2 * oscillators, h = n / 2;
+  Mat interleaved = Mat::Zero(n, n);
+  interleaved(0, 2) = 1;
+  interleaved(1, 3) = 1;
+  interleaved(3, 1) = -4;
   for (int k = 0; k < oscillators; ++k) {
     const int p = 4 + 2 * k;
-    F(p, p + 1) = 1;
-    F(p + 1, p) = -(1.0 + k);
-    F(p + 1, p + 1) = -0.1;
+    interleaved(p, p + 1) = 1;
+    interleaved(p + 1, p) = -(1.0 + k);
+    interleaved(p + 1, p + 1) = -0.1;
+  }
+  Mat mass = Mat::Identity(n, n), first_order = Mat::Zero(n, n);
+  first_order.topRightCorner(h, h) = Mat::Identity(h, h);
+  for (int k = 1; k < h; ++k) {  // coordinate 0 free: the Jordan block
+    mass(h + k, h + k) = 1.0 + 0.01 * k;
+    first_order(h + k, k) = -(1.0 + k);
+    first_order(h + k, h + k) = -0.1;
   }
   const auto measure = [](const EigenResult& r) {
     const Vec magnitude = r.modes.eigenvalues.cwiseAbs();
@@ -204,7 +213,7 @@ TEST(EigenResult, CheckMatrixIsKeptWhenTheBasisDoesNotDiagonalize) {
           worst = std::max(worst, std::abs(r.diagonalized(i, j)) / std::max({magnitude(i), magnitude(j), floor}));
     return worst;
   };
-  for (EigenBackend b : {EigenBackend::eigen, EigenBackend::lapack}) {
+  const auto expect_kept = [&](const Mat& E, const Mat& F, EigenBackend b) {
     const EigenResult real = solve::solve_real(E, F, "t", with(b));
     const EigenResult complex = solve::solve_complex(E.cast<cplx>(), F.cast<cplx>(), "t", with(b));
     for (const EigenResult* r : {&real, &complex}) {
@@ -222,7 +231,9 @@ TEST(EigenResult, CheckMatrixIsKeptWhenTheBasisDoesNotDiagonalize) {
     EXPECT_FALSE(bare.diagonalizes);
     EXPECT_EQ(bare.diagonalized.size(), 0);
     EXPECT_EQ(bare.off_diagonal, real.off_diagonal) << solve::backend_name(b);
-  }
+  };
+  for (EigenBackend b : {EigenBackend::eigen, EigenBackend::lapack}) expect_kept(Mat::Identity(n, n), interleaved, b);
+  expect_kept(mass, first_order, EigenBackend::lapack);
 }
 
 // Without the Schur form kept, the LAPACK solve forms its right vectors in place of Q: the same bits.
