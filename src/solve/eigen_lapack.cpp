@@ -218,7 +218,7 @@ EigenResult solve_real_lapack(const Mat& E, const Mat& F, const std::string& sub
   return r;
 }
 
-std::shared_ptr<const RealSchurForm> real_schur_form(const Mat& E, const Mat& F, const std::string& subject) {
+std::shared_ptr<RealSchurForm> real_schur_form(const Mat& E, const Mat& F, const std::string& subject) {
   check_pencil(E, F, subject);
   LapackPencil<double> pencil(E, F, subject);
   cplx trace;

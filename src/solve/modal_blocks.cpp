@@ -98,11 +98,10 @@ ComplexSchur schur_of(const CMat& d) {
   return s;
 }
 
-// What the blocks need of D's Schur form B^-1 D B = Q T Q^H and of E.
+// What the blocks need of D's Schur form B^-1 D B = Q T Q^H and of E, but for T and Q themselves
+// (blocks_from_schur takes them as its working copy).
 template <class MatT>
 struct SchurSource {
-  const MatT& t;
-  const MatT& q;
   const CVec& w;                                  // T's eigenvalues in its diagonal order
   std::function<void(MatT&)> balance_right;       // columns x <- B x
   std::function<void(MatT&)> balance_left;        // columns x <- B^-T x
@@ -163,7 +162,7 @@ struct SchurBlock {
   bool ok = false;
 };
 
-// One working copy of the Schur form for all clusters. The eigen solve's Schur form already holds
+// One working copy of the Schur form for all clusters (or the form itself, when its owner gives it). The eigen solve's Schur form already holds
 // a long train's clusters in a few runs of rows each, so each cluster is gathered where its first
 // row is: its members move up (reorder_schur, trsen's reordering by windows) to just below that
 // row, past only the rows between them. The clusters are gathered in the order of their first rows;
@@ -301,14 +300,14 @@ class BlockFactor {
 // Z F = T11 Z E, relative to ||F|| + ||E|| ||T11||, and the block's trace against the (well
 // conditioned) sum of the cluster's eigenvalues.
 template <class MatT, class MatG>
-void blocks_from_schur(const SchurSource<MatT>& schur, const std::vector<std::vector<int>>& clusters, const CVec& lam,
-                       const Vec& kappa, const MatT& e_dense, const MatT& f_dense, const MatG& forcing, const MatG& to_u,
+void blocks_from_schur(const SchurSource<MatT>& schur, MatT t, MatT q, const std::vector<std::vector<int>>& clusters,
+                       const CVec& lam, const Vec& kappa, const MatT& e_dense, const MatT& f_dense, const MatG& forcing, const MatG& to_u,
                        std::vector<std::string>& warnings, std::vector<ModalBlock>& blocks) {
   // E and F of a long train hold a few non-zeros per row: the checks cost O(nnz m), not O(n^2 m).
   using SpMatT = Eigen::SparseMatrix<typename MatT::Scalar>;
   const SpMatT e = e_dense.sparseView(), f = f_dense.sparseView();
   const double e_norm = e_dense.norm(), f_norm = f_dense.norm();
-  ReorderedSchur<MatT> reordered{schur.t, schur.q, nearest_modes(schur.w, lam)};
+  ReorderedSchur<MatT> reordered{std::move(t), std::move(q), nearest_modes(schur.w, lam)};
   const BlockFactor<MatT> u_of(to_u), forced_by(forcing);
   const std::size_t count = clusters.size();
   std::vector<std::vector<char>> members(count, std::vector<char>(static_cast<std::size_t>(lam.size()), 0));
@@ -386,17 +385,21 @@ std::vector<std::vector<int>> seeded_clusters(const CVec& lam, const Vec& kappa,
   return clusters_of(lam, seed, options.cluster_radius);
 }
 
-// A real D's blocks from the real Schur form (the eigen solve's, or computed here).
+// A real D's blocks from the real Schur form: the eigen solve's (`owned`, reordered in place when
+// nothing else holds it, else copied) or computed here.
 template <class MatG>
-std::vector<ModalBlock> real_blocks(const Mat& e, const Mat& f, const EigenResult& eigen, const Vec& kappa,
-                                    const std::vector<std::vector<int>>& clusters, const MatG& to_u,
+std::vector<ModalBlock> real_blocks(const Mat& e, const Mat& f, const EigenResult& eigen, std::shared_ptr<RealSchurForm> owned,
+                                    const Vec& kappa, const std::vector<std::vector<int>>& clusters, const MatG& to_u,
                                     const MatG& force_to_state, std::vector<std::string>& warnings) {
   std::vector<ModalBlock> blocks;
   const CVec& lam = eigen.modes.eigenvalues;
-  const std::shared_ptr<const RealSchurForm> s = eigen.schur ? eigen.schur : detail::real_schur_form(e, f, "system");
-  const SchurSource<Mat> source{s->t, s->q, s->eigenvalues, [&](Mat& x) { s->balance_right(x); },
-                                [&](Mat& x) { s->balance_left(x); }, [&](Mat& x) { s->solve_e_transposed(x); }};
-  blocks_from_schur(source, with_conjugates(lam, clusters), lam, kappa, e, f, force_to_state, to_u, warnings, blocks);
+  std::shared_ptr<RealSchurForm> s = owned ? std::move(owned) : detail::real_schur_form(e, f, "system");
+  const bool alone = s.use_count() == 1;
+  Mat t = alone ? std::move(s->t) : s->t, q = alone ? std::move(s->q) : s->q;
+  const SchurSource<Mat> source{s->eigenvalues, [&](Mat& x) { s->balance_right(x); }, [&](Mat& x) { s->balance_left(x); },
+                                [&](Mat& x) { s->solve_e_transposed(x); }};
+  blocks_from_schur(source, std::move(t), std::move(q), with_conjugates(lam, clusters), lam, kappa, e, f, force_to_state,
+                    to_u, warnings, blocks);
   return blocks;
 }
 
@@ -410,7 +413,19 @@ std::vector<ModalBlock> near_defective_blocks(const Mat& E, const Mat& F, const 
                         : eigenvalue_conditions(E.cast<cplx>(), eigen.modes);
   const std::vector<std::vector<int>> clusters = seeded_clusters(eigen.modes.eigenvalues, kappa, options);
   if (clusters.empty()) return {};
-  return real_blocks(E, F, eigen, kappa, clusters, to_u, force_to_state, warnings);
+  return real_blocks(E, F, eigen, eigen.schur, kappa, clusters, to_u, force_to_state, warnings);
+}
+
+std::vector<ModalBlock> take_near_defective_blocks(const Mat& E, const Mat& F, EigenResult& eigen, const Mat& to_u,
+                                                   const Mat& force_to_state, std::vector<std::string>& warnings,
+                                                   const ModalBlockOptions& options) {
+  std::shared_ptr<RealSchurForm> schur = std::move(eigen.schur);
+  const Vec kappa = eigen.conditions.size() == eigen.modes.eigenvalues.size()
+                        ? eigen.conditions
+                        : eigenvalue_conditions(E.cast<cplx>(), eigen.modes);
+  const std::vector<std::vector<int>> clusters = seeded_clusters(eigen.modes.eigenvalues, kappa, options);
+  if (clusters.empty()) return {};
+  return real_blocks(E, F, eigen, std::move(schur), kappa, clusters, to_u, force_to_state, warnings);
 }
 
 std::vector<ModalBlock> near_defective_blocks(const CMat& E, const CMat& F, const EigenResult& eigen, const CMat& to_u,
@@ -421,13 +436,13 @@ std::vector<ModalBlock> near_defective_blocks(const CMat& E, const CMat& F, cons
   const std::vector<std::vector<int>> clusters = seeded_clusters(lam, kappa, options);
   if (clusters.empty()) return {};
   if (E.imag().isZero(0.0) && F.imag().isZero(0.0))
-    return real_blocks(Mat(E.real()), Mat(F.real()), eigen, kappa, clusters, to_u, force_to_state, warnings);
+    return real_blocks(Mat(E.real()), Mat(F.real()), eigen, eigen.schur, kappa, clusters, to_u, force_to_state, warnings);
   std::vector<ModalBlock> blocks;
   const Eigen::PartialPivLU<CMat> e_lu(E);
-  const ComplexSchur s = schur_of(e_lu.solve(F));
+  ComplexSchur s = schur_of(e_lu.solve(F));
   const auto same = [](CMat&) {};
-  const SchurSource<CMat> source{s.t, s.q, s.w, same, same, [&](CMat& x) { x = e_lu.transpose().solve(x); }};
-  blocks_from_schur(source, clusters, lam, kappa, E, F, force_to_state, to_u, warnings, blocks);
+  const SchurSource<CMat> source{s.w, same, same, [&](CMat& x) { x = e_lu.transpose().solve(x); }};
+  blocks_from_schur(source, std::move(s.t), std::move(s.q), clusters, lam, kappa, E, F, force_to_state, to_u, warnings, blocks);
   return blocks;
 }
 

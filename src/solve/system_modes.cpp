@@ -19,29 +19,39 @@ namespace {
 // last digits depend on.
 bool sparse_products(Eigen::Index n) { return n >= detail::kBlockwiseFrom; }
 
-// Divides row k by chi_k^T E psi_k (1 when the basis is already normalised;
-// guards rounding). E and force_to_state both dense (CMat) or both sparse (CSpMat: E psi_k one
-// column at a time, so that no n x n product is held).
+// a_k = chi_k^T E psi_k, each mode's left-right normalisation (1 when the basis is already
+// normalised; guards rounding). E dense (CMat) or sparse (CSpMat: E psi_k one column at a time, so
+// that no n x n product is held).
 template <class MatE>
-CMat modal_projection(const ModalBasis& basis, const MatE& e, const MatE& force_to_state, const std::string& subject) {
-  CMat p = basis.left.transpose() * force_to_state;
-  for (Eigen::Index k = 0; k < p.rows(); ++k) {
-    cplx a;
+CVec normalisations(const ModalBasis& basis, const MatE& e, const std::string& subject) {
+  CVec a(basis.left.cols());
+  for (Eigen::Index k = 0; k < a.size(); ++k) {
     if constexpr (std::is_same_v<MatE, CSpMat>)
-      a = basis.left.col(k).transpose() * CVec(e * basis.right.col(k));
+      a(k) = basis.left.col(k).transpose() * CVec(e * basis.right.col(k));
     else
-      a = basis.left.col(k).transpose() * e * basis.right.col(k);
-    if (!(std::abs(a) > 0.0) || !std::isfinite(std::abs(a)))
+      a(k) = basis.left.col(k).transpose() * e * basis.right.col(k);
+    if (!(std::abs(a(k)) > 0.0) || !std::isfinite(std::abs(a(k))))
       throw NumericalError(subject, "mode " + std::to_string(k + 1) + " has a zero left-right normalisation");
-    p.row(k) /= a;
   }
+  return a;
+}
+
+CVec normalisations(const ModalBasis& basis, const SystemMatrix& e, const std::string& subject) {
+  if (sparse_products(basis.left.rows())) return normalisations(basis, e.sparse(), subject);
+  return normalisations(basis, e.complex(), subject);
+}
+
+// P = chi^T force_to_state with row k divided by a_k: the left vectors alone.
+template <class MatG>
+CMat modal_projection(const CMat& left, const MatG& force_to_state, const CVec& a) {
+  CMat p = left.transpose() * force_to_state;
+  for (Eigen::Index k = 0; k < p.rows(); ++k) p.row(k) /= a(k);
   return p;
 }
 
-CMat modal_projection(const ModalBasis& basis, const SystemMatrix& e, const SystemMatrix& force_to_state,
-                      const std::string& subject) {
-  if (sparse_products(basis.right.rows())) return modal_projection(basis, e.sparse(), force_to_state.sparse(), subject);
-  return modal_projection(basis, e.complex(), force_to_state.complex(), subject);
+CMat modal_projection(const CMat& left, const SystemMatrix& force_to_state, const CVec& a) {
+  if (sparse_products(left.rows())) return modal_projection(left, force_to_state.sparse(), a);
+  return modal_projection(left, force_to_state.complex(), a);
 }
 
 // Two conjugate pairs of equal magnitude (identical trucks) can come out of the
@@ -103,32 +113,38 @@ std::vector<ModalBlock> system_blocks(const SystemModel& system, const EigenResu
   return near_defective_blocks(system.E.cx, system.F.cx, eigen, system.to_u.cx, system.force_to_state.cx, warnings);
 }
 
-// The M.D.F. content but for the u-vectors and the blocks.
-ModalData projected(const SystemModel& system, const ModalBasis& basis) {
+// The M.D.F. content but for the u-vectors, the force projection and the blocks.
+ModalData unprojected(const SystemModel& system, const ModalBasis& basis) {
   ModalData md = system.assembled;  // phi, beta, M, C, K, names, truncated
   md.system = true;
   md.nu = system.nu;
   md.truncated = system.truncated;
   md.eigenvalues = basis.eigenvalues;
-  md.force_projection = modal_projection(basis, system.E, system.force_to_state, "system");
   return md;
 }
 
 }  // namespace
 
 ModalData system_modal_data(const SystemModel& system, const SystemModes& modes, std::vector<std::string>& warnings) {
-  ModalData md = projected(system, modes.eigen.modes);
+  const ModalBasis& basis = modes.eigen.modes;
+  ModalData md = unprojected(system, basis);
+  md.force_projection = modal_projection(basis.left, system.force_to_state, normalisations(basis, system.E, "system"));
   md.u_vectors = modes.u_vectors;
   md.blocks = system_blocks(system, modes.eigen, warnings);
   return md;
 }
 
 ModalData take_modal_data(const SystemModel& system, SystemModes& modes, std::vector<std::string>& warnings) {
-  ModalData md = projected(system, modes.eigen.modes);
+  ModalBasis& basis = modes.eigen.modes;
+  ModalData md = unprojected(system, basis);
+  const CVec a = normalisations(basis, system.E, "system");
+  basis.right = CMat();  // past the u-vectors and a, the projection needs chi alone
+  md.force_projection = modal_projection(basis.left, system.force_to_state, a);
   md.u_vectors = std::move(modes.u_vectors);
-  modes.eigen.modes.right = CMat();  // the blocks read the eigenvalues, conditions and Schur form alone
-  modes.eigen.modes.left = CMat();
-  md.blocks = system_blocks(system, modes.eigen, warnings);
+  basis.left = CMat();  // the blocks read the eigenvalues, conditions and Schur form alone
+  md.blocks = system.real ? take_near_defective_blocks(system.E.re, system.F.re, modes.eigen, system.to_u.re,
+                                                       system.force_to_state.re, warnings)
+                          : system_blocks(system, modes.eigen, warnings);
   modes.eigen.schur.reset();
   return md;
 }
@@ -159,9 +175,10 @@ ModalData component_modal_data(const model::ComponentModel& component, const Com
   Mat g = Mat::Zero(2 * nf, component.nu);
   g.bottomRows(nf) = component.phi.rightCols(nf).transpose();
   const CMat ec = e.cast<cplx>(), gc = g.cast<cplx>();
+  const ModalBasis& basis = modes.eigen.modes;
   md.force_projection = sparse_products(ec.rows())
-                            ? modal_projection(modes.eigen.modes, CSpMat(ec.sparseView()), CSpMat(gc.sparseView()), subject)
-                            : modal_projection(modes.eigen.modes, ec, gc, subject);
+                            ? modal_projection(basis.left, CSpMat(gc.sparseView()), normalisations(basis, CSpMat(ec.sparseView()), subject))
+                            : modal_projection(basis.left, gc, normalisations(basis, ec, subject));
 
   Mat beta = Mat::Zero(n, nf);
   beta.bottomRows(nf).setIdentity();

@@ -57,7 +57,7 @@ struct EigenResult {
   // kappa_k = ||E^T chi_k|| ||psi_k|| / |chi_k^T E psi_k|, each mode's eigenvalue condition number
   // (1 for a normal D): how much of the modal sum a mode's term can cancel.
   Vec conditions;
-  std::shared_ptr<const RealSchurForm> schur;  // the LAPACK backend's for a real system if keep_schur; else empty
+  std::shared_ptr<RealSchurForm> schur;  // the LAPACK backend's for a real system if keep_schur; else empty
   cplx trace{0, 0};           // trace of D (must equal the sum of eigenvalues)
   bool diagonalizes = false;  // chi^T E D psi is diagonal within kOrthogonalityTolerance
   // max over i != j of |X_ij| / max(|lambda_i|, |lambda_j|, tolerance * max|lambda|), X = chi^T E D psi.

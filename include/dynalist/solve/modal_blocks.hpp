@@ -40,5 +40,10 @@ std::vector<ModalBlock> near_defective_blocks(const CMat& E, const CMat& F, cons
 std::vector<ModalBlock> near_defective_blocks(const Mat& E, const Mat& F, const EigenResult& eigen, const Mat& to_u,
                                               const Mat& force_to_state, std::vector<std::string>& warnings,
                                               const ModalBlockOptions& options = {});
+// The same, taking eigen.schur (empty afterwards) and reordering it in place when nothing else
+// holds it, instead of a copy of its T and Q: one n x n pair less at the stage's peak.
+std::vector<ModalBlock> take_near_defective_blocks(const Mat& E, const Mat& F, EigenResult& eigen, const Mat& to_u,
+                                                   const Mat& force_to_state, std::vector<std::string>& warnings,
+                                                   const ModalBlockOptions& options = {});
 
 }  // namespace dynalist::solve

@@ -300,6 +300,38 @@ TEST(ModalBlocks, BlocksWithoutAKeptSchurFormAgree) {
   EXPECT_LT(modal_error(sys, b), 1e-12);
 }
 
+// Taking the eigen solve's Schur form reorders it in place: the same blocks, bit for bit, as from
+// a copy, and the result no longer holds the form; a form still held elsewhere is copied, not changed.
+TEST(ModalBlocks, TakingTheSchurFormGivesTheSameBlocks) {
+  const RealNearDefective sys(1e-14);
+  EigenOptions o;
+  o.keep_schur = true;
+  const EigenResult kept = solve_real(sys.e.real(), sys.f.real(), "test", o);
+  ASSERT_TRUE(kept.schur);
+  const Mat e = sys.e.real(), f = sys.f.real(), id = Mat::Identity(8, 8);
+  std::vector<std::string> warnings;
+  const std::vector<ModalBlock> copied = near_defective_blocks(e, f, kept, id, id, warnings);
+  ASSERT_FALSE(copied.empty());
+  const Mat t_before = kept.schur->t;
+  EigenResult shared = kept;  // the form is held by `kept` too: copied
+  const std::vector<ModalBlock> from_shared = take_near_defective_blocks(e, f, shared, id, id, warnings);
+  EXPECT_FALSE(shared.schur);
+  EXPECT_EQ(kept.schur->t, t_before);
+  EigenResult alone = solve_real(e, f, "test", o);  // the only holder: reordered in place
+  const std::vector<ModalBlock> in_place = take_near_defective_blocks(e, f, alone, id, id, warnings);
+  EXPECT_FALSE(alone.schur);
+  EXPECT_TRUE(warnings.empty());
+  for (const auto* taken : {&from_shared, &in_place}) {
+    ASSERT_EQ(taken->size(), copied.size());
+    for (std::size_t k = 0; k < copied.size(); ++k) {
+      EXPECT_EQ((*taken)[k].modes, copied[k].modes);
+      EXPECT_EQ((*taken)[k].matrix, copied[k].matrix);
+      EXPECT_EQ((*taken)[k].u_basis, copied[k].u_basis);
+      EXPECT_EQ((*taken)[k].projection, copied[k].projection);
+    }
+  }
+}
+
 // A block must reproduce its cluster: eigenvalues that do not belong to F (a basis from another
 // model) fail the trace check, and the cluster is reported and left as separate modes (W-024).
 TEST(ModalBlocks, UnseparableClusterIsReportedAndLeftAsModes) {
