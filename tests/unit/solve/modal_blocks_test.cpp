@@ -280,12 +280,17 @@ TEST(ModalBlocks, KeptSchurFormReproducesTheDynamicMatrix) {
     EXPECT_LT((s.eigenvalues.array() - r.modes.eigenvalues(k)).abs().minCoeff(), 1e-12 * exact.norm());
 }
 
+// The modes of `sys` with the solve's Schur form kept, as Segment 3 asks for them.
+EigenResult with_schur(const RealNearDefective& sys) {
+  EigenOptions o;
+  o.keep_schur = true;
+  return solve_real(sys.e.real(), sys.f.real(), "test", o);
+}
+
 // Without a kept Schur form (an Eigen solve) the blocks take the same steps on their own.
 TEST(ModalBlocks, BlocksWithoutAKeptSchurFormAgree) {
   const RealNearDefective sys(1e-14);
-  EigenOptions o;
-  o.keep_schur = true;
-  const EigenResult kept = solve_real(sys.e.real(), sys.f.real(), "test", o);
+  const EigenResult kept = with_schur(sys);
   ASSERT_TRUE(kept.schur);
   EigenResult own = kept;
   own.schur.reset();
@@ -304,9 +309,7 @@ TEST(ModalBlocks, BlocksWithoutAKeptSchurFormAgree) {
 // a copy, and the result no longer holds the form; a form still held elsewhere is copied, not changed.
 TEST(ModalBlocks, TakingTheSchurFormGivesTheSameBlocks) {
   const RealNearDefective sys(1e-14);
-  EigenOptions o;
-  o.keep_schur = true;
-  const EigenResult kept = solve_real(sys.e.real(), sys.f.real(), "test", o);
+  const EigenResult kept = with_schur(sys);
   ASSERT_TRUE(kept.schur);
   const Mat e = sys.e.real(), f = sys.f.real(), id = Mat::Identity(8, 8);
   std::vector<std::string> warnings;
@@ -317,7 +320,7 @@ TEST(ModalBlocks, TakingTheSchurFormGivesTheSameBlocks) {
   const std::vector<ModalBlock> from_shared = take_near_defective_blocks(e, f, shared, id, id, warnings);
   EXPECT_FALSE(shared.schur);
   EXPECT_EQ(kept.schur->t, t_before);
-  EigenResult alone = solve_real(e, f, "test", o);  // the only holder: reordered in place
+  EigenResult alone = with_schur(sys);  // the only holder: reordered in place
   const std::vector<ModalBlock> in_place = take_near_defective_blocks(e, f, alone, id, id, warnings);
   EXPECT_FALSE(alone.schur);
   EXPECT_TRUE(warnings.empty());
