@@ -208,7 +208,7 @@ class GroupParser {
         }
         rest = plus == std::string_view::npos ? std::string_view{} : rest.substr(plus + 1);
       }
-      follows_sum_ = static_cast<long long>(sum);
+      follows_sum_ = static_cast<long long>(std::clamp(sum, -1e15, 1e15));  // an absurd size must not overflow
       size = std::max(size, sum);
     }
     if (!d.follows_max.empty()) {
@@ -222,8 +222,10 @@ class GroupParser {
     }
     if (size > static_cast<double>(opt_.limits.max_dimension)) {
       const std::string by = !d.follows.empty() ? std::string(d.follows) : std::string(d.follows_max);
-      throw InputError(where, "leading dimension of " + std::string(a.spec->name) + " (" + by + " = " +
-                                  std::to_string(static_cast<long long>(size)) + ") exceeds the size limit " +
+      char given[32];  // the size as given: 1e+20 must not go through a long long
+      std::snprintf(given, sizeof given, "%.15g", size);
+      throw InputError(where, "leading dimension of " + std::string(a.spec->name) + " (" + by + " = " + given +
+                                  ") exceeds the size limit " +
                                   std::to_string(opt_.limits.max_dimension));
     }
     return static_cast<long>(size);
