@@ -299,7 +299,7 @@ ParsedStudy parse_study_options(const std::vector<std::string>& args) {
   else if (o.out.empty()) p.error = "give the study folder (--out DIR)";
   else if (!(p.error = check_sweep_range(o.from, o.to, o.tolerance)).empty()) return p;
   else if (!(p.error = check_system_method(o.system_method, least_damped_given)).empty()) return p;
-  else if (o.least_damped < 1) p.error = "--least-damped must be at least 1 in a study (the modes tracked at each speed)";
+  else if (!(p.error = check_tracked_modes(o.least_damped, "study")).empty()) return p;
   else if ((o.wait || o.chunk > 0 || !o.sbatch_args.empty()) && !o.slurm) p.error = "--wait, --chunk and --sbatch-args go with --slurm";
   else if (o.look.empty() != (o.at_speed == 0)) p.error = "--look and --at-speed go together (the response RMS of LOOK coordinates at one speed)";
   return p;

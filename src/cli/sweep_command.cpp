@@ -30,6 +30,11 @@ std::string check_sweep_range(double from, double to, double tolerance) {
   return "";
 }
 
+std::string check_tracked_modes(int least_damped, const std::string& command) {
+  if (least_damped < 1) return "--least-damped must be at least 1 in a " + command + " (the modes tracked at each speed)";
+  return "";
+}
+
 }  // namespace detail
 
 std::string sweep_usage() {
@@ -78,8 +83,7 @@ ParsedSweep parse_sweep_options(const std::vector<std::string>& args) {
   if (p.help) return p;
   p.error = o.deck.empty() ? "no deck given" : check_sweep_range(o.from, o.to, o.tolerance);
   if (p.error.empty()) p.error = check_system_method(o.system_method, least_damped_given);
-  if (p.error.empty() && o.least_damped < 1)
-    p.error = "--least-damped must be at least 1 in a sweep (the modes tracked at each speed)";
+  if (p.error.empty()) p.error = check_tracked_modes(o.least_damped, "sweep");
   return p;
 }
 

@@ -162,12 +162,13 @@ struct SchurBlock {
   bool ok = false;
 };
 
-// One working copy of the Schur form for all clusters (or the form itself, when its owner gives it). The eigen solve's Schur form already holds
-// a long train's clusters in a few runs of rows each, so each cluster is gathered where its first
-// row is: its members move up (reorder_schur, trsen's reordering by windows) to just below that
-// row, past only the rows between them. The clusters are gathered in the order of their first rows;
-// gathering one moves other rows down in their order, so no eigenvalue moves past a gathered cluster
-// and T and Q are copied once, not per cluster.
+// One working copy of the Schur form for all clusters (the form itself when its owner hands it
+// over). The eigen solve's Schur form already holds a long train's clusters in a few runs of rows
+// each, so each cluster is gathered where its first row is: its members move up (reorder_schur,
+// trsen's reordering by windows) to just below that row, past only the rows between them. The
+// clusters are gathered in the order of their first rows; gathering one moves other rows down in
+// their order, so no eigenvalue moves past a gathered cluster and T and Q are copied at most once,
+// not per cluster.
 template <class MatT>
 struct ReorderedSchur {
   MatT t, q;
@@ -376,6 +377,13 @@ Vec eigenvalue_conditions(const CMat& E, const ModalBasis& basis) {
 
 namespace {
 
+// The eigen solve's condition numbers, or (a result without them) the product with E.
+template <class MatE>
+Vec conditions_of(const EigenResult& eigen, const MatE& E) {
+  if (eigen.conditions.size() == eigen.modes.eigenvalues.size()) return eigen.conditions;
+  return eigenvalue_conditions(E.template cast<cplx>(), eigen.modes);
+}
+
 // The clusters that hold a mode whose eigenvalue condition number exceeds the threshold.
 std::vector<std::vector<int>> seeded_clusters(const CVec& lam, const Vec& kappa, const ModalBlockOptions& options) {
   std::vector<char> seed(static_cast<std::size_t>(kappa.size()), 0);
@@ -403,36 +411,38 @@ std::vector<ModalBlock> real_blocks(const Mat& e, const Mat& f, const EigenResul
   return blocks;
 }
 
+// A real system's blocks from `schur` (the eigen solve's Schur form, shared or handed over; empty:
+// computed here).
+std::vector<ModalBlock> real_system_blocks(const Mat& E, const Mat& F, const EigenResult& eigen,
+                                           std::shared_ptr<RealSchurForm> schur, const Mat& to_u,
+                                           const Mat& force_to_state, std::vector<std::string>& warnings,
+                                           const ModalBlockOptions& options) {
+  const Vec kappa = conditions_of(eigen, E);
+  const std::vector<std::vector<int>> clusters = seeded_clusters(eigen.modes.eigenvalues, kappa, options);
+  if (clusters.empty()) return {};
+  return real_blocks(E, F, eigen, std::move(schur), kappa, clusters, to_u, force_to_state, warnings);
+}
+
 }  // namespace
 
 std::vector<ModalBlock> near_defective_blocks(const Mat& E, const Mat& F, const EigenResult& eigen, const Mat& to_u,
                                               const Mat& force_to_state, std::vector<std::string>& warnings,
                                               const ModalBlockOptions& options) {
-  const Vec kappa = eigen.conditions.size() == eigen.modes.eigenvalues.size()
-                        ? eigen.conditions
-                        : eigenvalue_conditions(E.cast<cplx>(), eigen.modes);
-  const std::vector<std::vector<int>> clusters = seeded_clusters(eigen.modes.eigenvalues, kappa, options);
-  if (clusters.empty()) return {};
-  return real_blocks(E, F, eigen, eigen.schur, kappa, clusters, to_u, force_to_state, warnings);
+  return real_system_blocks(E, F, eigen, eigen.schur, to_u, force_to_state, warnings, options);
 }
 
 std::vector<ModalBlock> take_near_defective_blocks(const Mat& E, const Mat& F, EigenResult& eigen, const Mat& to_u,
                                                    const Mat& force_to_state, std::vector<std::string>& warnings,
                                                    const ModalBlockOptions& options) {
   std::shared_ptr<RealSchurForm> schur = std::move(eigen.schur);
-  const Vec kappa = eigen.conditions.size() == eigen.modes.eigenvalues.size()
-                        ? eigen.conditions
-                        : eigenvalue_conditions(E.cast<cplx>(), eigen.modes);
-  const std::vector<std::vector<int>> clusters = seeded_clusters(eigen.modes.eigenvalues, kappa, options);
-  if (clusters.empty()) return {};
-  return real_blocks(E, F, eigen, std::move(schur), kappa, clusters, to_u, force_to_state, warnings);
+  return real_system_blocks(E, F, eigen, std::move(schur), to_u, force_to_state, warnings, options);
 }
 
 std::vector<ModalBlock> near_defective_blocks(const CMat& E, const CMat& F, const EigenResult& eigen, const CMat& to_u,
                                               const CMat& force_to_state, std::vector<std::string>& warnings,
                                               const ModalBlockOptions& options) {
   const CVec& lam = eigen.modes.eigenvalues;
-  const Vec kappa = eigen.conditions.size() == lam.size() ? eigen.conditions : eigenvalue_conditions(E, eigen.modes);
+  const Vec kappa = conditions_of(eigen, E);
   const std::vector<std::vector<int>> clusters = seeded_clusters(lam, kappa, options);
   if (clusters.empty()) return {};
   if (E.imag().isZero(0.0) && F.imag().isZero(0.0))

@@ -144,8 +144,7 @@ ModalData take_modal_data(const SystemModel& system, SystemModes& modes, std::ve
   basis.left = CMat();  // the blocks read the eigenvalues, conditions and Schur form alone
   md.blocks = system.real ? take_near_defective_blocks(system.E.re, system.F.re, modes.eigen, system.to_u.re,
                                                        system.force_to_state.re, warnings)
-                          : system_blocks(system, modes.eigen, warnings);
-  modes.eigen.schur.reset();
+                          : system_blocks(system, modes.eigen, warnings);  // a complex system keeps no Schur form
   return md;
 }
 
