@@ -165,7 +165,7 @@ void order_basis(CVec& values, MatS& right, MatS& left) {
 
 // max over i != j of |X_ij| / max(|lambda_i|, |lambda_j|, floor) for the columns j0, j0 + 1, ... of X
 // held in x (the measure of X is the largest over its blocks of columns, the same number).
-double off_diagonal_measure(const CMat& x, Eigen::Index j0, const Vec& magnitude, double floor) {
+double off_diagonal_measure(const Eigen::Ref<const CMat>& x, Eigen::Index j0, const Vec& magnitude, double floor) {
   double worst = 0;
   for (Eigen::Index c = 0; c < x.cols(); ++c)
     for (Eigen::Index i = 0; i < x.rows(); ++i) {
@@ -310,40 +310,32 @@ EigenResult finish_basis(const PencilOps<MatS>& pencil, CVec values, MatS right,
   if (!(r.condition < 1.0 / (static_cast<double>(m) * kEpsilon))) invertible = false;
 
   pencil.solve_transposed(left);  // chi = E^-T w
-  // The check X = chi^T F psi. A packed basis forms it by blocks of columns (a pair's two together),
-  // so that no n x n real product is held; X itself is kept only when the basis does not
-  // diagonalize and keep_check (the listing prints it then). Its measure is the largest over the
-  // blocks, so a second pass forms the same X when it is kept.
+  // The check X = chi^T F psi, its measure the largest over any blocks of its columns. A packed
+  // basis forms it by blocks of columns (a pair's two together), so that no n x n real product is
+  // held, into X itself when keep_check, else into one block's storage. X is kept only when the
+  // basis does not diagonalize and keep_check (the listing prints it then).
   const Vec magnitude = values.cwiseAbs();
   const double floor = kOrthogonalityTolerance * magnitude.maxCoeff();
   if constexpr (packed) {
-    Mat h;  // a block of the real product, and of X below: their storage serves every block
-    CMat x;
-    const auto check = [&](bool keep) {
-      constexpr Eigen::Index kBlock = 64;
-      if (keep) r.diagonalized.resize(m, m);
-      for (Eigen::Index j0 = 0, j1 = 0; j0 < m; j0 = j1) {
-        j1 = std::min(m, j0 + kBlock);
-        if (part[static_cast<std::size_t>(j1 - 1)] == Part::first) ++j1;
-        pencil.check_product(left, right.middleCols(j0, j1 - j0), h);
-        if (keep) {
-          unpack_check(h, values, j0, r.diagonalized.middleCols(j0, j1 - j0));
-        } else {
-          x.resize(m, j1 - j0);
-          unpack_check(h, values, j0, x);
-          r.off_diagonal = std::max(r.off_diagonal, off_diagonal_measure(x, j0, magnitude, floor));
-        }
-      }
-    };
-    check(false);
-    r.diagonalizes = invertible && r.off_diagonal <= kOrthogonalityTolerance;
-    if (!r.diagonalizes && keep_check) check(true);
+    Mat h;   // a block of the real product: its storage serves every block
+    CMat x;  // a block of X when X is not kept
+    if (keep_check) r.diagonalized.resize(m, m);
+    constexpr Eigen::Index kBlock = 64;
+    for (Eigen::Index j0 = 0, j1 = 0; j0 < m; j0 = j1) {
+      j1 = std::min(m, j0 + kBlock);
+      if (part[static_cast<std::size_t>(j1 - 1)] == Part::first) ++j1;
+      pencil.check_product(left, right.middleCols(j0, j1 - j0), h);
+      if (!keep_check) x.resize(m, j1 - j0);
+      Eigen::Ref<CMat> block = keep_check ? r.diagonalized.middleCols(j0, j1 - j0) : x.middleCols(0, j1 - j0);
+      unpack_check(h, values, j0, block);
+      r.off_diagonal = std::max(r.off_diagonal, off_diagonal_measure(block, j0, magnitude, floor));
+    }
   } else {
     pencil.check_product(left, right, r.diagonalized);
     r.off_diagonal = off_diagonal_measure(r.diagonalized, 0, magnitude, floor);
-    r.diagonalizes = invertible && r.off_diagonal <= kOrthogonalityTolerance;
-    if (r.diagonalizes || !keep_check) r.diagonalized.resize(0, 0);
   }
+  r.diagonalizes = invertible && r.off_diagonal <= kOrthogonalityTolerance;
+  if (r.diagonalizes || !keep_check) r.diagonalized.resize(0, 0);
   if (r.condition > kConditionWarning)
     r.warnings.push_back("the eigenvector matrix is ill-conditioned (condition estimate " +
                          format_double("%.3e", r.condition) +
