@@ -25,7 +25,7 @@ void ResultsJson::write(std::string_view piece) {
     out_ << piece;
 }
 
-void ResultsJson::add(nlohmann::json&& case_object) {
+void ResultsJson::add(report::JsonObject&& case_object) {
   if (!path_.empty() && !failed_) {
     try {
       if (!opened_) open();
@@ -38,7 +38,7 @@ void ResultsJson::add(nlohmann::json&& case_object) {
     }
   }
   ++count_;
-  if (keep_) kept_.push_back(std::move(case_object));
+  if (keep_) kept_.push_back(std::move(case_object.tree));
 }
 
 void ResultsJson::finish(const nlohmann::json& rest) {

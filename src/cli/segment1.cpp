@@ -64,9 +64,11 @@ void run_segment1(RunContext& ctx, const deck::Case& c) {
   printed.modes = modes ? &*modes : nullptr;
   printed.latest_tape = latest;
   report::print_segment1(ctx.listing, printed, flags);
-  nlohmann::json j = report::segment1_json(printed);
-  j["case"] = ctx.case_number;
-  ctx.json_cases.add(std::move(j));
+  if (ctx.json_cases.wanted()) {
+    report::JsonObject j = report::segment1_json(printed);
+    j.tree["case"] = ctx.case_number;
+    ctx.json_cases.add(std::move(j));
+  }
 }
 
 }  // namespace dynalist::cli

@@ -70,6 +70,7 @@ void run_sparse(RunContext& ctx, const deck::Case& c, const request::SynRequest&
   report::print_segment3_sparse(ctx.listing, summary, solve::constraint_matrix(syn.input, md.nu), sizes, table,
                                 print_flags(c.start));
 
+  if (!ctx.json_cases.wanted()) return;
   time.emplace(stage_times(), "JSON");
   nlohmann::json j = report::sparse_system_json(summary, sizes, table);
   j["case"] = ctx.case_number;
@@ -122,13 +123,12 @@ void run_segment3(RunContext& ctx, const deck::Case& c) {
   report::print_segment3(ctx.listing, summary, Mat(solve::constraint_matrix(syn.input, nu)), modes,
                          print_flags(c.start));
 
+  if (!ctx.json_cases.wanted()) return;
   time.emplace(stage_times(), "JSON");
-  // The case's keys are added to the system's object, not the other way round: update() would copy
-  // every u-vector of a long train.
-  nlohmann::json j = report::system_json(summary, modes);
-  j["case"] = ctx.case_number;
-  j["ntype"] = 3;
-  j["mdf_tape"] = 12;
+  report::JsonObject j = report::system_json(summary, modes);
+  j.tree["case"] = ctx.case_number;
+  j.tree["ntype"] = 3;
+  j.tree["mdf_tape"] = 12;
   ctx.json_cases.add(std::move(j));
 }
 

@@ -74,15 +74,17 @@ void run_segment4(RunContext& ctx, const deck::Case& c) {
   }
   report::print_segment4(ctx.listing, what);
 
-  nlohmann::json j = report::response_json(shake.request, result);
-  j["case"] = ctx.case_number;
-  j["ntype"] = 4;
-  j["segment"] = 4;
-  j["method"] = shake.request.method == solve::ResponseMethod::direct ? "direct" : "modal";
-  j["method_reason"] = automatic_direct                                        ? "sparse M.D.F. (no modes)"
-                       : shake.request.method == solve::ResponseMethod::direct ? "--response-method direct"
-                                                                               : "default";
-  ctx.json_cases.add(std::move(j));
+  if (ctx.json_cases.wanted()) {
+    nlohmann::json j = report::response_json(shake.request, result);
+    j["case"] = ctx.case_number;
+    j["ntype"] = 4;
+    j["segment"] = 4;
+    j["method"] = shake.request.method == solve::ResponseMethod::direct ? "direct" : "modal";
+    j["method_reason"] = automatic_direct                                        ? "sparse M.D.F. (no modes)"
+                         : shake.request.method == solve::ResponseMethod::direct ? "--response-method direct"
+                                                                                 : "default";
+    ctx.json_cases.add(std::move(j));
+  }
 
   draw_plots(ctx, c, shake, result);
 }

@@ -1,7 +1,9 @@
 // Modes as JSON; non-finite numbers (a condition estimate of a defective D) become null.
 #include "dynalist/report/json_modes.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
 #include <utility>
 
 #include "dynalist/report/modes_listing.hpp"
@@ -10,7 +12,7 @@ namespace dynalist::report {
 namespace {
 
 nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
-// Arrays built at their final size: a long train's u-vectors are hundreds of thousands of pairs.
+// Arrays built at their final size: a long train has thousands of eigenvalues.
 nlohmann::json pair(cplx v) {
   nlohmann::json::array_t a;
   a.reserve(2);
@@ -27,20 +29,16 @@ nlohmann::json vector(const CVec& v) {
 
 }  // namespace
 
-nlohmann::json modes_json(const solve::EigenResult& eigen, const CMat& u_vectors, const CMat* p_vectors) {
+JsonObject modes_json(const solve::EigenResult& eigen, const CMat& u_vectors, const CMat* p_vectors) {
   const CVec& values = eigen.modes.eigenvalues;
-  nlohmann::json j;
+  JsonObject object;
+  nlohmann::json& j = object.tree;
   j["eigenvalues"] = vector(values);
   j["trace"] = pair(eigen.trace);
   j["diagonalizes"] = eigen.diagonalizes;
   j["off_diagonal"] = number(eigen.off_diagonal);
   j["condition"] = number(eigen.condition);
-  nlohmann::json u = nlohmann::json::array(), p = nlohmann::json::array(), modes = nlohmann::json::array();
-  for (Eigen::Index k = 0; k < values.size() && k < u_vectors.cols(); ++k) {
-    ScaledMode s = scaled_mode(u_vectors, p_vectors, k);
-    u.push_back(vector(s.u));
-    if (p_vectors) p.push_back(vector(s.p));
-  }
+  nlohmann::json modes = nlohmann::json::array();
   for (const ModeSummary& s : summarize_modes(values, u_vectors)) {
     modes.push_back({{"number", s.number},
                      {"eigenvalue", pair(s.eigenvalue)},
@@ -49,10 +47,20 @@ nlohmann::json modes_json(const solve::EigenResult& eigen, const CMat& u_vectors
                      {"damping_ratio", number(s.damping_ratio)},
                      {"principal_u", s.principal_u}});
   }
-  j["u_eigenvectors"] = std::move(u);
-  if (p_vectors) j["p_eigenvectors"] = std::move(p);
   j["modes"] = std::move(modes);
-  return j;
+  const Eigen::Index count = std::min(values.size(), u_vectors.cols());
+  const auto vectors = [count](std::function<CVec(Eigen::Index)> column) {
+    return [count, column = std::move(column)](const JsonSink& sink, int indent, unsigned depth) {
+      write_complex_columns(count, column, indent, sink, depth);
+    };
+  };
+  object.text.push_back(
+      {"u_eigenvectors", vectors([&u_vectors](Eigen::Index k) { return scaled_mode(u_vectors, nullptr, k).u; })});
+  if (p_vectors)
+    object.text.push_back({"p_eigenvectors", vectors([&u_vectors, p_vectors](Eigen::Index k) {
+                             return scaled_mode(u_vectors, p_vectors, k).p;
+                           })});
+  return object;
 }
 
 }  // namespace dynalist::report

@@ -7,8 +7,9 @@
 
 namespace dynalist::report {
 
-nlohmann::json system_json(const SystemSummary& s, const solve::SystemModes& modes) {
-  nlohmann::json j = modes_json(modes.eigen, modes.u_vectors);
+JsonObject system_json(const SystemSummary& s, const solve::SystemModes& modes) {
+  JsonObject object = modes_json(modes.eigen, modes.u_vectors);
+  nlohmann::json& j = object.tree;
   j["segment"] = 3;
   nlohmann::json names = nlohmann::json::array();
   for (double n : s.names) names.push_back(model::component_name(n));
@@ -41,7 +42,7 @@ nlohmann::json system_json(const SystemSummary& s, const solve::SystemModes& mod
     blocks.push_back({{"modes", members}, {"condition", b.condition}});
   }
   j["near_defective_blocks"] = blocks;
-  return j;
+  return object;
 }
 
 nlohmann::json sparse_system_json(const SystemSummary& s, const SparseSystemSizes& sizes,

@@ -81,22 +81,23 @@ void print_segment1(Listing& out, const Segment1Printout& what, const PrintFlags
   print_updates(out, m);
 }
 
-nlohmann::json segment1_json(const Segment1Printout& what) {
+JsonObject segment1_json(const Segment1Printout& what) {
   const model::ComponentModel& m = *what.component;
-  nlohmann::json j = {{"ntype", 1},
+  JsonObject object;
+  if (what.modes) object = modes_json(what.modes->eigen, what.modes->u_vectors, &what.modes->p_vectors);
+  nlohmann::json& j = object.tree;
+  j.update({{"ntype", 1},
                       {"segment", 1},
                       {"component", model::component_name(m.name)},
                       {"nu", m.nu},
                       {"ncon", m.ncon},
                       {"nfree", m.nfree},
-                      {"cdf_tape", what.latest_tape}};
-  if (what.modes) {
-    j.update(modes_json(what.modes->eigen, what.modes->u_vectors, &what.modes->p_vectors));
+                      {"cdf_tape", what.latest_tape}});
+  if (what.modes)
     j["mdf_tape"] = 12;
-  } else {
+  else
     j["eigenproblem"] = "bypassed";
-  }
-  return j;
+  return object;
 }
 
 }  // namespace dynalist::report

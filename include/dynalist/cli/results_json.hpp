@@ -8,11 +8,13 @@
 #include <ostream>
 #include <string>
 #include <string_view>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
 #include "dynalist/core/error.hpp"
 #include "dynalist/core/output_file.hpp"
+#include "dynalist/report/json_text.hpp"
 
 namespace dynalist::cli {
 
@@ -22,9 +24,13 @@ class ResultsJson {
   // for the CSV tables written at the end. Nothing is opened until the first case.
   ResultsJson(std::string path, std::ostream& out, bool keep);
 
-  // Writes the case (or, without a JSON, drops it), keeping it when asked. A failed write is
-  // held and thrown by finish(), so that the run goes on as it did when the JSON came last.
-  void add(nlohmann::json&& case_object);
+  // Whether a case object is written or kept: without, a segment need not form one.
+  bool wanted() const { return !path_.empty() || keep_; }
+  // Writes the case (or, without a JSON, drops it), keeping its tree when asked (the CSV tables
+  // read no text member). A failed write is held and thrown by finish(), so that the run goes on
+  // as it did when the JSON came last.
+  void add(report::JsonObject&& case_object);
+  void add(nlohmann::json&& case_object) { add(report::JsonObject{std::move(case_object), {}}); }
   const nlohmann::json& kept() const { return kept_; }  // an array
 
   // Writes every key of `rest` but "cases" after the cases, then the final newline, and commits

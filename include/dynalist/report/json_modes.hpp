@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "dynalist/core/linalg.hpp"
+#include "dynalist/report/json_text.hpp"
 #include "dynalist/solve/eigen.hpp"
 
 namespace dynalist::report {
@@ -11,6 +12,8 @@ namespace dynalist::report {
 //  exact measure of chi^T E D psi), "condition": x, "u_eigenvectors": [[[re, im], ...] per mode] (largest u-component 1 +
 //  0i), "modes": [{"number", "eigenvalue", "magnitude", "frequency_hz", "damping_ratio",
 //             "principal_u" (1-based)}], and "p_eigenvectors" when p_vectors is given.
-nlohmann::json modes_json(const solve::EigenResult& eigen, const CMat& u_vectors, const CMat* p_vectors = nullptr);
+// The mode vectors are text members (json_text.hpp), written from u_vectors and p_vectors, which
+// must outlive the object's writing.
+JsonObject modes_json(const solve::EigenResult& eigen, const CMat& u_vectors, const CMat* p_vectors = nullptr);
 
 }  // namespace dynalist::report

@@ -2,6 +2,8 @@
 #pragma once
 #include <nlohmann/json.hpp>
 
+#include "dynalist/report/json_text.hpp"
+
 #include "dynalist/report/segment3_listing.hpp"
 
 namespace dynalist::report {
@@ -10,7 +12,7 @@ namespace dynalist::report {
 // "dependent_p" (1-based), "truncated", "complex_modes": [{"number", "eigenvalue", "magnitude",
 // "frequency_hz", "damping_ratio", "principal_u" (1-based)}]} with one complex mode per
 // conjugate pair, as the eigenvalue table prints them.
-nlohmann::json system_json(const SystemSummary& s, const solve::SystemModes& modes);
+JsonObject system_json(const SystemSummary& s, const solve::SystemModes& modes);
 
 // --system-method sparse: {"segment": 3, "system_method": "sparse", "components", "nrowg", "nu",
 // "nctots", "dof", "nnz": {"stiffness", "damping", "mass"}, "ncolt": 0 (no modes on the M.D.F.),

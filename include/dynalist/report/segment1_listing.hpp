@@ -9,6 +9,7 @@
 #include "dynalist/deck/fixed_inputs.hpp"
 #include "dynalist/model/builders.hpp"
 #include "dynalist/model/component.hpp"
+#include "dynalist/report/json_text.hpp"
 #include "dynalist/report/listing.hpp"
 #include "dynalist/solve/component_modes.hpp"
 
@@ -38,6 +39,6 @@ void print_updates(Listing& out, const model::ComponentModel& c);
 void print_segment1(Listing& out, const Segment1Printout& what, const PrintFlags& flags);
 // {"ntype": 1, "segment": 1, "component", "nu", "ncon", "nfree", "cdf_tape"} plus modes_json(...)
 // and "mdf_tape" when solved, or "eigenproblem": "bypassed".
-nlohmann::json segment1_json(const Segment1Printout& what);
+JsonObject segment1_json(const Segment1Printout& what);
 
 }  // namespace dynalist::report

@@ -2,9 +2,11 @@
 // indentation: random documents are compared with dump itself.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -20,16 +22,22 @@ using Json = nlohmann::json;
 
 std::string dumped(const Json& j, int indent) { return j.dump(indent, ' ', false, Json::error_handler_t::replace); }
 
-std::string written(const Json& j, int indent, std::size_t* pieces = nullptr) {
+// What a writer hands its sink, joined; pieces counts the sink's calls.
+template <class Write>
+std::string joined(Write write, std::size_t* pieces = nullptr) {
   std::string text;
   std::size_t count = 0;
-  write_json_text(j, indent, [&](std::string_view piece) {
+  write([&](std::string_view piece) {
     EXPECT_FALSE(piece.empty());
     text.append(piece);
     ++count;
   });
   if (pieces) *pieces = count;
   return text;
+}
+
+std::string written(const Json& j, int indent, std::size_t* pieces = nullptr, unsigned depth = 0) {
+  return joined([&](const JsonSink& sink) { write_json_text(j, indent, sink, depth); }, pieces);
 }
 
 // Keys and strings: plain ASCII, escapes, control characters, UTF-8 and invalid bytes.
@@ -117,6 +125,97 @@ TEST(JsonText, ALargeDocumentComesInPiecesThatJoinToDump) {
   const std::string text = written(j, 2, &pieces);
   EXPECT_EQ(text, dumped(j, 2));
   EXPECT_GT(pieces, 10u);
+}
+
+// Columns of random complex numbers (NaN and infinities among them, written null), some empty.
+std::vector<CVec> random_columns(std::mt19937& rng, int count, int max_rows) {
+  std::uniform_int_distribution<int> rows(0, max_rows);
+  std::vector<CVec> columns;
+  for (int k = 0; k < count; ++k) {
+    CVec v(rows(rng));
+    for (Eigen::Index i = 0; i < v.size(); ++i) v(i) = cplx(random_double(rng), random_double(rng));
+    columns.push_back(v);
+  }
+  return columns;
+}
+
+Json tree_of(const std::vector<CVec>& columns) {
+  Json all = Json::array();
+  for (const CVec& v : columns) {
+    Json column = Json::array();
+    for (Eigen::Index i = 0; i < v.size(); ++i) column.push_back({v(i).real(), v(i).imag()});
+    all.push_back(column);
+  }
+  return all;
+}
+
+std::string columns_text(const std::vector<CVec>& columns, int indent, unsigned depth, std::size_t* pieces = nullptr) {
+  const auto column = [&](Eigen::Index k) { return columns[static_cast<std::size_t>(k)]; };
+  return joined(
+      [&](const JsonSink& sink) {
+        write_complex_columns(static_cast<Eigen::Index>(columns.size()), column, indent, sink, depth);
+      },
+      pieces);
+}
+
+TEST(JsonText, ComplexColumnsAreTheTextOfTheirTree) {
+  std::mt19937 rng(22);
+  for (int trial = 0; trial < 200; ++trial) {
+    const std::vector<CVec> columns = random_columns(rng, trial % 4, 5);
+    const Json tree = tree_of(columns);
+    for (int indent : {-1, 0, 2, 4})
+      for (unsigned depth : {0U, 1U, 3U})
+        ASSERT_EQ(columns_text(columns, indent, depth), written(tree, indent, nullptr, depth))
+            << "trial " << trial << " indent " << indent << " depth " << depth;
+  }
+  EXPECT_EQ(columns_text({}, 2, 1), "[]");
+  EXPECT_EQ(columns_text({CVec()}, -1, 0), "[[]]");
+  EXPECT_EQ(columns_text({CVec::Constant(1, cplx(1.0, -0.0))}, -1, 0), "[[[1.0,-0.0]]]");
+}
+
+TEST(JsonText, ManyComplexColumnsComeInPieces) {
+  std::mt19937 rng(23);
+  const std::vector<CVec> columns = random_columns(rng, 40, 300);
+  std::size_t pieces = 0;
+  EXPECT_EQ(columns_text(columns, 2, 2, &pieces), written(tree_of(columns), 2, nullptr, 2));
+  EXPECT_GT(pieces, 5u);
+}
+
+// An object whose members are partly written as text: the text of the whole tree, the members in
+// key order wherever the text members fall among the others.
+TEST(JsonText, TextMembersFallInKeyOrder) {
+  std::mt19937 rng(24);
+  for (int trial = 0; trial < 300; ++trial) {
+    Json whole = Json::object();
+    for (int n = static_cast<int>(rng() % 6); n > 0; --n) whole[random_string(rng)] = random_value(rng, 2);
+    JsonObject object;
+    for (const auto& [key, value] : whole.items()) {
+      if (rng() % 2) {
+        object.tree[key] = value;
+      } else {
+        object.text.push_back({key, [value = Json(value)](const JsonSink& sink, int indent, unsigned depth) {
+                                 write_json_text(value, indent, sink, depth);
+                               }});
+      }
+    }
+    std::shuffle(object.text.begin(), object.text.end(), rng);
+    for (int indent : {-1, 0, 2})
+      for (unsigned depth : {0U, 2U}) {
+        const std::string text = joined([&](const JsonSink& sink) { write_json_text(object, indent, sink, depth); });
+        ASSERT_EQ(text, written(whole, indent, nullptr, depth)) << "trial " << trial << " indent " << indent;
+      }
+  }
+}
+
+TEST(JsonText, AKeyGivenTwiceOrATreeThatIsNoObjectIsRefused) {
+  const auto write = [](const JsonObject& object) {
+    joined([&](const JsonSink& sink) { write_json_text(object, 2, sink); });
+  };
+  JsonObject twice;
+  twice.tree["a"] = 1;
+  twice.text.push_back({"a", [](const JsonSink& sink, int, unsigned) { sink("2"); }});
+  EXPECT_THROW(write(twice), std::logic_error);
+  EXPECT_THROW(write(JsonObject{Json::array(), {}}), std::logic_error);
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include "dynalist/report/json_modes.hpp"
 #include "dynalist/report/modes_listing.hpp"
 #include "dynalist/report/segment1_listing.hpp"
+#include "support/json_object.hpp"
 
 using namespace dynalist;
 using namespace dynalist::report;
@@ -185,7 +186,7 @@ TEST(Segment1Listing, BypassedComponentAndUpdates) {
 TEST(JsonModes, FieldsInPrintedOrderAndScaling) {
   auto c = oscillator();
   auto modes = solve::solve_component(c);
-  nlohmann::json j = modes_json(modes.eigen, modes.u_vectors, &modes.p_vectors);
+  nlohmann::json j = dynalist::testing::parsed(modes_json(modes.eigen, modes.u_vectors, &modes.p_vectors));
   ASSERT_EQ(j["eigenvalues"].size(), 2u);
   EXPECT_DOUBLE_EQ(j["eigenvalues"][0][1].get<double>(), modes.eigen.modes.eigenvalues(0).imag());
   EXPECT_LT(j["eigenvalues"][0][1].get<double>(), 0.0);
@@ -221,7 +222,7 @@ TEST(Segment1Listing, AppendixCOrderThenTheCaseJson) {
   what.component = &c;
   what.modes = &modes;
   what.latest_tape = 11;
-  nlohmann::json j = segment1_json(what);
+  nlohmann::json j = dynalist::testing::parsed(segment1_json(what));
   EXPECT_EQ(j.at("ntype"), 1);
   EXPECT_EQ(j.at("component"), "1.00");
   EXPECT_EQ(j.at("nfree"), 1);
@@ -229,7 +230,7 @@ TEST(Segment1Listing, AppendixCOrderThenTheCaseJson) {
   EXPECT_EQ(j.at("mdf_tape"), 12);
   EXPECT_EQ(j.at("eigenvalues").size(), 2u);
   what.modes = nullptr;
-  j = segment1_json(what);
+  j = dynalist::testing::parsed(segment1_json(what));
   EXPECT_EQ(j.at("eigenproblem"), "bypassed");
   EXPECT_FALSE(j.contains("mdf_tape"));
 }

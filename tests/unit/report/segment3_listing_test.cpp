@@ -6,6 +6,7 @@
 #include "dynalist/report/json_system.hpp"
 #include "dynalist/report/segment2_listing.hpp"
 #include "dynalist/report/segment3_listing.hpp"
+#include "support/json_object.hpp"
 #include "unit/solve/sp1_models.hpp"
 
 namespace dynalist::report {
@@ -121,7 +122,7 @@ TEST(Segment3Listing, ConstraintMatrixAndModes) {
 
 TEST(SystemJson, ComponentsAndComplexModes) {
   const Sp1 sp;
-  const nlohmann::json j = system_json(sp.summary, sp.modes);
+  const nlohmann::json j = dynalist::testing::parsed(system_json(sp.summary, sp.modes));
   EXPECT_EQ(j["components"], nlohmann::json({"2.00", "1.00", "2.00"}));
   EXPECT_EQ(j["dependent_p"], nlohmann::json({1, 2, 13, 14}));
   EXPECT_EQ(j["ncolt"], 32);
