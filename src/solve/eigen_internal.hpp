@@ -72,7 +72,5 @@ EigenResult solve_real_lapack(const Mat& E, const Mat& F, const std::string& sub
 EigenResult solve_complex_lapack(const CMat& E, const CMat& F, const std::string& subject, const EigenOptions& options);
 // The Schur form of E^-1 F as solve_real_lapack keeps it, for a system the Eigen backend solved.
 std::shared_ptr<RealSchurForm> real_schur_form(const Mat& E, const Mat& F, const std::string& subject);
-// C = A^T B (plain transpose) by BLAS.
-CMat transpose_times(const CMat& a, const CMat& b);
 
 }  // namespace dynalist::solve::detail

@@ -1,19 +1,14 @@
 // The LAPACK backend of solve_real/solve_complex (the large systems), the only file of the eigen
-// module that includes LAPACKE and CBLAS: getrf/gecon/getrs for E (E = blockdiag(I, M) factors
+// module that calls LAPACK and BLAS (blas.hpp): getrf/gecon/getrs for E (E = blockdiag(I, M) factors
 // only M); for a real D dgeev's own steps (dgebal, dgehrd, dorghr, dhseqr, dtrevc3, dgebak) so that
 // the Schur form on the way is kept for the near-defective blocks; zgeev for a complex D; BLAS gemm
 // for the check chi^T F psi. Every O(n^3) step runs at BLAS speed; nothing is inverted densely.
-#include <complex>
-#define lapack_complex_float std::complex<float>
-#define lapack_complex_double std::complex<double>
-#include <cblas.h>
-#include <lapacke.h>
-
 #include <limits>
 #include <memory>
 #include <type_traits>
 #include <vector>
 
+#include "blas.hpp"
 #include "eigen_internal.hpp"
 
 // LAPACK's blocked eigenvector routine (3.6.1 on; what dgeev calls), which LAPACKE does not wrap.
@@ -27,8 +22,6 @@ static_assert(std::is_same_v<lapack_int, int>, "RealSchurForm stores LAPACK inte
 
 namespace detail {
 namespace {
-
-lapack_int to_int(Eigen::Index v) { return static_cast<lapack_int>(v); }
 
 void check_info(lapack_int info, const char* routine, const std::string& subject) {
   if (info < 0)
@@ -50,30 +43,6 @@ lapack_int getrs(char t, lapack_int n, lapack_int m, const double* a, const lapa
 lapack_int getrs(char t, lapack_int n, lapack_int m, const cplx* a, const lapack_int* p, cplx* b, lapack_int ldb) {
   return LAPACKE_zgetrs(LAPACK_COL_MAJOR, t, n, m, a, n, p, b, ldb);
 }
-// C = op(A) B, op = transpose or not, into c with leading dimension ldc.
-template <class Scalar>
-void gemm(bool transpose_a, const Eigen::Ref<const Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>>& a,
-          const Eigen::Ref<const Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>>& b, Scalar* c, lapack_int ldc) {
-  const lapack_int rows = to_int(transpose_a ? a.cols() : a.rows()), inner = to_int(transpose_a ? a.rows() : a.cols());
-  const CBLAS_TRANSPOSE op = transpose_a ? CblasTrans : CblasNoTrans;
-  if constexpr (std::is_same_v<Scalar, double>) {
-    cblas_dgemm(CblasColMajor, op, CblasNoTrans, rows, to_int(b.cols()), inner, 1.0, a.data(), to_int(a.outerStride()),
-                b.data(), to_int(b.outerStride()), 0.0, c, ldc);
-  } else {
-    const cplx one(1, 0), zero(0, 0);
-    cblas_zgemm(CblasColMajor, op, CblasNoTrans, rows, to_int(b.cols()), inner, &one, a.data(), to_int(a.outerStride()),
-                b.data(), to_int(b.outerStride()), &zero, c, ldc);
-  }
-}
-// c = op(A) B, c resized (its storage kept when its size is).
-template <class Scalar>
-void gemm(bool transpose_a, const Eigen::Ref<const Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>>& a,
-          const Eigen::Ref<const Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>>& b,
-          Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>& c) {
-  c.resize(transpose_a ? a.cols() : a.rows(), b.cols());
-  gemm<Scalar>(transpose_a, a, b, c.data(), to_int(c.rows()));
-}
-
 // E = blockdiag(I, M) with M (all of E without the identity block) LU-factored; E is singular to
 // working precision when getrf meets a zero pivot or rcond_1(M) < eps. Solves act on the trailing rows.
 template <class Scalar>
@@ -103,17 +72,15 @@ class LapackPencil final : public PencilOps<Eigen::Matrix<Scalar, Eigen::Dynamic
   }
   void solve_transposed(MatS& x) const override { solve('T', x); }
   // With F's first h rows [0 I] exactly (the first-order form's q' = q'), F psi's first h rows are
-  // psi's last h, copied, and only F's last rows multiply: the same numbers as the whole product.
+  // psi's last h, copied, and only F's last rows multiply: the same numbers as the whole product,
+  // which any other F takes.
   void check_product(const MatS& chi, Eigen::Ref<const MatS> psi, MatS& x) const override {
-    const Eigen::Index n = f_.rows();
-    if (f_shifts_) {
-      product_.resize(n, psi.cols());
-      product_.topRows(h_) = psi.bottomRows(h_);
-      gemm<Scalar>(false, f_.bottomRows(n - h_), psi, product_.data() + h_, to_int(n));
-    } else {
-      gemm<Scalar>(false, f_, psi, product_);
-    }
-    gemm<Scalar>(true, chi, product_, x);
+    const Eigen::Index n = f_.rows(), top = f_shifts_ ? h_ : 0;
+    product_.resize(n, psi.cols());
+    product_.topRows(top) = psi.bottomRows(top);
+    gemm<MatS>(Op::none, f_.bottomRows(n - top), Op::none, psi, 0.0, product_.bottomRows(n - top));
+    x.resize(chi.cols(), psi.cols());
+    gemm<MatS>(Op::transpose, chi, Op::none, product_, 0.0, x);
   }
   // Hands M's factors on (the pencil cannot solve afterwards).
   void release_factors(RealSchurForm& s) {
@@ -179,12 +146,6 @@ std::shared_ptr<RealSchurForm> schur_of_pencil(const LapackPencil<double>& penci
 }
 
 }  // namespace
-
-CMat transpose_times(const CMat& a, const CMat& b) {
-  CMat c;
-  gemm<cplx>(true, a, b, c);
-  return c;
-}
 
 EigenResult solve_real_lapack(const Mat& E, const Mat& F, const std::string& subject, const EigenOptions& options) {
   check_pencil(E, F, subject);

@@ -10,11 +10,6 @@
 // all backward stable, with no vector inverted; the state forcing E^-1 g enters as (W E^-1) g.
 #include "dynalist/solve/modal_blocks.hpp"
 
-#define lapack_complex_float std::complex<float>
-#define lapack_complex_double std::complex<double>
-#include <cblas.h>
-#include <lapacke.h>
-
 #include <Eigen/LU>
 #include <Eigen/SparseCore>
 #include <algorithm>
@@ -28,11 +23,16 @@
 
 #include "dynalist/core/error.hpp"
 #include "dynalist/core/format.hpp"
+#include "blas.hpp"
 #include "eigen_internal.hpp"
 #include "schur_reorder.hpp"
 
 namespace dynalist::solve {
 namespace {
+
+using detail::gemm;
+using detail::Op;
+using detail::to_int;
 
 // The clusters of two or more modes that hold an ill-conditioned seed: single-link over ALL modes
 // (equal_eigenvalue_clusters, modes ordered by |lambda|) closer than radius relative to the larger
@@ -49,8 +49,6 @@ std::vector<std::vector<int>> clusters_of(const CVec& lam, const std::vector<cha
   }
   return out;
 }
-
-lapack_int to_int(Eigen::Index v) { return static_cast<lapack_int>(v); }
 
 // A complex D's Schur form (zgees). The reordering and the Sylvester routines below have a real and
 // a complex version behind one name, so the cluster steps are written once: a real D keeps its real
@@ -70,19 +68,6 @@ lapack_int trsyl(lapack_int m, lapack_int rest, const cplx* t11, const cplx* t22
                  double* scale) {
   return LAPACKE_ztrsyl3(LAPACK_COL_MAJOR, 'N', 'N', -1, m, rest, t11, ldt, t22, ldt, c, m, scale);
 }
-// c += a op(b) with op(b) = b^H (adjoint) or b, all column-major with their leading dimensions.
-void add_product(lapack_int rows, lapack_int cols, lapack_int inner, const double* a, lapack_int lda, const double* b,
-                 lapack_int ldb, bool adjoint, double* c, lapack_int ldc) {
-  cblas_dgemm(CblasColMajor, CblasNoTrans, adjoint ? CblasTrans : CblasNoTrans, rows, cols, inner, 1.0, a, lda, b, ldb,
-              1.0, c, ldc);
-}
-void add_product(lapack_int rows, lapack_int cols, lapack_int inner, const cplx* a, lapack_int lda, const cplx* b,
-                 lapack_int ldb, bool adjoint, cplx* c, lapack_int ldc) {
-  const cplx one(1, 0);
-  cblas_zgemm(CblasColMajor, CblasNoTrans, adjoint ? CblasConjTrans : CblasNoTrans, rows, cols, inner, &one, a, lda, b,
-              ldb, &one, c, ldc);
-}
-
 // The complex Schur form of D (B = I), computed once for all clusters.
 struct ComplexSchur {
   CMat t, q;
@@ -227,12 +212,12 @@ SchurBlock<MatT> schur_block(const SchurSource<MatT>& schur, ReorderedSchur<MatT
   out.b = t.block(s, s, k, k);
   // V = Q [Y; I; 0] and conj(W^T) = Q [0  I  X]^H (before the balancing), by BLAS gemm.
   out.v = q.middleCols(s, k);
-  if (s > 0) add_product(n, k, s, q.data(), n, y.data(), s, false, out.v.data(), n);
+  if (s > 0) gemm<MatT>(Op::none, q.leftCols(s), Op::none, y, 1.0, out.v);
   schur.balance_right(out.v);
   // Z^T = E^-T W^T = E^-T B^-T conj(Q) [0  I  X]^T.
   MatT zt = q.middleCols(s, k);
   if (rest > 0)
-    add_product(n, k, rest, q.data() + static_cast<std::ptrdiff_t>(s + k) * n, n, x.data(), k, true, zt.data(), n);
+    gemm<MatT>(Op::none, q.middleCols(s + k, rest), Op::adjoint, x, 1.0, zt);
   if constexpr (!std::is_same_v<MatT, Mat>) zt = zt.conjugate().eval();
   schur.balance_left(zt);
   schur.solve_e_transposed(zt);
@@ -366,7 +351,8 @@ void blocks_from_schur(const SchurSource<MatT>& schur, MatT t, MatT q, const std
 
 Vec eigenvalue_conditions(const CMat& E, const ModalBasis& basis) {
   // w = E^T chi: the left eigenvectors of D = E^-1 F (one BLAS gemm; a_k = w_k^T psi_k is then O(n)).
-  const CMat w = detail::transpose_times(E, basis.left);
+  CMat w(E.cols(), basis.left.cols());
+  gemm<CMat>(Op::transpose, E, Op::none, basis.left, 0.0, w);
   Vec kappa(basis.eigenvalues.size());
   for (Eigen::Index k = 0; k < kappa.size(); ++k) {
     const cplx a = w.col(k).transpose() * basis.right.col(k);

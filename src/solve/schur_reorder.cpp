@@ -7,22 +7,16 @@
 // last row, until the batch reaches the rows in place.
 #include "schur_reorder.hpp"
 
-#include <complex>
-#define lapack_complex_float std::complex<float>
-#define lapack_complex_double std::complex<double>
-#include <cblas.h>
-#include <lapacke.h>
-
 #include <algorithm>
 #include <numeric>
 #include <type_traits>
+
+#include "blas.hpp"
 
 namespace dynalist::solve::detail {
 namespace {
 
 using Index = Eigen::Index;
-
-lapack_int to_int(Index v) { return static_cast<lapack_int>(v); }
 
 // The rows of the diagonal block that starts at row k: 2 for a real conjugate pair (a non-zero
 // subdiagonal entry), else 1.
@@ -49,19 +43,6 @@ lapack_int trexc(CMat& tw, CMat& z, Index ifst, Index& ilst, Vec&) {
   return LAPACKE_ztrexc_work(LAPACK_COL_MAJOR, 'V', n, tw.data(), n, z.data(), n, to_int(ifst) + 1, to_int(ilst) + 1);
 }
 
-// c = op(a) b with op(a) = a^H (adjoint) or a; c has leading dimension ldc.
-void gemm(bool adjoint, Index rows, Index cols, Index inner, const double* a, Index lda, const double* b, Index ldb,
-          double* c, Index ldc) {
-  cblas_dgemm(CblasColMajor, adjoint ? CblasTrans : CblasNoTrans, CblasNoTrans, to_int(rows), to_int(cols),
-              to_int(inner), 1.0, a, to_int(lda), b, to_int(ldb), 0.0, c, to_int(ldc));
-}
-void gemm(bool adjoint, Index rows, Index cols, Index inner, const cplx* a, Index lda, const cplx* b, Index ldb,
-          cplx* c, Index ldc) {
-  const cplx one(1, 0), zero(0, 0);
-  cblas_zgemm(CblasColMajor, adjoint ? CblasConjTrans : CblasNoTrans, CblasNoTrans, to_int(rows), to_int(cols),
-              to_int(inner), &one, a, to_int(lda), b, to_int(ldb), &zero, c, to_int(ldc));
-}
-
 // The window's transformation z applied to the rest: T's window rows right of the window become
 // z^H T, T's window columns above it T z, Q's window columns Q z; the window itself is tw.
 template <class MatT>
@@ -70,14 +51,14 @@ void apply_window(MatT& t, MatT& q, Index lo, const MatT& tw, const MatT& z) {
   t.block(lo, lo, nw, nw) = tw;
   if (end < n) {
     const MatT right = t.block(lo, end, nw, n - end);
-    gemm(true, nw, n - end, nw, z.data(), nw, right.data(), nw, &t(lo, end), n);
+    gemm<MatT>(Op::adjoint, z, Op::none, right, 0.0, t.block(lo, end, nw, n - end));
   }
   if (lo > 0) {
     const MatT above = t.block(0, lo, lo, nw);
-    gemm(false, lo, nw, nw, above.data(), lo, z.data(), nw, &t(0, lo), n);
+    gemm<MatT>(Op::none, above, Op::none, z, 0.0, t.block(0, lo, lo, nw));
   }
   const MatT columns = q.middleCols(lo, nw);
-  gemm(false, q.rows(), nw, nw, columns.data(), q.rows(), z.data(), nw, &q(0, lo), q.rows());
+  gemm<MatT>(Op::none, columns, Op::none, z, 0.0, q.middleCols(lo, nw));
 }
 
 }  // namespace
