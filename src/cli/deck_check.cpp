@@ -72,9 +72,9 @@ void check_deck(const deck::Deck& deck, const Options& options, datafile::FileSy
   int mdf_modes = -1;  // -1: unknown
   if (have_mdf) {
     try {
-      const solve::ModalData md = tapes.read_mdf();
-      mdf_nu = md.nu;
-      mdf_modes = static_cast<int>(md.eigenvalues.size());
+      const std::shared_ptr<const solve::ModalData> md = tapes.read_mdf();
+      mdf_nu = md->nu;
+      mdf_modes = static_cast<int>(md->eigenvalues.size());
     } catch (const DataFileError&) {
     }
   }

@@ -47,6 +47,8 @@ void run_cases(RunContext& ctx, const std::function<void()>& after_case) {
     if (ctx.options.strict_limits) check_legacy_limits(c);
     if (c.ntype == 1 && c.group) check_memory(segment1_memory(*c.group), memory_limit(ctx.options.max_memory));
     if (c.ntype < 1 || c.ntype > 4) return;  // NTYPE=5: normal termination
+    // Only Segment 4 reads TAPE12: any other case gets the memory of the M.D.F. content kept in memory.
+    if (c.ntype != 4) ctx.tapes.forget_mdf();
     try {
       switch (c.ntype) {
         case 1: {

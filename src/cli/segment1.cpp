@@ -48,9 +48,9 @@ void run_segment1(RunContext& ctx, const deck::Case& c) {
   // Tapes: the C.D.F. alternates; an M.D.F. is written whenever an eigenproblem is solved.
   int latest = ctx.tapes.write_cdf(cdf);
   if (modes) {
-    solve::ModalData mdf = solve::component_modal_data(component, *modes);
-    mdf.title = ctx.deck.title;
-    ctx.tapes.write_mdf(mdf);
+    auto mdf = std::make_shared<solve::ModalData>(solve::component_modal_data(component, *modes));
+    mdf->title = ctx.deck.title;
+    ctx.tapes.write_mdf(std::move(mdf));
   }
 
   report::Segment1Printout printed;

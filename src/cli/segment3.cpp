@@ -60,14 +60,15 @@ void run_sparse(RunContext& ctx, const deck::Case& c, const request::SynRequest&
   md.eigenvalues = CVec(0);
   md.u_vectors = CMat(md.nu, 0);
   md.force_projection = CMat(0, md.nu);
+  const int nu = md.nu;
   time.emplace(stage_times(), "M.D.F.");
-  ctx.tapes.write_mdf(md);
+  ctx.tapes.write_mdf(std::make_shared<const solve::ModalData>(std::move(md)));
 
   time.emplace(stage_times(), "listing");
-  const report::SystemSummary summary = summary_of(syn, md.nu);
+  const report::SystemSummary summary = summary_of(syn, nu);
   ctx.listing.blank();
   ctx.listing.line(" " + ctx.deck.title);
-  report::print_segment3_sparse(ctx.listing, summary, solve::constraint_matrix(syn.input, md.nu), sizes, table,
+  report::print_segment3_sparse(ctx.listing, summary, solve::constraint_matrix(syn.input, nu), sizes, table,
                                 print_flags(c.start));
 
   if (!ctx.json_cases.wanted()) return;
@@ -108,24 +109,23 @@ void run_segment3(RunContext& ctx, const deck::Case& c) {
   for (const auto& w : modes.eigen.warnings) ctx.diags.warn("system", w);
   modes.modal.title = ctx.deck.title;
   modes.modal.component_names = syn.names;
+  // The M.D.F. content stays in memory, shared with a Segment 4 of this run (which need not decode
+  // the tape); the listing and JSON read its u-vectors and blocks.
+  const auto md = std::make_shared<const solve::ModalData>(std::move(modes.modal));
   time.emplace(stage_times(), "M.D.F.");
-  ctx.tapes.write_mdf(modes.modal);
-  // The listing and JSON read the u-vectors and the blocks' modes and conditions alone.
-  modes.u_vectors = std::move(modes.modal.u_vectors);
-  modes.modal.force_projection = CMat();
-  for (solve::ModalBlock& b : modes.modal.blocks) b.matrix = b.u_basis = b.projection = CMat();
+  ctx.tapes.write_mdf(md);
 
   time.emplace(stage_times(), "listing");
   progress_stage(ctx, 3, "listing");
   const report::SystemSummary summary = summary_of(syn, nu);
   ctx.listing.blank();
   ctx.listing.line(" " + ctx.deck.title);
-  report::print_segment3(ctx.listing, summary, Mat(solve::constraint_matrix(syn.input, nu)), modes,
+  report::print_segment3(ctx.listing, summary, Mat(solve::constraint_matrix(syn.input, nu)), modes.eigen, *md,
                          print_flags(c.start));
 
   if (!ctx.json_cases.wanted()) return;
   time.emplace(stage_times(), "JSON");
-  report::JsonObject j = report::system_json(summary, modes);
+  report::JsonObject j = report::system_json(summary, modes.eigen, *md);
   j.tree["case"] = ctx.case_number;
   j.tree["ntype"] = 3;
   j.tree["mdf_tape"] = 12;

@@ -45,7 +45,8 @@ void draw_plots(RunContext& ctx, const deck::Case& c, const request::ShakeReques
 }  // namespace
 
 void run_segment4(RunContext& ctx, const deck::Case& c) {
-  solve::ModalData mdf = ctx.tapes.read_mdf();
+  const std::shared_ptr<const solve::ModalData> tape = ctx.tapes.read_mdf();
+  const solve::ModalData& mdf = *tape;
   request::ShakeRequest shake = request::shake_request(*c.group, c.wheelsets, mdf.nu);
   shake.request.method = ctx.options.response_method;
   if (ctx.options.strict_limits)

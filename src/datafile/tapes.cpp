@@ -78,25 +78,28 @@ int Tapes::write_cdf(const ComponentDataFile& cdf) {
 
 bool Tapes::has_mdf() { return fs_.exists(path(12)); }
 
-solve::ModalData Tapes::read_mdf() {
+std::shared_ptr<const solve::ModalData> Tapes::read_mdf() {
   const std::string p = path(12);
   if (!fs_.exists(p))
     throw DataFileError(p, "TAPE12 not found in " + shown_folder(folder_) +
                                ": run Segment 1 with NFREE > 0 or Segment 3 first, or place a saved M.D.F. as TAPE12 "
                                "in the tapes folder");
-  return decode_mdf(fs_.read(p), p);
+  if (written_mdf_) return written_mdf_;
+  return std::make_shared<const solve::ModalData>(decode_mdf(fs_.read(p), p));
 }
 
-void Tapes::write_mdf(const solve::ModalData& mdf) {
+void Tapes::write_mdf(std::shared_ptr<const solve::ModalData> mdf) {
+  written_mdf_.reset();  // the tape is about to change: a failed write must not leave the old content
   const std::string p = path(12);
   std::vector<unsigned char> bytes;
   try {
-    bytes = encode(mdf);
+    bytes = encode(*mdf);
   } catch (const DataFileError& e) {
     throw DataFileError(p, e.what());
   }
   if (!folder_.empty()) fs_.create_folder(folder_);
   fs_.write_atomic_owned(p, std::move(bytes));
+  written_mdf_ = std::move(mdf);
 }
 
 void Tapes::lock(FolderUse use) {

@@ -7,8 +7,8 @@
 
 namespace dynalist::report {
 
-JsonObject system_json(const SystemSummary& s, const solve::SystemModes& modes) {
-  JsonObject object = modes_json(modes.eigen, modes.u_vectors);
+JsonObject system_json(const SystemSummary& s, const solve::EigenResult& eigen, const solve::ModalData& modal) {
+  JsonObject object = modes_json(eigen, modal.u_vectors);
   nlohmann::json& j = object.tree;
   j["segment"] = 3;
   nlohmann::json names = nlohmann::json::array();
@@ -16,13 +16,13 @@ JsonObject system_json(const SystemSummary& s, const solve::SystemModes& modes) 
   j["components"] = names;
   j["nrowg"] = s.nrowg;
   j["nu"] = s.nu;
-  j["ncolt"] = modes.eigen.modes.eigenvalues.size();
+  j["ncolt"] = eigen.modes.eigenvalues.size();
   nlohmann::json dep = nlohmann::json::array();
   for (int p : s.kdep) dep.push_back(p + 1);
   j["dependent_p"] = dep;
-  j["truncated"] = modes.modal.truncated;
-  const CVec& values = modes.eigen.modes.eigenvalues;
-  const auto summary = summarize_modes(values, modes.u_vectors);
+  j["truncated"] = modal.truncated;
+  const CVec& values = eigen.modes.eigenvalues;
+  const auto summary = summarize_modes(values, modal.u_vectors);
   nlohmann::json rows = nlohmann::json::array();
   int row = 0;
   for (const auto& group : table_groups(values, TableRows::per_pair)) {
@@ -36,7 +36,7 @@ JsonObject system_json(const SystemSummary& s, const solve::SystemModes& modes) 
   }
   j["complex_modes"] = rows;
   nlohmann::json blocks = nlohmann::json::array();
-  for (const solve::ModalBlock& b : modes.modal.blocks) {
+  for (const solve::ModalBlock& b : modal.blocks) {
     nlohmann::json members = nlohmann::json::array();
     for (int k : b.modes) members.push_back(k + 1);
     blocks.push_back({{"modes", members}, {"condition", b.condition}});

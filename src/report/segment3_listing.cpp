@@ -102,17 +102,17 @@ void print_near_defective_blocks(Listing& out, const std::vector<solve::ModalBlo
 
 }  // namespace
 
-void print_segment3(Listing& out, const SystemSummary& s, const Mat& g, const solve::SystemModes& modes,
-                    const PrintFlags& flags) {
+void print_segment3(Listing& out, const SystemSummary& s, const Mat& g, const solve::EigenResult& eigen,
+                    const solve::ModalData& modal, const PrintFlags& flags) {
   print_system_summary(out, s);
   print_constraint_matrix(out, g, flags);
   ModesListing ml;
   ml.subject = "SYSTEM";
-  ml.eigen = &modes.eigen;
-  ml.u_vectors = &modes.u_vectors;
+  ml.eigen = &eigen;
+  ml.u_vectors = &modal.u_vectors;
   ml.rows = TableRows::per_pair;
   print_modes(out, ml, flags);
-  print_near_defective_blocks(out, modes.modal.blocks);
+  print_near_defective_blocks(out, modal.blocks);
 }
 
 }  // namespace dynalist::report

@@ -3,6 +3,7 @@
 // Writes go to a temporary file that is renamed into place, so a crash never leaves a
 // half-written tape.
 #pragma once
+#include <memory>
 #include <string>
 
 #include "dynalist/datafile/file_system.hpp"
@@ -30,8 +31,14 @@ class Tapes {
   int write_cdf(const ComponentDataFile& cdf);
   bool has_mdf();
   // The M.D.F. on TAPE12; an absent tape is DataFileError(tape, "TAPE12 not found in DIR: ...").
-  solve::ModalData read_mdf();
-  void write_mdf(const solve::ModalData& mdf);
+  // The content this run wrote last, unless forgotten, is returned as it was given to write_mdf:
+  // a Segment 4 after the Segment 1 or 3 that wrote it does not decode the tape again (the same
+  // values: the file holds every double bit for bit, and a held write failure is still thrown).
+  std::shared_ptr<const solve::ModalData> read_mdf();
+  // Writes TAPE12 and keeps `mdf` for read_mdf until the next write or forget_mdf.
+  void write_mdf(std::shared_ptr<const solve::ModalData> mdf);
+  // Releases the content kept by write_mdf (a case that does not read TAPE12 needs its memory).
+  void forget_mdf() { written_mdf_.reset(); }
 
   // Takes the tapes folder for the run, as `use` says (flock on folder/.dynalist.lock, always the
   // real OS, whatever FileSystem is given); a second call is a no-op; released by the destructor.
@@ -55,6 +62,7 @@ class Tapes {
   FileSystem& fs_;
   int int_ = 10, noutt_ = 11;
   int lock_fd_ = -1;
+  std::shared_ptr<const solve::ModalData> written_mdf_;
 };
 
 }  // namespace dynalist::datafile

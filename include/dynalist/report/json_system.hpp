@@ -11,8 +11,9 @@ namespace dynalist::report {
 // modes_json(...) plus {"segment": 3, "components": ["2.00", ...], "nrowg", "nu", "ncolt",
 // "dependent_p" (1-based), "truncated", "complex_modes": [{"number", "eigenvalue", "magnitude",
 // "frequency_hz", "damping_ratio", "principal_u" (1-based)}]} with one complex mode per
-// conjugate pair, as the eigenvalue table prints them.
-JsonObject system_json(const SystemSummary& s, const solve::SystemModes& modes);
+// conjugate pair, as the eigenvalue table prints them. As print_segment3: the modes are eigen's, the
+// u-vectors and blocks the M.D.F. content's.
+JsonObject system_json(const SystemSummary& s, const solve::EigenResult& eigen, const solve::ModalData& modal);
 
 // --system-method sparse: {"segment": 3, "system_method": "sparse", "components", "nrowg", "nu",
 // "nctots", "dof", "nnz": {"stiffness", "damping", "mass"}, "ncolt": 0 (no modes on the M.D.F.),

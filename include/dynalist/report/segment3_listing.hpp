@@ -41,7 +41,8 @@ struct LeastDampedTable {
 void print_segment3_sparse(Listing& out, const SystemSummary& s, const SpMat& g, const SparseSystemSizes& sizes,
                            const LeastDampedTable& table, const PrintFlags& flags);
 // Summary, G, then eigenvectors, trace, orthogonality and the per-pair eigenvalue table.
-void print_segment3(Listing& out, const SystemSummary& s, const Mat& g, const solve::SystemModes& modes,
-                    const PrintFlags& flags);
+// The eigen summary and modes are eigen's; the u-vectors and near-defective blocks the M.D.F. content's.
+void print_segment3(Listing& out, const SystemSummary& s, const Mat& g, const solve::EigenResult& eigen,
+                    const solve::ModalData& modal, const PrintFlags& flags);
 
 }  // namespace dynalist::report

@@ -140,11 +140,26 @@ TEST(Tapes, ModalDataFileOnTapeTwelve) {
   EXPECT_EQ(testing::refusal([&] { (void)tapes.read_mdf(); }),
             "TAPE12 not found in run: run Segment 1 with NFREE > 0 or Segment 3 first, or place a saved M.D.F. as "
             "TAPE12 in the tapes folder");
-  tapes.write_mdf(testing::sample_mdf());
+  const auto written = std::make_shared<const solve::ModalData>(testing::sample_mdf());
+  tapes.write_mdf(written);
   EXPECT_TRUE(tapes.has_mdf());
   EXPECT_EQ(fs.files.count("run/TAPE12"), 1U);
-  testing::expect_bit_equal(tapes.read_mdf(), testing::sample_mdf());
+  // The run's own write is read back as given, without decoding; once forgotten, from the tape,
+  // with the same bits.
+  EXPECT_EQ(tapes.read_mdf().get(), written.get());
+  tapes.forget_mdf();
+  const auto decoded = tapes.read_mdf();
+  EXPECT_NE(decoded.get(), written.get());
+  testing::expect_bit_equal(*decoded, testing::sample_mdf());
   EXPECT_EQ(tapes.input_tape(), 10);  // TAPE12 does not move INT
+  // A write that fails leaves the tape as it was and keeps nothing: the next read decodes the tape.
+  tapes.write_mdf(written);
+  auto bad = std::make_shared<solve::ModalData>(testing::sample_mdf());
+  bad->u_vectors = CMat::Zero(bad->nu + 1, bad->eigenvalues.size());
+  EXPECT_THROW(tapes.write_mdf(bad), DataFileError);
+  const auto after = tapes.read_mdf();
+  EXPECT_NE(after.get(), written.get());
+  testing::expect_bit_equal(*after, testing::sample_mdf());
   // A C.D.F. where the M.D.F. belongs is refused by kind, naming the tape.
   fs.files["run/TAPE12"] = encode(one_component(1.0));
   try {
@@ -177,7 +192,7 @@ TEST(Tapes, RealFilesAndRestartFromASavedTape) {
     Tapes tapes(folder, *fs);
     tapes.lock(kWrites);
     EXPECT_EQ(tapes.write_cdf(testing::sample_cdf()), 11);
-    tapes.write_mdf(testing::sample_mdf());
+    tapes.write_mdf(std::make_shared<const solve::ModalData>(testing::sample_mdf()));
   }
   EXPECT_TRUE(std::filesystem::exists(folder + "/TAPE11"));
   EXPECT_FALSE(std::filesystem::exists(folder + "/TAPE11.tmp"));

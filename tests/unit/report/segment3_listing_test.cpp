@@ -92,7 +92,7 @@ TEST(Segment3Listing, ConstraintMatrixAndModes) {
   const Sp1 sp;
   std::ostringstream os;
   Listing out(os);
-  print_segment3(out, sp.summary, sp.in.g, sp.modes, PrintFlags{});
+  print_segment3(out, sp.summary, sp.in.g, sp.modes.eigen, sp.modes.modal, PrintFlags{});
   const std::string text = os.str();
   const auto lines = lines_of(text);
   EXPECT_NE(text.find(" THE CONSTRAINT MATRIX (G) LISTED BY ROWS."), std::string::npos);
@@ -116,13 +116,13 @@ TEST(Segment3Listing, ConstraintMatrixAndModes) {
   Listing q(quiet);
   PrintFlags flags;
   flags.imatx = 1;
-  print_segment3(q, sp.summary, sp.in.g, sp.modes, flags);
+  print_segment3(q, sp.summary, sp.in.g, sp.modes.eigen, sp.modes.modal, flags);
   EXPECT_EQ(quiet.str().find("THE CONSTRAINT MATRIX"), std::string::npos);
 }
 
 TEST(SystemJson, ComponentsAndComplexModes) {
   const Sp1 sp;
-  const nlohmann::json j = dynalist::testing::parsed(system_json(sp.summary, sp.modes));
+  const nlohmann::json j = dynalist::testing::parsed(system_json(sp.summary, sp.modes.eigen, sp.modes.modal));
   EXPECT_EQ(j["components"], nlohmann::json({"2.00", "1.00", "2.00"}));
   EXPECT_EQ(j["dependent_p"], nlohmann::json({1, 2, 13, 14}));
   EXPECT_EQ(j["ncolt"], 32);
