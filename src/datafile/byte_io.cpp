@@ -126,12 +126,23 @@ int ByteReader::count(const char* what) {
 void ByteReader::finite_doubles(double* v, std::size_t count, const std::string& what) {
   if constexpr (std::endian::native == std::endian::little) {
     need(count * sizeof(double), what.c_str());
-    if (count > 0) std::memcpy(v, data_ + pos_, count * sizeof(double));
-    for (std::size_t k = 0; k < count; ++k)
-      if (!std::isfinite(v[k])) fail("non-finite value in " + what);
+    if (v) {
+      if (count > 0) std::memcpy(v, data_ + pos_, count * sizeof(double));
+      for (std::size_t k = 0; k < count; ++k)
+        if (!std::isfinite(v[k])) fail("non-finite value in " + what);
+    } else {
+      for (std::size_t k = 0; k < count; ++k) {
+        double x = 0;
+        std::memcpy(&x, data_ + pos_ + k * sizeof(double), sizeof x);
+        if (!std::isfinite(x)) fail("non-finite value in " + what);
+      }
+    }
     pos_ += count * sizeof(double);
   } else {
-    for (std::size_t k = 0; k < count; ++k) v[k] = f64(what.c_str());
+    for (std::size_t k = 0; k < count; ++k) {
+      const double x = f64(what.c_str());
+      if (v) v[k] = x;
+    }
   }
 }
 double ByteReader::f64(const char* what) {
@@ -167,6 +178,12 @@ CMat ByteReader::cmatrix(const std::string& what) {
   CMat m(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(cols));
   finite_doubles(reinterpret_cast<double*>(m.data()), 2 * static_cast<std::size_t>(m.size()), what);
   return m;
+}
+ByteReader::Shape ByteReader::skip_cmatrix(const std::string& what) {
+  const std::uint32_t rows = u32("matrix rows"), cols = u32("matrix columns");
+  need_elements(rows, cols, 16, what);
+  finite_doubles(nullptr, 2 * static_cast<std::size_t>(rows) * cols, what);
+  return {static_cast<long>(rows), static_cast<long>(cols)};
 }
 CVec ByteReader::cvector(const std::string& what) {
   const std::uint32_t n = u32("vector length");

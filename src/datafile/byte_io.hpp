@@ -53,6 +53,12 @@ class ByteReader {
   std::string string(const char* what);
   Mat matrix(const std::string& what);
   CMat cmatrix(const std::string& what);
+  // A complex matrix checked as cmatrix checks it, where it lies, and passed over: its shape
+  // alone (encode's read-back keeps nothing, and need not copy tens of megabytes to do so).
+  struct Shape {
+    long rows = 0, cols = 0;
+  };
+  Shape skip_cmatrix(const std::string& what);
   CVec cvector(const std::string& what);
   std::vector<double> doubles(const std::string& what);
   // A sparse matrix in two steps, so its dimensions can be checked before any allocation.
@@ -69,6 +75,7 @@ class ByteReader {
 
  private:
   void need(std::size_t n, const char* what);
+  // count doubles into v, each finite; v = nullptr: checked where they lie, nothing copied.
   void finite_doubles(double* v, std::size_t count, const std::string& what);
   // rows x cols elements of elem_size bytes must fit in what is left.
   void need_elements(std::uint64_t rows, std::uint64_t cols, std::size_t elem_size, const std::string& what);

@@ -35,6 +35,13 @@ void write_blocks(ByteWriter& w, const std::vector<solve::ModalBlock>& blocks) {
   }
 }
 
+// A dense complex matrix into `out` when the read keeps it, else only checked where it lies.
+ByteReader::Shape dense(ByteReader& r, bool keep, CMat& out, const std::string& what) {
+  if (!keep) return r.skip_cmatrix(what);
+  out = r.cmatrix(what);
+  return {static_cast<long>(out.rows()), static_cast<long>(out.cols())};
+}
+
 // keep = false: each block is checked and dropped (the read-back check of encode).
 std::vector<solve::ModalBlock> read_blocks(ByteReader& r, long ncolt, long nu, bool keep) {
   const int count = r.count("block count");
@@ -54,12 +61,13 @@ std::vector<solve::ModalBlock> read_blocks(ByteReader& r, long ncolt, long nu, b
       taken[static_cast<std::size_t>(k)] = 1;
       block.modes.push_back(k);
     }
-    block.matrix = r.cmatrix(name + " matrix");
-    expect_dims(r, name + " matrix", block.matrix.rows(), block.matrix.cols(), m, m);
-    block.u_basis = r.cmatrix(name + " u-basis");
-    expect_dims(r, name + " u-basis", block.u_basis.rows(), block.u_basis.cols(), nu, m);
-    block.projection = r.cmatrix(name + " projection");
-    expect_dims(r, name + " projection", block.projection.rows(), block.projection.cols(), m, nu);
+    const auto matrix = [&](const std::string& what, CMat& out, long rows, long cols) {
+      const ByteReader::Shape s = dense(r, keep, out, what);
+      expect_dims(r, what, s.rows, s.cols, rows, cols);
+    };
+    matrix(name + " matrix", block.matrix, m, m);
+    matrix(name + " u-basis", block.u_basis, nu, m);
+    matrix(name + " projection", block.projection, m, nu);
     block.condition = r.f64("block condition");
     if (keep) blocks.push_back(std::move(block));
   }
@@ -99,9 +107,8 @@ std::vector<unsigned char> sealed(const solve::ModalData& mdf) {
   return std::move(w.bytes());
 }
 
-// Every check decode_mdf makes. keep = false is encode's read-back check: each dense matrix is
-// dropped once it has been checked, so the check holds one matrix at a time beside the file's bytes
-// instead of a second copy of the modal data.
+// Every check decode_mdf makes. keep = false is encode's read-back check: the dense matrices are
+// checked where they lie in the file's bytes, so the check holds no second copy of the modal data.
 solve::ModalData decode(const std::vector<unsigned char>& bytes, const std::string& file_label, bool keep) {
   const detail::PayloadView payload = detail::open_sealed(bytes, detail::FileKind::mdf, file_label);
   ByteReader r(payload.data, payload.size, file_label);
@@ -112,12 +119,10 @@ solve::ModalData decode(const std::vector<unsigned char>& bytes, const std::stri
   d.nu = r.count("NUNCOT");
   d.eigenvalues = r.cvector("eigenvalues");
   const long ncolt = d.eigenvalues.size();
-  d.u_vectors = r.cmatrix("u-vectors");
-  expect_dims(r, "the u-vector matrix", d.u_vectors.rows(), d.u_vectors.cols(), d.nu, ncolt);
-  if (!keep) d.u_vectors = CMat();
-  d.force_projection = r.cmatrix("force projection");
-  expect_dims(r, "the force projection", d.force_projection.rows(), d.force_projection.cols(), ncolt, d.nu);
-  if (!keep) d.force_projection = CMat();
+  const ByteReader::Shape u = dense(r, keep, d.u_vectors, "u-vectors");
+  expect_dims(r, "the u-vector matrix", u.rows, u.cols, d.nu, ncolt);
+  const ByteReader::Shape p = dense(r, keep, d.force_projection, "force projection");
+  expect_dims(r, "the force projection", p.rows, p.cols, ncolt, d.nu);
   d.truncated = r.boolean("truncation flag");
   // The assembled-system block is either absent (all 0 x 0) or consistent
   // throughout; each shape is checked before its entries are read.

@@ -115,10 +115,17 @@ TEST(Encoding, RefusesToWriteWhatItCouldNotRead) {
   mdf.beta = testing::sparse_from(3, 2, {});
   EXPECT_EQ(testing::refusal([&] { (void)encode(mdf); }), "cannot write: beta is 3 x 2, expected 4 x 2");
 
-  // The read-back check drops each dense matrix once checked, but still checks all of them.
+  // The read-back check copies no dense matrix, but checks every entry of each, where it lies.
   mdf = sample_mdf();
   mdf.u_vectors(2, 1) = cplx(0, std::numeric_limits<double>::infinity());
-  EXPECT_NE(testing::refusal([&] { (void)encode(mdf); }).find("non-finite"), std::string::npos);
+  EXPECT_EQ(testing::refusal([&] { (void)encode(mdf); }), "cannot write: non-finite value in u-vectors");
+  mdf = sample_mdf();
+  mdf.force_projection(mdf.force_projection.rows() - 1, mdf.force_projection.cols() - 1) =
+      cplx(std::numeric_limits<double>::quiet_NaN(), 0);
+  EXPECT_EQ(testing::refusal([&] { (void)encode(mdf); }), "cannot write: non-finite value in force projection");
+  mdf = sample_mdf();
+  mdf.blocks[0].u_basis(0, 0) = cplx(-std::numeric_limits<double>::infinity(), 0);
+  EXPECT_EQ(testing::refusal([&] { (void)encode(mdf); }), "cannot write: non-finite value in block 1 u-basis");
   mdf = sample_mdf();
   mdf.force_projection = CMat::Zero(3, 3);
   EXPECT_EQ(testing::refusal([&] { (void)encode(mdf); }),
