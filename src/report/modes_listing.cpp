@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "dynalist/report/fortran_format.hpp"
+#include "dynalist/solve/mode_order.hpp"
 
 namespace dynalist::report {
 namespace {

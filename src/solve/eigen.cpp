@@ -1,15 +1,13 @@
 // Complex modes of E x' = F x: the backend choice, the Eigen backend (Eigen's Hessenberg-QR of
 // D = E^-1 F, left vectors from the rows of psi^-1; only Eigen's own kernels, so small systems give
-// the same bits on every machine), and mode ordering and scaling.
+// the same bits on every machine).
 #include "dynalist/solve/eigen.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <Eigen/QR>
 #include <algorithm>
-#include <cmath>
 #include <limits>
-#include <numeric>
 #include <type_traits>
 
 #include "dynalist/core/error.hpp"
@@ -145,86 +143,6 @@ EigenResult solve_real(const Mat& E, const Mat& F, const std::string& subject, c
 
 EigenResult solve_complex(const CMat& E, const CMat& F, const std::string& subject, const EigenOptions& options) {
   return dispatch(E, F, subject, options, solve_complex_eigen, detail::solve_complex_lapack);
-}
-
-std::vector<int> mode_order(const CVec& eigenvalues) {
-  constexpr double kTieTolerance = 1e-10;  // |lambda| equal within this relative size: same magnitude
-  constexpr double kPairTolerance = 1e-8;  // lambda_b = conj(lambda_a) within this: one conjugate pair
-  const int m = static_cast<int>(eigenvalues.size());
-  std::vector<int> idx(static_cast<std::size_t>(m));
-  std::iota(idx.begin(), idx.end(), 0);
-  const Vec mag = eigenvalues.cwiseAbs();
-  std::stable_sort(idx.begin(), idx.end(), [&](int a, int b) { return mag(a) < mag(b); });
-  // Runs of magnitudes equal within rounding sort by imaginary, then real part.
-  for (std::size_t start = 0, end = 0; start < idx.size(); start = end) {
-    const double base = mag(idx[start]);
-    for (end = start + 1; end < idx.size() && mag(idx[end]) - base <= kTieTolerance * std::max(base, mag(idx[end]));)
-      ++end;
-    std::stable_sort(idx.begin() + static_cast<long>(start), idx.begin() + static_cast<long>(end), [&](int a, int b) {
-      const cplx la = eigenvalues(a), lb = eigenvalues(b);
-      return la.imag() != lb.imag() ? la.imag() < lb.imag() : la.real() < lb.real();
-    });
-  }
-  // A conjugate pair of a complex (synthesised) D may differ in |lambda| by more than the tie
-  // tolerance; its negative-imaginary member goes first all the same.
-  for (std::size_t k = 0; k + 1 < idx.size(); ++k) {
-    const cplx a = eigenvalues(idx[k]), b = eigenvalues(idx[k + 1]);
-    if (a.imag() > 0 && b.imag() < 0 && std::abs(a - std::conj(b)) <= kPairTolerance * std::abs(a)) {
-      std::swap(idx[k], idx[k + 1]);
-      ++k;
-    }
-  }
-  return idx;
-}
-
-void order_modes(ModalBasis& modes) {
-  const std::vector<int> order = mode_order(modes.eigenvalues);
-  const auto permuted = [&](const CMat& a) {
-    if (a.cols() != static_cast<Eigen::Index>(order.size())) return a;
-    CMat out(a.rows(), a.cols());
-    for (Eigen::Index k = 0; k < a.cols(); ++k) out.col(k) = a.col(order[static_cast<std::size_t>(k)]);
-    return out;
-  };
-  CVec values(modes.eigenvalues.size());
-  for (Eigen::Index k = 0; k < values.size(); ++k) values(k) = modes.eigenvalues(order[static_cast<std::size_t>(k)]);
-  modes = {std::move(values), permuted(modes.right), permuted(modes.left)};
-}
-
-int largest_index(const CVec& v) {
-  if (v.size() == 0) return -1;
-  Eigen::Index best = 0;
-  v.cwiseAbs().maxCoeff(&best);  // the first on ties
-  return static_cast<int>(best);
-}
-
-cplx scale_to_unit_max(CVec& v) {
-  const int k = largest_index(v);
-  if (k < 0 || v(k) == cplx(0, 0)) return {1, 0};
-  const cplx factor = cplx(1, 0) / v(k);
-  v *= factor;
-  v(k) = cplx(1, 0);  // exactly, not 1 + rounding
-  return factor;
-}
-
-std::vector<int> principal_indices(const CVec& v, int count) {
-  // Picked one at a time like the 1976 scan: amplitudes equal within rounding (u14 = u16 tied by a
-  // constraint) go to the higher coordinate number first, as Appendix C lists "10, 16, 14".
-  constexpr double kAmplitudeTie = 1e-9;
-  std::vector<int> out;
-  std::vector<bool> taken(static_cast<std::size_t>(v.size()), false);
-  const Vec magnitude = v.cwiseAbs();
-  const int wanted = count < 0 ? static_cast<int>(v.size()) : std::min(count, static_cast<int>(v.size()));
-  for (int r = 0; r < wanted; ++r) {
-    double top = -1;
-    for (Eigen::Index i = 0; i < v.size(); ++i)
-      if (!taken[static_cast<std::size_t>(i)]) top = std::max(top, magnitude(i));
-    int pick = -1;
-    for (Eigen::Index i = 0; i < v.size(); ++i)
-      if (!taken[static_cast<std::size_t>(i)] && magnitude(i) >= top * (1 - kAmplitudeTie)) pick = static_cast<int>(i);
-    taken[static_cast<std::size_t>(pick)] = true;
-    out.push_back(pick);
-  }
-  return out;
 }
 
 }  // namespace dynalist::solve

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "dynalist/core/format.hpp"
+#include "dynalist/solve/mode_order.hpp"
 #include "eigen_internal.hpp"
 
 namespace dynalist::solve::detail {
@@ -216,38 +217,6 @@ void unpack_check(const Mat& h, const CVec& values, Eigen::Index j0, Eigen::Ref<
       x(i, c) = cplx(real, imag);
     }
   }
-}
-
-std::vector<std::vector<Eigen::Index>> equal_eigenvalue_clusters(const CVec& values,
-                                                                 const std::vector<Eigen::Index>& positions,
-                                                                 double tolerance) {
-  const auto n = positions.size();
-  std::vector<std::size_t> parent(n);
-  for (std::size_t c = 0; c < n; ++c) parent[c] = c;
-  auto root = [&](std::size_t c) {
-    while (parent[c] != c) c = parent[c];
-    return c;
-  };
-  for (std::size_t a = 0; a < n; ++a) {  // ordered by |lambda|: only a window can match
-    const cplx la = values(positions[a]);
-    for (std::size_t b = a + 1; b < n; ++b) {
-      const cplx lb = values(positions[b]);
-      const double scale = std::max({std::abs(la), std::abs(lb), 1e-300});
-      if (std::abs(lb) - std::abs(la) > tolerance * scale) break;
-      if (std::abs(la - lb) <= tolerance * scale) parent[root(b)] = root(a);
-    }
-  }
-  std::vector<std::vector<Eigen::Index>> groups;
-  std::vector<std::size_t> group_of(n, n);
-  for (std::size_t c = 0; c < n; ++c) {
-    const std::size_t r = root(c);
-    if (group_of[r] == n) {
-      group_of[r] = groups.size();
-      groups.emplace_back();
-    }
-    groups[group_of[r]].push_back(static_cast<Eigen::Index>(c));
-  }
-  return groups;
 }
 
 template <class MatS>

@@ -61,12 +61,6 @@ void normalize_packed(Mat& right, const CVec& values);
 CMat unpack_vectors(const Mat& packed, const CVec& values);
 void unpack_check(const Mat& h, const CVec& values, Eigen::Index j0, Eigen::Ref<CMat> x);
 
-// Groups of `positions` whose eigenvalues agree within `tolerance` relative to the larger magnitude
-// (transitively). The positions must be in order of increasing |lambda| (modes as ordered).
-std::vector<std::vector<Eigen::Index>> equal_eigenvalue_clusters(const CVec& values,
-                                                                 const std::vector<Eigen::Index>& positions,
-                                                                 double tolerance);
-
 // The LAPACK backend (eigen_lapack.cpp): dgeev/zgeev with both vector sets.
 EigenResult solve_real_lapack(const Mat& E, const Mat& F, const std::string& subject, const EigenOptions& options);
 EigenResult solve_complex_lapack(const CMat& E, const CMat& F, const std::string& subject, const EigenOptions& options);

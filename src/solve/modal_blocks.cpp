@@ -23,6 +23,7 @@
 
 #include "dynalist/core/error.hpp"
 #include "dynalist/core/format.hpp"
+#include "dynalist/solve/mode_order.hpp"
 #include "blas.hpp"
 #include "eigen_internal.hpp"
 #include "schur_reorder.hpp"
@@ -42,7 +43,7 @@ std::vector<std::vector<int>> clusters_of(const CVec& lam, const std::vector<cha
   std::vector<Eigen::Index> all(static_cast<std::size_t>(lam.size()));
   std::iota(all.begin(), all.end(), Eigen::Index{0});
   std::vector<std::vector<int>> out;
-  for (const std::vector<Eigen::Index>& group : detail::equal_eigenvalue_clusters(lam, all, radius)) {
+  for (const std::vector<Eigen::Index>& group : equal_eigenvalue_clusters(lam, all, radius)) {
     const bool seeded =
         std::any_of(group.begin(), group.end(), [&](Eigen::Index k) { return seed[static_cast<std::size_t>(k)]; });
     if (group.size() >= 2 && seeded) out.emplace_back(group.begin(), group.end());

@@ -13,6 +13,7 @@
 #include "dynalist/core/format.hpp"
 #include "dynalist/core/parallel.hpp"
 #include "dynalist/solve/eigen.hpp"
+#include "dynalist/solve/mode_order.hpp"
 
 namespace dynalist::solve {
 

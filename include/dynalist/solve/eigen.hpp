@@ -1,7 +1,7 @@
 // Complex modes of a first-order system  E x' = F x  (docs/theory.md "The dense eigen solve"):
 // dynamic matrix D = E^-1 F, right vectors psi, left vectors chi scaled so chi^T E psi = I, ordered
-// by increasing |lambda| with the negative-imaginary member of a pair first, and the 1976 program's
-// orthogonality check chi^T E D psi.
+// by increasing |lambda| with the negative-imaginary member of a pair first (mode_order.hpp), and
+// the 1976 program's orthogonality check chi^T E D psi.
 #pragma once
 #include <memory>
 #include <string>
@@ -83,20 +83,5 @@ EigenBackend choose_backend(Eigen::Index n, bool real_system, EigenBackend reque
 // Both throw NumericalError(subject, ...) on a singular E or a solver that does not converge.
 EigenResult solve_real(const Mat& E, const Mat& F, const std::string& subject, const EigenOptions& options = {});
 EigenResult solve_complex(const CMat& E, const CMat& F, const std::string& subject, const EigenOptions& options = {});
-
-// Sort key used everywhere: |lambda| ascending (equal within 1e-10 relative), then imaginary part
-// ascending (the negative-imaginary member of a pair first), then real part ascending.
-// Permutes right and left columns with the eigenvalues (either may be empty).
-void order_modes(ModalBasis& modes);
-// The permutation order_modes applies: result[k] = old index of the mode placed k-th.
-std::vector<int> mode_order(const CVec& eigenvalues);
-
-// Scale so the largest-magnitude entry is 1 + 0i (returns the factor applied).
-cplx scale_to_unit_max(CVec& v);
-// Index (0-based) of the largest-magnitude entry (first on ties); -1 for an empty vector.
-int largest_index(const CVec& v);
-// Indices (0-based) of the `count` largest-magnitude entries, decreasing amplitude; amplitudes
-// equal within 1e-9 relative go higher index first (the 1976 printout: "10, 16, 14").
-std::vector<int> principal_indices(const CVec& v, int count = 3);
 
 }  // namespace dynalist::solve

@@ -9,6 +9,7 @@
 
 #include "dynalist/core/error.hpp"
 #include "dynalist/solve/component_modes.hpp"
+#include "dynalist/solve/mode_order.hpp"
 
 using namespace dynalist;
 

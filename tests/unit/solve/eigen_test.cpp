@@ -1,4 +1,4 @@
-// The eigen core: closed-form roots, invariants (trace, biorthogonality), ordering, failures.
+// The eigen core: closed-form roots, invariants (trace, biorthogonality), failures.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -196,53 +196,4 @@ TEST(SolveReal, NonFiniteInputIsANumericalError) {
   Mat E = Mat::Identity(2, 2), F = Mat::Identity(2, 2);
   F(0, 1) = std::nan("");
   EXPECT_THROW(solve::solve_real(E, F, "x"), NumericalError);
-}
-
-TEST(OrderModes, MagnitudeThenNegativeImaginaryFirstRobustToRounding) {
-  CVec v(6);
-  v << cplx(3, 0), cplx(-1, 1), cplx(-1, -1), cplx(0.5, 0), cplx(-0.5, 0), cplx(-1, -1) * (1 - 1e-12);
-  std::vector<int> order = solve::mode_order(v);
-  // |0.5| tie: imag equal, real ascending -> -0.5 first. Then the three of |lambda| = sqrt 2 by
-  // imaginary part, although v(5) is smaller by rounding (a strict sort would put it first); then 3.
-  std::vector<int> expected = {4, 3, 2, 5, 1, 0};
-  EXPECT_EQ(order, expected);
-
-  solve::ModalBasis b;
-  b.eigenvalues = v;
-  b.right = CMat::Identity(6, 6);
-  solve::order_modes(b);
-  for (int k = 0; k < 6; ++k) {
-    EXPECT_EQ(b.eigenvalues(k), v(expected[static_cast<std::size_t>(k)]));
-    EXPECT_EQ(b.right(expected[static_cast<std::size_t>(k)], k), cplx(1, 0));
-  }
-}
-
-TEST(OrderModes, NearConjugatePairKeepsNegativeImaginaryFirst) {
-  // |lambda| of the partners differs by 1e-9 relative (beyond the tie tolerance), as rounding in
-  // a synthesised complex dynamic matrix can leave them.
-  CVec v(3);
-  v << cplx(-1, -1) * (1 + 1e-9), cplx(-1, 1), cplx(0.1, 0);
-  EXPECT_EQ(solve::mode_order(v), (std::vector<int>{2, 0, 1}));
-}
-
-TEST(Scaling, UnitMaxAndPrincipalIndices) {
-  CVec v(4);
-  v << cplx(0.1, 0), cplx(0, -2), cplx(1, 1), cplx(-0.5, 0);
-  CVec original = v;
-  cplx f = solve::scale_to_unit_max(v);
-  EXPECT_EQ(v(1), cplx(1, 0));
-  EXPECT_NEAR(std::abs(f - cplx(0, 0.5)), 0.0, 1e-15);
-  EXPECT_NEAR(std::abs(v(2) - original(2) * f), 0.0, 1e-15);
-  EXPECT_EQ(solve::principal_indices(v), (std::vector<int>{1, 2, 3}));
-  EXPECT_EQ(solve::principal_indices(v, 10).size(), 4u);
-  CVec ties(3);
-  ties << cplx(1, 0), cplx(0, 1), cplx(-1, 0);
-  EXPECT_EQ(solve::principal_indices(ties, 2), (std::vector<int>{2, 1}));
-  // Within rounding counts as a tie; a real difference does not.
-  ties(0) = cplx(1 + 1e-13, 0);
-  EXPECT_EQ(solve::principal_indices(ties, 3), (std::vector<int>{2, 1, 0}));
-  ties(0) = cplx(1 + 1e-6, 0);
-  EXPECT_EQ(solve::principal_indices(ties, 3), (std::vector<int>{0, 2, 1}));
-  CVec zero = CVec::Zero(2);
-  EXPECT_EQ(solve::scale_to_unit_max(zero), cplx(1, 0));
 }

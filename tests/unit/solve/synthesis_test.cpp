@@ -12,6 +12,7 @@
 #include <Eigen/LU>
 
 #include "dynalist/core/error.hpp"
+#include "dynalist/solve/mode_order.hpp"
 #include "dynalist/solve/synthesis.hpp"
 #include "unit/solve/sp1_models.hpp"
 
@@ -62,11 +63,9 @@ Reference reference(const std::vector<ComponentModel>& comps, const Mat& g, cons
   d.bottomRightCorner(q, q) = -mh.lu().solve(ch);
   Eigen::EigenSolver<Mat> es(d, false);
   EXPECT_EQ(es.info(), Eigen::Success);
-  r.eigenvalues = es.eigenvalues();
-  ModalBasis b;
-  b.eigenvalues = r.eigenvalues;
-  order_modes(b);
-  r.eigenvalues = b.eigenvalues;
+  const std::vector<int> order = mode_order(es.eigenvalues());
+  r.eigenvalues.resize(es.eigenvalues().size());
+  for (std::size_t k = 0; k < order.size(); ++k) r.eigenvalues(static_cast<Eigen::Index>(k)) = es.eigenvalues()(order[k]);
   return r;
 }
 
