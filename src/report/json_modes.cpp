@@ -30,6 +30,11 @@ nlohmann::json vector(const CVec& v) {
 }  // namespace
 
 JsonObject modes_json(const solve::EigenResult& eigen, const CMat& u_vectors, const CMat* p_vectors) {
+  return modes_json(eigen, u_vectors, p_vectors, summarize_modes(eigen.modes.eigenvalues, u_vectors));
+}
+
+JsonObject modes_json(const solve::EigenResult& eigen, const CMat& u_vectors, const CMat* p_vectors,
+                      const std::vector<ModeSummary>& summary) {
   const CVec& values = eigen.modes.eigenvalues;
   JsonObject object;
   nlohmann::json& j = object.tree;
@@ -39,7 +44,7 @@ JsonObject modes_json(const solve::EigenResult& eigen, const CMat& u_vectors, co
   j["off_diagonal"] = number(eigen.off_diagonal);
   j["condition"] = number(eigen.condition);
   nlohmann::json modes = nlohmann::json::array();
-  for (const ModeSummary& s : summarize_modes(values, u_vectors)) {
+  for (const ModeSummary& s : summary) {
     modes.push_back({{"number", s.number},
                      {"eigenvalue", pair(s.eigenvalue)},
                      {"magnitude", number(s.magnitude)},

@@ -8,7 +8,9 @@
 namespace dynalist::report {
 
 JsonObject system_json(const SystemSummary& s, const solve::EigenResult& eigen, const solve::ModalData& modal) {
-  JsonObject object = modes_json(eigen, modal.u_vectors);
+  const CVec& values = eigen.modes.eigenvalues;
+  const std::vector<ModeSummary> summary = summarize_modes(values, modal.u_vectors);
+  JsonObject object = modes_json(eigen, modal.u_vectors, nullptr, summary);
   nlohmann::json& j = object.tree;
   j["segment"] = 3;
   nlohmann::json names = nlohmann::json::array();
@@ -21,8 +23,6 @@ JsonObject system_json(const SystemSummary& s, const solve::EigenResult& eigen, 
   for (int p : s.kdep) dep.push_back(p + 1);
   j["dependent_p"] = dep;
   j["truncated"] = modal.truncated;
-  const CVec& values = eigen.modes.eigenvalues;
-  const auto summary = summarize_modes(values, modal.u_vectors);
   nlohmann::json rows = nlohmann::json::array();
   int row = 0;
   for (const auto& group : table_groups(values, TableRows::per_pair)) {

@@ -142,7 +142,8 @@ void print_orthogonality(Listing& out, const ModesListing& modes, const PrintFla
 void print_eigenvalue_table(Listing& out, const ModesListing& modes) {
   if (!modes.eigen) return;
   const CVec& values = modes.eigen->modes.eigenvalues;
-  std::vector<ModeSummary> summary = summarize_modes(values, modes.u_vectors ? *modes.u_vectors : CMat());
+  const CMat none;  // a reference to either, not a copy of the u-vectors
+  std::vector<ModeSummary> summary = summarize_modes(values, modes.u_vectors ? *modes.u_vectors : none);
   out.blank();
   out.line(" *** " + modes.subject + " EIGENVALUES ***");
   out.blank();
