@@ -67,37 +67,30 @@ M inverse_or_pseudo_inverse(const M& v) {
   return Eigen::CompleteOrthogonalDecomposition<M>(v).pseudoInverse();
 }
 
-template <class Solver, class MatS>
-void decompose(Solver& es, const MatS& d, const std::string& subject) {
-  es.compute(d, true);
+// The Eigen backend. Eigen's real pseudo-eigenvectors V are packed as dgeev's (eigen_internal.hpp),
+// unit as eigenvectors() gives them; the rows w of V^-1 are left vectors in the same layout: row j of
+// Psi^-1 is (w_a - i w_b) / 2, so y_j = (w_a + i w_b)^T. A complex D's y_k is (row k of Psi^-1)^H.
+template <class MatS>
+EigenResult solve_eigen(const MatS& E, const MatS& F, const std::string& subject, const EigenOptions& options) {
+  using Scalar = typename MatS::Scalar;
+  constexpr bool real = std::is_same_v<Scalar, double>;
+  detail::check_pencil(E, F, subject);
+  const EigenPencil<Scalar> pencil(E, F, subject);
+  const MatS D = pencil.dynamic_matrix(subject);
+  std::conditional_t<real, Eigen::EigenSolver<Mat>, Eigen::ComplexEigenSolver<CMat>> es;
+  es.compute(D, true);
   if (es.info() != Eigen::Success)
     throw NumericalError(subject, "the QR algorithm did not converge for the dynamic matrix");
-}
-
-EigenResult solve_real_eigen(const Mat& E, const Mat& F, const std::string& subject, const EigenOptions& options) {
-  detail::check_pencil(E, F, subject);
-  const EigenPencil<double> pencil(E, F, subject);
-  const Mat D = pencil.dynamic_matrix(subject);
-  Eigen::EigenSolver<Mat> es;
-  decompose(es, D, subject);
-  // Eigen's real pseudo-eigenvectors V are packed as dgeev's (eigen_internal.hpp), unit as
-  // eigenvectors() gives them. The rows w of V^-1 are left vectors in the same layout: row j of
-  // Psi^-1 is (w_a - i w_b) / 2, so y_j = (w_a + i w_b)^T.
-  Mat right = es.pseudoEigenvectors();
-  Mat left = inverse_or_pseudo_inverse(right).transpose();
-  detail::normalize_packed(right, es.eigenvalues());
-  return detail::finish_basis<Mat>(pencil, es.eigenvalues(), std::move(right), std::move(left), cplx(D.trace(), 0),
-                                   EigenBackend::eigen, options.keep_check);
-}
-
-EigenResult solve_complex_eigen(const CMat& E, const CMat& F, const std::string& subject, const EigenOptions& options) {
-  detail::check_pencil(E, F, subject);
-  const EigenPencil<cplx> pencil(E, F, subject);
-  const CMat D = pencil.dynamic_matrix(subject);
-  Eigen::ComplexEigenSolver<CMat> es;
-  decompose(es, D, subject);
-  CMat left = inverse_or_pseudo_inverse(es.eigenvectors()).adjoint();  // y_k = (row k of Psi^-1)^H
-  return detail::finish_basis<CMat>(pencil, es.eigenvalues(), es.eigenvectors(), std::move(left), D.trace(),
+  MatS right, left;
+  if constexpr (real) {
+    right = es.pseudoEigenvectors();
+    left = inverse_or_pseudo_inverse(right).transpose();
+    detail::normalize_packed(right, es.eigenvalues());
+  } else {
+    right = es.eigenvectors();
+    left = inverse_or_pseudo_inverse(right).adjoint();
+  }
+  return detail::finish_basis<MatS>(pencil, es.eigenvalues(), std::move(right), std::move(left), cplx(D.trace()),
                                     EigenBackend::eigen, options.keep_check);
 }
 
@@ -107,14 +100,14 @@ EigenResult solve_complex_eigen(const CMat& E, const CMat& F, const std::string&
 // psi^-1, which carry cond(psi) eps into every mode's force projection; LAPACK computes them on
 // their own. A near-defective result (cond(psi) above 1e6, or a basis that does not diagonalize)
 // is therefore redone by LAPACK, as the near-defective blocks of the modal response need.
-template <class MatS, class EigenSolve, class LapackSolve>
+template <class MatS, class LapackSolve>
 EigenResult dispatch(const MatS& E, const MatS& F, const std::string& subject, const EigenOptions& options,
-                     EigenSolve eigen_solve, LapackSolve lapack_solve) {
+                     LapackSolve lapack_solve) {
   const EigenBackend requested = options.backend;
   constexpr bool real_system = std::is_same_v<typename MatS::Scalar, double>;
   const EigenBackend start = choose_backend(E.rows(), real_system, requested);
   EigenResult r =
-      start == EigenBackend::lapack ? lapack_solve(E, F, subject, options) : eigen_solve(E, F, subject, options);
+      start == EigenBackend::lapack ? lapack_solve(E, F, subject, options) : solve_eigen(E, F, subject, options);
   if (requested == EigenBackend::automatic && start == EigenBackend::eigen && (r.condition > 1e6 || !r.diagonalizes))
     r = lapack_solve(E, F, subject, options);
   r.requested = requested;
@@ -138,11 +131,11 @@ EigenBackend choose_backend(Eigen::Index n, bool real_system, EigenBackend reque
 }
 
 EigenResult solve_real(const Mat& E, const Mat& F, const std::string& subject, const EigenOptions& options) {
-  return dispatch(E, F, subject, options, solve_real_eigen, detail::solve_real_lapack);
+  return dispatch(E, F, subject, options, detail::solve_real_lapack);
 }
 
 EigenResult solve_complex(const CMat& E, const CMat& F, const std::string& subject, const EigenOptions& options) {
-  return dispatch(E, F, subject, options, solve_complex_eigen, detail::solve_complex_lapack);
+  return dispatch(E, F, subject, options, detail::solve_complex_lapack);
 }
 
 }  // namespace dynalist::solve

@@ -53,10 +53,11 @@ template <class MatS>
 EigenResult finish_basis(const PencilOps<MatS>& pencil, CVec values, MatS right, MatS left_y, cplx trace,
                          EigenBackend used, bool keep_check);
 
-// Packed vectors with their eigenvalues (a pair adjacent and exactly conjugate): each mode's
-// column(s) scaled to a unit complex vector; the complex columns; columns j0, j0 + 1, ... of the
-// complex chi^T F psi into x (those columns alone) from h = chi^T F psi_J, the real product with the packed columns
-// J = j0, j0 + 1, ... (a pair's two together).
+// Packed vectors with their eigenvalues (a pair adjacent and exactly conjugate). normalize_packed
+// scales each mode's column(s) to a unit complex vector, unpack_vectors gives the complex columns,
+// and unpack_check writes columns j0, j0 + 1, ... of the complex chi^T F psi into x (those columns
+// alone) from h = chi^T F psi_J, the real product with the packed columns J = j0, j0 + 1, ... (a
+// pair's two together).
 void normalize_packed(Mat& right, const CVec& values);
 CMat unpack_vectors(const Mat& packed, const CVec& values);
 void unpack_check(const Mat& h, const CVec& values, Eigen::Index j0, Eigen::Ref<CMat> x);

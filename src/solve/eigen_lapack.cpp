@@ -43,6 +43,7 @@ lapack_int getrs(char t, lapack_int n, lapack_int m, const double* a, const lapa
 lapack_int getrs(char t, lapack_int n, lapack_int m, const cplx* a, const lapack_int* p, cplx* b, lapack_int ldb) {
   return LAPACKE_zgetrs(LAPACK_COL_MAJOR, t, n, m, a, n, p, b, ldb);
 }
+
 // E = blockdiag(I, M) with M (all of E without the identity block) LU-factored; E is singular to
 // working precision when getrf meets a zero pivot or rcond_1(M) < eps. Solves act on the trailing rows.
 template <class Scalar>
@@ -113,36 +114,31 @@ void check_geev(lapack_int info, const char* routine, const std::string& subject
   if (info > 0) throw NumericalError(subject, "the QR algorithm did not converge for the dynamic matrix");
 }
 
-// The real Schur form of the balanced D, by dgeev's steps: dgebal ('B': permute and scale),
-// dgehrd, dorghr, dhseqr with Schur vectors. d becomes T and is moved into s.t.
-void schur_of_balanced(Mat& d, RealSchurForm& s, Vec& wr, Vec& wi, const std::string& subject) {
-  const lapack_int n = to_int(d.rows());
-  s.balance = Vec(n);
-  check_info(LAPACKE_dgebal(LAPACK_COL_MAJOR, 'B', n, d.data(), n, &s.ilo, &s.ihi, s.balance.data()), "dgebal",
-             subject);
-  Vec tau(std::max<lapack_int>(1, n - 1));
-  check_info(LAPACKE_dgehrd(LAPACK_COL_MAJOR, n, s.ilo, s.ihi, d.data(), n, tau.data()), "dgehrd", subject);
-  s.q = d;
-  check_info(LAPACKE_dorghr(LAPACK_COL_MAJOR, n, s.ilo, s.ihi, s.q.data(), n, tau.data()), "dorghr", subject);
-  check_geev(LAPACKE_dhseqr(LAPACK_COL_MAJOR, 'S', 'V', n, s.ilo, s.ihi, d.data(), n, wr.data(), wi.data(), s.q.data(), n),
-             "dhseqr", subject);
-  s.t = std::move(d);
-}
-
-
-// D = E^-1 F's trace and the balanced Schur form with T's eigenvalues (in dgeev's order); the
+// D = E^-1 F's trace and the real Schur form of the balanced D by dgeev's steps: dgebal ('B': permute
+// and scale), dgehrd, dorghr, dhseqr with Schur vectors, with T's eigenvalues in dgeev's order. The
 // pencil keeps M's factors until release_factors.
 std::shared_ptr<RealSchurForm> schur_of_pencil(const LapackPencil<double>& pencil, const Mat& F,
                                                const std::string& subject, cplx& trace) {
   Mat d = dynamic_matrix(pencil, F, subject);
   trace = cplx(d.trace(), 0);
-  auto schur = std::make_shared<RealSchurForm>();
-  Vec wr(d.rows()), wi(d.rows());
-  schur_of_balanced(d, *schur, wr, wi, subject);
-  schur->eigenvalues = CVec(wr.size());
-  schur->eigenvalues.real() = wr;
-  schur->eigenvalues.imag() = wi;
-  return schur;
+  const lapack_int n = to_int(d.rows());
+  auto s = std::make_shared<RealSchurForm>();
+  Vec wr(n), wi(n);
+  s->balance = Vec(n);
+  check_info(LAPACKE_dgebal(LAPACK_COL_MAJOR, 'B', n, d.data(), n, &s->ilo, &s->ihi, s->balance.data()), "dgebal",
+             subject);
+  Vec tau(std::max<lapack_int>(1, n - 1));
+  check_info(LAPACKE_dgehrd(LAPACK_COL_MAJOR, n, s->ilo, s->ihi, d.data(), n, tau.data()), "dgehrd", subject);
+  s->q = d;
+  check_info(LAPACKE_dorghr(LAPACK_COL_MAJOR, n, s->ilo, s->ihi, s->q.data(), n, tau.data()), "dorghr", subject);
+  check_geev(LAPACKE_dhseqr(LAPACK_COL_MAJOR, 'S', 'V', n, s->ilo, s->ihi, d.data(), n, wr.data(), wi.data(),
+                            s->q.data(), n),
+             "dhseqr", subject);
+  s->t = std::move(d);
+  s->eigenvalues = CVec(n);
+  s->eigenvalues.real() = wr;
+  s->eigenvalues.imag() = wi;
+  return s;
 }
 
 }  // namespace
@@ -156,17 +152,17 @@ EigenResult solve_real_lapack(const Mat& E, const Mat& F, const std::string& sub
   // Both vector sets from T, back-transformed by Q and then by the balancing, as dgeev does; the
   // right ones in place of Q unless the Schur form is kept.
   Mat vl = schur->q, vr = options.keep_schur ? schur->q : std::move(schur->q);
-  lapack_int used = 0, info = 0, query = -1;
+  const auto trevc = [&](double* work, lapack_int lwork) {
+    lapack_int used = 0, info = 0;
+    lapack_logical unused_select = 0;
+    dtrevc3_("B", "B", &unused_select, &n, schur->t.data(), &n, vl.data(), &n, vr.data(), &n, &n, &used, work, &lwork,
+             &info, 1, 1);
+    check_info(info, "dtrevc3", subject);
+  };
   double size = 0;
-  lapack_logical unused_select = 0;
-  dtrevc3_("B", "B", &unused_select, &n, schur->t.data(), &n, vl.data(), &n, vr.data(), &n, &n, &used, &size, &query,
-           &info, 1, 1);
-  check_info(info, "dtrevc3", subject);
+  trevc(&size, -1);  // the workspace query
   Vec work(std::max<Eigen::Index>(1, static_cast<Eigen::Index>(size)));
-  const lapack_int lwork = to_int(work.size());
-  dtrevc3_("B", "B", &unused_select, &n, schur->t.data(), &n, vl.data(), &n, vr.data(), &n, &n, &used, work.data(),
-           &lwork, &info, 1, 1);
-  check_info(info, "dtrevc3", subject);
+  trevc(work.data(), to_int(work.size()));
   schur->balance_right(vr);
   schur->balance_left(vl);
   if (!options.keep_schur) schur->t = Mat();
@@ -205,21 +201,22 @@ EigenResult solve_complex_lapack(const CMat& E, const CMat& F, const std::string
 
 }  // namespace detail
 
+using detail::to_int;
+
 void RealSchurForm::balance_right(Mat& x) const {
-  const lapack_int n = static_cast<lapack_int>(x.rows());
-  LAPACKE_dgebak(LAPACK_COL_MAJOR, 'B', 'R', n, ilo, ihi, balance.data(), static_cast<lapack_int>(x.cols()), x.data(), n);
+  const lapack_int n = to_int(x.rows());
+  LAPACKE_dgebak(LAPACK_COL_MAJOR, 'B', 'R', n, ilo, ihi, balance.data(), to_int(x.cols()), x.data(), n);
 }
 
 void RealSchurForm::balance_left(Mat& x) const {
-  const lapack_int n = static_cast<lapack_int>(x.rows());
-  LAPACKE_dgebak(LAPACK_COL_MAJOR, 'B', 'L', n, ilo, ihi, balance.data(), static_cast<lapack_int>(x.cols()), x.data(), n);
+  const lapack_int n = to_int(x.rows());
+  LAPACKE_dgebak(LAPACK_COL_MAJOR, 'B', 'L', n, ilo, ihi, balance.data(), to_int(x.cols()), x.data(), n);
 }
 
 void RealSchurForm::solve_e_transposed(Mat& x) const {
-  const auto b = static_cast<lapack_int>(m_lu.rows());
-  if (b == 0 || x.cols() == 0) return;
-  LAPACKE_dgetrs(LAPACK_COL_MAJOR, 'T', b, static_cast<lapack_int>(x.cols()), m_lu.data(), b, m_pivots.data(),
-                 x.data() + identity_rows, static_cast<lapack_int>(x.rows()));
+  if (m_lu.rows() == 0 || x.cols() == 0) return;
+  detail::getrs('T', to_int(m_lu.rows()), to_int(x.cols()), m_lu.data(), m_pivots.data(), x.data() + identity_rows,
+                to_int(x.rows()));
 }
 
 }  // namespace dynalist::solve
