@@ -12,12 +12,13 @@ namespace dynalist::cli {
 std::string train_deck_usage() {
   return "usage: dynalist train-deck --cars N [--coupler-stiffness K] [--coupler-damping C]\n"
          "                           [--car-length L] [--nfreq N] [--no-periodic] [--plots] [--vectors]\n"
-         "                           [-o FILE]\n"
+         "                           [--g-matrix] [-o FILE]\n"
          "Writes a deck for N Sample Problem 1 cars (4-mode flexible car, two COMGEN trucks each)\n"
          "joined by lateral couplers (K lb/ft, default 1e6; C lb s/ft, default 1e3), one wheelset\n"
          "force card per axle lagged by its distance along the train (cars L ft apart, default 100),\n"
          "NFREQ frequencies (default 150) and SP1's periodic input unless --no-periodic.\n"
-         "--vectors asks for the system eigenvector printout (otherwise INOVEC=1: tables only).\n"
+         "--vectors asks for the system eigenvector printout (otherwise INOVEC=1: tables only),\n"
+         "--g-matrix for the constraint matrix G by rows (otherwise IMATX=1 in Segment 3).\n"
          "The deck goes to standard output, or whole (or not at all) to FILE with -o.\n";
 }
 
@@ -42,6 +43,7 @@ ParsedTrainDeck parse_train_deck_options(const std::vector<std::string>& args) {
           flag({"--no-periodic"}, o.periodic, false),
           flag({"--plots"}, o.plots),
           flag({"--vectors"}, o.vectors),
+          flag({"--g-matrix"}, o.g_matrix),
           text({"--output", "-o"}, p.output),
       },
       unknown, unknown};

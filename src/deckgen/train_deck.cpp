@@ -114,7 +114,10 @@ std::string synthesis(const TrainDeckOptions& o) {
     if (i % 4 == 0) g_cards.new_card();
     g_cards.item(g_items[i]);
   }
-  return (o.vectors ? " $START NTYPE=3,$END\n" : " $START NTYPE=3,INOVEC=1,$END\n") + g_cards.text();
+  std::string start = " $START NTYPE=3,";
+  if (!o.vectors) start += "INOVEC=1,";
+  if (!o.g_matrix) start += "IMATX=1,";
+  return start + "$END\n" + g_cards.text();
 }
 
 std::string response(const TrainDeckOptions& o) {

@@ -11,8 +11,9 @@
 // as in Sample Problem 1; the coupler's u1 equals car i's rear end (car u3, x = -50) and its u2
 // car i+1's front end (car u1, x = +50). The truck attachment p and both coupler p are dependent.
 // The system eigenvector printout (several lines per mode and u-coordinate, most of a long
-// train's listing) is asked for only with `vectors`; otherwise the NTYPE=3 START card carries
-// INOVEC=1, which persists to the end of the run.
+// train's listing) is asked for only with `vectors`, and the G matrix by rows (the rest of it: a
+// line per row and ten entries) only with `g_matrix`; otherwise the NTYPE=3 START card carries
+// INOVEC=1 and IMATX=1 (which suppresses G alone there), which persist to the end of the run.
 // SHAKE: one wheelset force card per axle (Sample Problem 1's values), at car_length*(i-1) +
 // 0, 8, 83, 91 ft from the first axle, so the lags follow along the train.
 // Knows deck text only; the physics is the program's.
@@ -36,6 +37,7 @@ struct TrainDeckOptions {
   bool plots = false;               // IPLOT=1,SIZE=10. and NPLOT=1 for every LOOK (as SP1)
   bool vectors = false;             // the system eigenvector printout (as SP1); without it the
                                     // synthesis START card sets INOVEC=1 (tables only)
+  bool g_matrix = false;            // the G matrix printout (as SP1); without it IMATX=1 there
 };
 
 // The whole deck (title card to the final $START NTYPE=5), fixed-format columns exact, every

@@ -69,7 +69,7 @@ std::vector<cplx> eigenvalues(const nlohmann::json& segment3) {
 
 TEST(TrainDeckOptions, ParsesEveryOption) {
   auto p = parse_train_deck_options({"--cars", "7", "--coupler-stiffness", "2.5e5", "--coupler-damping", "0",
-                                     "--car-length", "120", "--nfreq", "40", "--no-periodic", "--plots", "--vectors", "-o", "t.dat"});
+                                     "--car-length", "120", "--nfreq", "40", "--no-periodic", "--plots", "--vectors", "--g-matrix", "-o", "t.dat"});
   ASSERT_EQ(p.error, "");
   EXPECT_EQ(p.options.cars, 7);
   EXPECT_EQ(p.options.coupler_stiffness, 2.5e5);
@@ -79,7 +79,9 @@ TEST(TrainDeckOptions, ParsesEveryOption) {
   EXPECT_FALSE(p.options.periodic);
   EXPECT_TRUE(p.options.plots);
   EXPECT_TRUE(p.options.vectors);
+  EXPECT_TRUE(p.options.g_matrix);
   EXPECT_FALSE(parse_train_deck_options({"--cars", "2"}).options.vectors);
+  EXPECT_FALSE(parse_train_deck_options({"--cars", "2"}).options.g_matrix);
   EXPECT_EQ(p.output, "t.dat");
   EXPECT_TRUE(parse_train_deck_options({"--help"}).help);
   const auto eq = parse_train_deck_options({"--cars=4", "--nfreq=1e2", "--output=t.dat"});
@@ -156,16 +158,17 @@ long count_of(const std::string& text, const std::string& what) {
   return n;
 }
 
-// The system eigenvector printout only with --vectors; with it, the listing has Sample Problem
-// 1's printout, without it the eigenvalue table alone.
+// The system eigenvector printout only with --vectors, G by rows only with --g-matrix; with both,
+// the listing has Sample Problem 1's printout, without them the eigenvalue table alone.
 TEST(TrainDeckRun, SystemEigenvectorsArePrintedOnlyWithVectors) {
   TempFolder dir;
   const DeckRun sp1 = run_deck(fs::path(DYNALIST_SOURCE_DIR) / "decks/sample1.dat", dir, "sp1");
   ASSERT_EQ(sp1.status, 0) << sp1.output;
   const DeckRun tables = run_deck(generate(dir, "tables", "--cars 1"), dir, "tables");
   ASSERT_EQ(tables.status, 0) << tables.output;
-  const DeckRun vectors = run_deck(generate(dir, "vectors", "--cars 1 --vectors"), dir, "vectors");
+  const DeckRun vectors = run_deck(generate(dir, "vectors", "--cars 1 --vectors --g-matrix"), dir, "vectors");
   ASSERT_EQ(vectors.status, 0) << vectors.output;
+  const std::string g = "THE CONSTRAINT MATRIX (G) LISTED BY ROWS.";
   const std::string printout = "*** SYSTEM EIGENVECTORS ***", table = "*** SYSTEM EIGENVALUES ***";
   const std::string l_sp1 = listing_of(dir, "sp1"), l_tables = listing_of(dir, "tables"),
                     l_vectors = listing_of(dir, "vectors");
@@ -177,6 +180,9 @@ TEST(TrainDeckRun, SystemEigenvectorsArePrintedOnlyWithVectors) {
   EXPECT_EQ(count_of(l_tables, table), 1);
   EXPECT_EQ(count_of(l_vectors, table), 1);
   EXPECT_LT(l_tables.size(), l_vectors.size());
+  EXPECT_EQ(count_of(l_sp1, g), 1);
+  EXPECT_EQ(count_of(l_vectors, g), 1);
+  EXPECT_EQ(count_of(l_tables, g), 0);
 }
 
 TEST(TrainDeckRun, ThreeCarsRunCleanWithTheStatedSizes) {

@@ -95,21 +95,28 @@ TEST(TrainDeck, OneCarWithPlotsAndVectorsIsSampleProblem1) {
   TrainDeckOptions o;
   o.plots = true;
   o.vectors = true;
+  o.g_matrix = true;
   const auto expected = logical_cards(sample1()), actual = logical_cards(train_deck(o));
   ASSERT_EQ(actual.size(), expected.size());
   for (std::size_t i = 0; i < expected.size(); ++i) EXPECT_EQ(actual[i], expected[i]) << "logical card " << i + 1;
 }
 
-TEST(TrainDeck, SynthesisAsksForTheEigenvectorPrintoutOnlyWithVectors) {
+TEST(TrainDeck, SynthesisAsksForTheEigenvectorAndGPrintoutsOnlyWhenTold) {
   TrainDeckOptions o;
   o.cars = 3;
   const std::string tables = train_deck(o);
-  EXPECT_NE(tables.find("\n $START NTYPE=3,INOVEC=1,$END\n $SYN"), std::string::npos);
+  EXPECT_NE(tables.find("\n $START NTYPE=3,INOVEC=1,IMATX=1,$END\n $SYN"), std::string::npos);
   EXPECT_EQ(tables.find("INOVEC"), tables.rfind("INOVEC"));  // set once; START values persist
+  EXPECT_EQ(tables.find("IMATX"), tables.rfind("IMATX"));
   o.vectors = true;
   const std::string vectors = train_deck(o);
   EXPECT_EQ(vectors.find("INOVEC"), std::string::npos);
-  EXPECT_NE(vectors.find("\n $START NTYPE=3,$END\n $SYN"), std::string::npos);
+  EXPECT_NE(vectors.find("\n $START NTYPE=3,IMATX=1,$END\n $SYN"), std::string::npos);
+  o.vectors = false;
+  o.g_matrix = true;
+  const std::string g = train_deck(o);
+  EXPECT_EQ(g.find("IMATX"), std::string::npos);
+  EXPECT_NE(g.find("\n $START NTYPE=3,INOVEC=1,$END\n $SYN"), std::string::npos);
 }
 
 TEST(TrainDeck, SizesOfOneCarAreSampleProblem1s) {
