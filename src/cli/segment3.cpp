@@ -100,6 +100,7 @@ void run_segment3(RunContext& ctx, const deck::Case& c) {
   progress_stage(ctx, 3, "system eigenvalues");
   solve::EigenOptions options;
   options.keep_check = print_flags(c.start).inovec != 1;  // the listing prints X with the eigenvectors
+  options.keep_packed = true;  // take_modal_data reads psi and chi as they are packed
   solve::SystemModes modes = solve::system_modes(system, options);
   time.emplace(stage_times(), "blocks");
   progress_stage(ctx, 3, "modal data");

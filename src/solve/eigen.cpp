@@ -131,7 +131,9 @@ EigenBackend choose_backend(Eigen::Index n, bool real_system, EigenBackend reque
 }
 
 EigenResult solve_real(const Mat& E, const Mat& F, const std::string& subject, const EigenOptions& options) {
-  return dispatch(E, F, subject, options, detail::solve_real_lapack);
+  EigenResult r = dispatch(E, F, subject, options, detail::solve_real_lapack);
+  if (!options.keep_packed) unpack_basis(r.modes);
+  return r;
 }
 
 EigenResult solve_complex(const CMat& E, const CMat& F, const std::string& subject, const EigenOptions& options) {

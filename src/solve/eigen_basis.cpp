@@ -28,41 +28,17 @@ namespace {
 
 constexpr double kEpsilon = std::numeric_limits<double>::epsilon();
 
-// Where mode k's vector is: its own column k (a real mode, or any mode of a complex basis), or as
-// a pair's first member column k + i column k+1, as its second the conjugate, column k-1 - i column k.
-enum class Part : char { own, first, second };
-using Layout = std::vector<Part>;
-
-// A real solver's raw layout: a pair is adjacent and exactly conjugate.
-Layout packed_layout(const CVec& lam) {
-  const Eigen::Index m = lam.size();
-  Layout part(static_cast<std::size_t>(m), Part::own);
-  for (Eigen::Index k = 0; k + 1 < m; ++k)
-    if (lam(k).imag() != 0 && lam(k + 1) == std::conj(lam(k))) {
-      part[static_cast<std::size_t>(k)] = Part::first;
-      part[static_cast<std::size_t>(++k)] = Part::second;
-    }
-  return part;
-}
-
 template <class MatS>
-CVec mode_vector(const MatS& a, const Layout& part, Eigen::Index k) {
-  if constexpr (std::is_same_v<MatS, CMat>) {
+CVec mode_vector(const MatS& a, const PackedLayout& part, Eigen::Index k) {
+  if constexpr (std::is_same_v<MatS, CMat>)
     return a.col(k);
-  } else {
-    CVec v(a.rows());
-    switch (part[static_cast<std::size_t>(k)]) {
-      case Part::own: v = a.col(k).template cast<cplx>(); break;
-      case Part::first: v.real() = a.col(k), v.imag() = a.col(k + 1); break;
-      case Part::second: v.real() = a.col(k - 1), v.imag() = -a.col(k); break;
-    }
-    return v;
-  }
+  else
+    return packed_vector(a, part, k);
 }
 
 // Writes mode k's vector (k not a pair's second member: that one follows).
 template <class MatS>
-void set_mode_vector(MatS& a, const Layout& part, Eigen::Index k, const CVec& v) {
+void set_mode_vector(MatS& a, const PackedLayout& part, Eigen::Index k, const CVec& v) {
   if constexpr (std::is_same_v<MatS, CMat>) {
     a.col(k) = v;
   } else {
@@ -74,7 +50,7 @@ void set_mode_vector(MatS& a, const Layout& part, Eigen::Index k, const CVec& v)
 // Each mode's vector divided by its norm. A packed column is divided as Eigen divides a complex
 // one by a real scalar, v norm / norm^2, so that the packed basis has the bits of the complex.
 template <class MatS>
-void normalize(MatS& right, const Layout& part) {
+void normalize(MatS& right, const PackedLayout& part) {
   for (Eigen::Index k = 0; k < right.cols(); ++k) {
     if (part[static_cast<std::size_t>(k)] == Part::second) continue;
     const double norm = mode_vector(right, part, k).norm(), square = norm * norm;
@@ -92,7 +68,7 @@ void normalize(MatS& right, const Layout& part) {
 // negative-imaginary member, which goes first. Sorting members one by one can put a member beside
 // the partner of another pair of equal |lambda| (identical trucks, a train's repeated wheelset
 // modes), and pairing by value then joins the wrong members. Returns the raw mode placed k-th.
-std::vector<int> real_mode_order(const CVec& lam, const Layout& raw_part) {
+std::vector<int> real_mode_order(const CVec& lam, const PackedLayout& raw_part) {
   const Eigen::Index m = lam.size();
   std::vector<int> first;  // first raw index of each unit
   std::vector<cplx> keys;
@@ -144,7 +120,7 @@ void order_basis(CVec& values, MatS& right, MatS& left) {
     const std::vector<int> order = mode_order(values);
     permute(values, right, left, order, order);
   } else {
-    const Layout raw_part = packed_layout(values);
+    const PackedLayout raw_part = packed_layout(values);
     const std::vector<int> raw = real_mode_order(values, raw_part);
     std::vector<int> columns = raw;
     std::vector<Eigen::Index> negated;
@@ -181,10 +157,61 @@ double off_diagonal_measure(const Eigen::Ref<const CMat>& x, Eigen::Index j0, co
 
 }  // namespace
 
+PackedLayout packed_layout(const CVec& lam) {
+  const Eigen::Index m = lam.size();
+  PackedLayout part(static_cast<std::size_t>(m), Part::own);
+  for (Eigen::Index k = 0; k + 1 < m; ++k)
+    if (lam(k).imag() != 0 && lam(k + 1) == std::conj(lam(k))) {
+      part[static_cast<std::size_t>(k)] = Part::first;
+      part[static_cast<std::size_t>(++k)] = Part::second;
+    }
+  return part;
+}
+
+CVec packed_vector(const Mat& a, const PackedLayout& part, Eigen::Index k) {
+  CVec v(a.rows());
+  switch (part[static_cast<std::size_t>(k)]) {
+    case Part::own: v = a.col(k).cast<cplx>(); break;
+    case Part::first: v.real() = a.col(k), v.imag() = a.col(k + 1); break;
+    case Part::second: v.real() = a.col(k - 1), v.imag() = -a.col(k); break;
+  }
+  return v;
+}
+
+CMat unpack_rows(const Mat& h, const CVec& values) {
+  const PackedLayout part = packed_layout(values);
+  CMat out(h.rows(), h.cols());
+  for (Eigen::Index j = 0; j < h.cols(); ++j)  // column by column: both matrices are column-major
+    for (Eigen::Index k = 0; k < h.rows(); ++k) {
+      switch (part[static_cast<std::size_t>(k)]) {
+        case Part::own: out(k, j) = cplx(h(k, j), 0.0); break;
+        case Part::first: out(k, j) = cplx(h(k, j), h(k + 1, j)); break;
+        case Part::second: out(k, j) = cplx(h(k - 1, j), -h(k, j)); break;
+      }
+    }
+  return out;
+}
+
 void normalize_packed(Mat& right, const CVec& values) { normalize(right, packed_layout(values)); }
 
+}  // namespace dynalist::solve::detail
+
+namespace dynalist::solve {
+
+void unpack_basis(ModalBasis& basis) {
+  if (!basis.packed()) return;
+  basis.right = detail::unpack_vectors(basis.packed_right, basis.eigenvalues);
+  basis.packed_right = Mat();  // its memory for the next
+  basis.left = detail::unpack_vectors(basis.packed_left, basis.eigenvalues);
+  basis.packed_left = Mat();
+}
+
+}  // namespace dynalist::solve
+
+namespace dynalist::solve::detail {
+
 CMat unpack_vectors(const Mat& packed, const CVec& values) {
-  const Layout part = packed_layout(values);
+  const PackedLayout part = packed_layout(values);
   CMat out(packed.rows(), packed.cols());
   for (Eigen::Index k = 0; k < packed.cols(); ++k) {
     switch (part[static_cast<std::size_t>(k)]) {
@@ -199,7 +226,7 @@ CMat unpack_vectors(const Mat& packed, const CVec& values) {
 // With chi_i = a + i s b and psi_j = c + i t d (s, t = -1 for a pair's second member, else 1; no b
 // or d for a real mode), X_ij = (a'Fc - s t b'Fd) + i (t a'Fd + s b'Fc).
 void unpack_check(const Mat& h, const CVec& values, Eigen::Index j0, Eigen::Ref<CMat> x) {
-  const Layout part = packed_layout(values);
+  const PackedLayout part = packed_layout(values);
   for (Eigen::Index c = 0; c < h.cols(); ++c) {
     const Part pj = part[static_cast<std::size_t>(j0 + c)];
     const bool has_d = pj != Part::own;
@@ -224,10 +251,10 @@ EigenResult finish_basis(const PencilOps<MatS>& pencil, CVec values, MatS right,
                          EigenBackend used, bool keep_check) {
   const Eigen::Index m = values.size(), n = right.rows();
   constexpr bool packed = std::is_same_v<MatS, Mat>;
-  const auto own = [m] { return Layout(static_cast<std::size_t>(m), Part::own); };
+  const auto own = [m] { return PackedLayout(static_cast<std::size_t>(m), Part::own); };
   normalize(right, packed ? packed_layout(values) : own());
   order_basis(values, right, left);
-  const Layout part = packed ? packed_layout(values) : own();
+  const PackedLayout part = packed ? packed_layout(values) : own();
   std::vector<Eigen::Index> firsts;  // modes that are not the second member of a pair
   for (Eigen::Index k = 0; k < m; ++k)
     if (part[static_cast<std::size_t>(k)] != Part::second) firsts.push_back(k);
@@ -313,9 +340,8 @@ EigenResult finish_basis(const PencilOps<MatS>& pencil, CVec values, MatS right,
   r.used = used;
   r.trace = trace;
   if constexpr (packed) {
-    r.modes.right = unpack_vectors(right, values);
-    right.resize(0, 0);  // its memory for the next
-    r.modes.left = unpack_vectors(left, values);
+    r.modes.packed_right = std::move(right);  // solve_real unpacks them unless keep_packed
+    r.modes.packed_left = std::move(left);
   } else {
     r.modes.right = std::move(right);
     r.modes.left = std::move(left);

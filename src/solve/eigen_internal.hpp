@@ -48,10 +48,23 @@ class PencilOps {
 // system gives one column per mode; a real one gives both sets packed as dgeev and Eigen's
 // pseudo-eigenvectors do: a conjugate pair lambda_j, lambda_{j+1} = conj(lambda_j) as the real
 // columns v_j +- i v_{j+1}. finish_basis keeps them packed (the left vectors, their solve and the
-// check in real arithmetic) until the result.
+// check in real arithmetic) and returns them so (ModalBasis::packed_right, packed_left).
 template <class MatS>
 EigenResult finish_basis(const PencilOps<MatS>& pencil, CVec values, MatS right, MatS left_y, cplx trace,
                          EigenBackend used, bool keep_check);
+
+// Where mode k's vector is in a basis: its own column k (a real mode, or any mode of a complex
+// basis), or packed, as a pair's first member column k + i column k+1, as its second the conjugate,
+// column k-1 - i column k.
+enum class Part : char { own, first, second };
+using PackedLayout = std::vector<Part>;
+// A real solver's packed layout for its eigenvalues: a pair is adjacent and exactly conjugate.
+PackedLayout packed_layout(const CVec& values);
+// Mode k's complex vector from the packed columns.
+CVec packed_vector(const Mat& packed, const PackedLayout& part, Eigen::Index k);
+// h = packed^T g, a real product with the packed columns transposed -> the complex rows of chi^T g
+// (row k mode k's).
+CMat unpack_rows(const Mat& h, const CVec& values);
 
 // Packed vectors with their eigenvalues (a pair adjacent and exactly conjugate). normalize_packed
 // scales each mode's column(s) to a unit complex vector, unpack_vectors gives the complex columns,

@@ -8,6 +8,7 @@
 #include "dynalist/core/error.hpp"
 #include "dynalist/solve/modal_blocks.hpp"
 #include "dynalist/solve/synthesis.hpp"
+#include "eigen_internal.hpp"
 #include "synthesis_internal.hpp"
 
 namespace dynalist::solve {
@@ -36,7 +37,22 @@ CVec normalisations(const ModalBasis& basis, const MatE& e, const std::string& s
   return a;
 }
 
+// The same of a packed basis (a large real system: E sparse), each mode's chi_k and psi_k formed
+// as complex columns for its own product, so that a_k has the bits of the complex basis's.
+CVec packed_normalisations(const ModalBasis& basis, const CSpMat& e, const std::string& subject) {
+  const detail::PackedLayout part = detail::packed_layout(basis.eigenvalues);
+  CVec a(basis.eigenvalues.size());
+  for (Eigen::Index k = 0; k < a.size(); ++k) {
+    const CVec chi = detail::packed_vector(basis.packed_left, part, k);
+    a(k) = chi.transpose() * CVec(e * detail::packed_vector(basis.packed_right, part, k));
+    if (!(std::abs(a(k)) > 0.0) || !std::isfinite(std::abs(a(k))))
+      throw NumericalError(subject, "mode " + std::to_string(k + 1) + " has a zero left-right normalisation");
+  }
+  return a;
+}
+
 CVec normalisations(const ModalBasis& basis, const SystemMatrix& e, const std::string& subject) {
+  if (basis.packed()) return packed_normalisations(basis, e.sparse(), subject);
   if (sparse_products(basis.left.rows())) return normalisations(basis, e.sparse(), subject);
   return normalisations(basis, e.complex(), subject);
 }
@@ -49,9 +65,26 @@ CMat modal_projection(const CMat& left, const MatG& force_to_state, const CVec& 
   return p;
 }
 
-CMat modal_projection(const CMat& left, const SystemMatrix& force_to_state, const CVec& a) {
-  if (sparse_products(left.rows())) return modal_projection(left, force_to_state.sparse(), a);
-  return modal_projection(left, force_to_state.complex(), a);
+CMat modal_projection(const ModalBasis& basis, const SystemMatrix& force_to_state, const CVec& a) {
+  if (basis.packed()) {
+    // A real system's force_to_state: chi^T force_to_state is the real product with the packed
+    // columns, each complex entry's parts the same sums as the complex product's.
+    CMat p = detail::unpack_rows(Mat(basis.packed_left.transpose() * SpMat(force_to_state.re.sparseView())),
+                                 basis.eigenvalues);
+    for (Eigen::Index j = 0; j < p.cols(); ++j)  // each row divided by its a_k, column by column
+      for (Eigen::Index k = 0; k < p.rows(); ++k) p(k, j) /= a(k);
+    return p;
+  }
+  if (sparse_products(basis.left.rows())) return modal_projection(basis.left, force_to_state.sparse(), a);
+  return modal_projection(basis.left, force_to_state.complex(), a);
+}
+
+// Psi_u = to_u psi: for a packed basis the real product with its columns, unpacked (n_u x m).
+CMat u_vectors_of(const SystemModel& system, const ModalBasis& basis) {
+  if (basis.packed())
+    return detail::unpack_vectors(Mat(SpMat(system.to_u.re.sparseView()) * basis.packed_right), basis.eigenvalues);
+  if (sparse_products(system.ncolt)) return system.to_u.sparse() * basis.right;
+  return system.to_u.complex() * basis.right;
 }
 
 // Two conjugate pairs of equal magnitude (identical trucks) can come out of the
@@ -82,6 +115,7 @@ void keep_pairs_adjacent(EigenResult& r) {
   bool identity = true;
   for (Eigen::Index k = 0; k < m; ++k) identity = identity && order[static_cast<std::size_t>(k)] == k;
   if (identity) return;
+  unpack_basis(r.modes);  // a packed basis keeps its pairs adjacent: this is a complex basis's case
   Eigen::PermutationMatrix<Eigen::Dynamic> perm(m);  // column k of the result = old column order[k]
   for (Eigen::Index k = 0; k < m; ++k) perm.indices()[order[static_cast<std::size_t>(k)]] = static_cast<int>(k);
   r.modes.eigenvalues = perm * r.modes.eigenvalues;
@@ -97,11 +131,13 @@ SystemModes system_modes(const SystemModel& system, const EigenOptions& options)
   if (system.ncolt == 0) throw NumericalError("system", "the synthesised system has no degrees of freedom (NCOLT = 0)");
   EigenOptions o = options;
   o.keep_schur = true;  // for the near-defective blocks, which would compute it again
+  // Packed vectors only where the products with them are sparse: the small systems' dense complex
+  // products keep their summation order.
+  o.keep_packed = options.keep_packed && sparse_products(system.ncolt);
   out.eigen = system.real ? solve_real(system.E.re, system.F.re, "system", o)
                           : solve_complex(system.E.cx, system.F.cx, "system", o);
   keep_pairs_adjacent(out.eigen);
-  out.u_vectors = sparse_products(system.ncolt) ? CMat(system.to_u.sparse() * out.eigen.modes.right)
-                                                : CMat(system.to_u.complex() * out.eigen.modes.right);
+  out.u_vectors = u_vectors_of(system, out.eigen.modes);
   return out;
 }
 
@@ -128,7 +164,7 @@ ModalData unprojected(const SystemModel& system, const ModalBasis& basis) {
 ModalData system_modal_data(const SystemModel& system, const SystemModes& modes, std::vector<std::string>& warnings) {
   const ModalBasis& basis = modes.eigen.modes;
   ModalData md = unprojected(system, basis);
-  md.force_projection = modal_projection(basis.left, system.force_to_state, normalisations(basis, system.E, "system"));
+  md.force_projection = modal_projection(basis, system.force_to_state, normalisations(basis, system.E, "system"));
   md.u_vectors = modes.u_vectors;
   md.blocks = system_blocks(system, modes.eigen, warnings);
   return md;
@@ -139,9 +175,11 @@ ModalData take_modal_data(const SystemModel& system, SystemModes& modes, std::ve
   ModalData md = unprojected(system, basis);
   const CVec a = normalisations(basis, system.E, "system");
   basis.right = CMat();  // past the u-vectors and a, the projection needs chi alone
-  md.force_projection = modal_projection(basis.left, system.force_to_state, a);
+  basis.packed_right = Mat();
+  md.force_projection = modal_projection(basis, system.force_to_state, a);
   md.u_vectors = std::move(modes.u_vectors);
   basis.left = CMat();  // the blocks read the eigenvalues, conditions and Schur form alone
+  basis.packed_left = Mat();
   md.blocks = system.real ? take_near_defective_blocks(system.E.re, system.F.re, modes.eigen, system.to_u.re,
                                                        system.force_to_state.re, warnings)
                           : system_blocks(system, modes.eigen, warnings);  // a complex system keeps no Schur form

@@ -25,13 +25,24 @@ struct EigenOptions {
   // near-defective blocks (system_modes asks for it); without it the solve forms its right vectors
   // in place of Q and frees T before the vectors are finished, as dgeev does.
   bool keep_schur = false;
+  // Leave a real system's vectors packed (ModalBasis::packed_right, packed_left), as the solver
+  // forms them, for a caller whose products with them are then real; complex columns otherwise.
+  bool keep_packed = false;
 };
 
 struct ModalBasis {
   CVec eigenvalues;  // m
   CMat right;        // state dim x m  (psi)
   CMat left;         // state dim x m  (chi), chi^T E psi = I
+  // A real system's psi and chi packed (EigenOptions::keep_packed; right and left are then empty):
+  // a real mode's vector is its column k; a conjugate pair, adjacent with lambda_{k+1} =
+  // conj(lambda_k) exactly, is column k + i column k+1 for mode k and its conjugate for mode k+1.
+  Mat packed_right{}, packed_left{};
+  bool packed() const { return packed_right.cols() > 0 || packed_left.cols() > 0; }
 };
+// Packed vectors to complex columns (right and left filled, the packed ones released); a no-op
+// for a basis that is not packed.
+void unpack_basis(ModalBasis& basis);
 
 // The real Schur form of the balanced dynamic matrix, as the LAPACK backend computes it for a real
 // system on its way to the eigenvectors, kept for the near-defective blocks (modal_blocks.hpp) so

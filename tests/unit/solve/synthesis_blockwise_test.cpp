@@ -1,7 +1,8 @@
 // The block-wise (sparse) synthesis products against the dense ones on the same input: real
 // (no component modes), complex (every truck mode kept) and truncated systems, one train of
 // Sample Problem 1 cars and a chain of them, and the independent truth that the block-wise
-// system's eigenvalues are the directly assembled system's.
+// system's eigenvalues are the directly assembled system's; a large real system's packed modes give
+// the modal data of their complex columns.
 #include <gtest/gtest.h>
 
 #include "../../../src/solve/synthesis_internal.hpp"
@@ -81,6 +82,45 @@ TEST(SynthesisBlockwise, AutomaticChoiceFollowsTheSize) {
   const int copies = detail::kBlockwiseFrom / 40 + 1;  // 40 stacked z-coordinates per vehicle
   const SynthesisInput large = repeated(small, copies, 23, 20);
   EXPECT_EQ(synthesize(cdf, large).E.re, detail::synthesize_with(cdf, large, Products::blockwise).E.re);
+}
+
+// A large real system's modes kept packed (EigenOptions::keep_packed, as Segment 3 asks): the
+// u-vectors, the normalisations and the force projection are real products with the packed
+// columns, the same numbers as the complex columns' products, over real modes and conjugate pairs.
+TEST(SynthesisBlockwise, PackedModesGiveTheModalDataOfComplexColumns) {
+  // Vehicles side by side, each car body a little stiffer than the last, so that no two vehicles
+  // share an eigenvalue exactly (keep_pairs_adjacent would then reorder, and unpack, the modes),
+  // and each damped more than the last, up to past critical damping (real modes).
+  const int copies = detail::kBlockwiseFrom / 32 + 1;  // 32 state coordinates per vehicle
+  SynthesisInput in = repeated(sp1_syn(), copies, 23, 20);
+  std::vector<ComponentData> cdf;
+  for (int c = 0; c < copies; ++c) {
+    ComponentModel car = carbody();
+    car.stiffness *= 1.0 + 0.05 * c;
+    car.damping *= 1.0 + 100.0 * c;
+    cdf.push_back(without_modes(car));
+    cdf.push_back(without_modes(truck(8)));
+    for (int k = 0; k < 3; ++k) in.components[static_cast<std::size_t>(3 * c + k)] += 2 * c;
+  }
+  const SystemModel sys = synthesize(cdf, in);
+  ASSERT_TRUE(sys.real);
+  ASSERT_GE(sys.ncolt, detail::kBlockwiseFrom);
+  EigenOptions keep_packed;
+  keep_packed.keep_packed = true;
+  SystemModes packed = system_modes(sys, keep_packed), columns = system_modes(sys);
+  ASSERT_TRUE(packed.eigen.modes.packed());
+  EXPECT_FALSE(columns.eigen.modes.packed());
+  const CVec& lam = columns.eigen.modes.eigenvalues;
+  ASSERT_EQ(packed.eigen.modes.eigenvalues, lam);
+  EXPECT_TRUE((lam.imag().array() == 0.0).any());
+  EXPECT_TRUE((lam.imag().array() != 0.0).any());
+  EXPECT_EQ(packed.u_vectors, columns.u_vectors);
+  std::vector<std::string> warnings;
+  const ModalData from_packed = take_modal_data(sys, packed, warnings);
+  const ModalData from_columns = take_modal_data(sys, columns, warnings);
+  EXPECT_EQ(from_packed.u_vectors, from_columns.u_vectors);
+  EXPECT_EQ(from_packed.force_projection, from_columns.force_projection);
+  EXPECT_FALSE(packed.eigen.modes.packed());  // released with the complex columns' storage
 }
 
 }  // namespace
