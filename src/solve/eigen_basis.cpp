@@ -178,20 +178,6 @@ CVec packed_vector(const Mat& a, const PackedLayout& part, Eigen::Index k) {
   return v;
 }
 
-CMat unpack_rows(const Mat& h, const CVec& values) {
-  const PackedLayout part = packed_layout(values);
-  CMat out(h.rows(), h.cols());
-  for (Eigen::Index j = 0; j < h.cols(); ++j)  // column by column: both matrices are column-major
-    for (Eigen::Index k = 0; k < h.rows(); ++k) {
-      switch (part[static_cast<std::size_t>(k)]) {
-        case Part::own: out(k, j) = cplx(h(k, j), 0.0); break;
-        case Part::first: out(k, j) = cplx(h(k, j), h(k + 1, j)); break;
-        case Part::second: out(k, j) = cplx(h(k - 1, j), -h(k, j)); break;
-      }
-    }
-  return out;
-}
-
 void normalize_packed(Mat& right, const CVec& values) { normalize(right, packed_layout(values)); }
 
 }  // namespace dynalist::solve::detail

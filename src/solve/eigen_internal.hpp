@@ -62,9 +62,6 @@ using PackedLayout = std::vector<Part>;
 PackedLayout packed_layout(const CVec& values);
 // Mode k's complex vector from the packed columns.
 CVec packed_vector(const Mat& packed, const PackedLayout& part, Eigen::Index k);
-// h = packed^T g, a real product with the packed columns transposed -> the complex rows of chi^T g
-// (row k mode k's).
-CMat unpack_rows(const Mat& h, const CVec& values);
 
 // Packed vectors with their eigenvalues (a pair adjacent and exactly conjugate). normalize_packed
 // scales each mode's column(s) to a unit complex vector, unpack_vectors gives the complex columns,

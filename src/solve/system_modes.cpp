@@ -65,24 +65,60 @@ CMat modal_projection(const CMat& left, const MatG& force_to_state, const CVec& 
   return p;
 }
 
-CMat modal_projection(const ModalBasis& basis, const SystemMatrix& force_to_state, const CVec& a) {
-  if (basis.packed()) {
-    // A real system's force_to_state: chi^T force_to_state is the real product with the packed
-    // columns, each complex entry's parts the same sums as the complex product's.
-    CMat p = detail::unpack_rows(Mat(basis.packed_left.transpose() * SpMat(force_to_state.re.sparseView())),
-                                 basis.eigenvalues);
-    for (Eigen::Index j = 0; j < p.cols(); ++j)  // each row divided by its a_k, column by column
-      for (Eigen::Index k = 0; k < p.rows(); ++k) p(k, j) /= a(k);
-    return p;
+// Mode by mode, a real sparse matrix a times the packed column(s) of a basis with these
+// eigenvalues: write(k, pair, re, im)
+// with re = a column k and, for a pair (k and its conjugate k + 1), im = a column k+1. Each entry
+// is the sum the product with the whole basis forms, and no product of all the columns is held.
+template <class A, class Write>
+void packed_mode_products(const A& a, const CVec& values, const Mat& packed, Write write) {
+  const detail::PackedLayout part = detail::packed_layout(values);
+  Vec re(a.rows()), im(a.rows());
+  for (Eigen::Index k = 0; k < packed.cols(); ++k) {
+    const detail::Part place = part[static_cast<std::size_t>(k)];
+    if (place == detail::Part::second) continue;
+    re.noalias() = a * packed.col(k);
+    if (place == detail::Part::first) im.noalias() = a * packed.col(k + 1);
+    write(k, place == detail::Part::first, re, im);
   }
+}
+
+// P of a packed basis (a real system): row k of chi^T force_to_state from mode k's products,
+// divided by a_k; each complex entry's parts are the sums of the complex product.
+CMat packed_projection(const ModalBasis& basis, const SpMat& force_to_state, const CVec& a) {
+  CMat p(basis.packed_left.cols(), force_to_state.cols());
+  packed_mode_products(force_to_state.transpose(), basis.eigenvalues, basis.packed_left,
+                       [&](Eigen::Index k, bool pair, const Vec& re, const Vec& im) {
+                         for (Eigen::Index j = 0; j < p.cols(); ++j) {
+                           p(k, j) = cplx(re(j), pair ? im(j) : 0.0) / a(k);
+                           if (pair) p(k + 1, j) = cplx(re(j), -im(j)) / a(k + 1);
+                         }
+                       });
+  return p;
+}
+
+CMat modal_projection(const ModalBasis& basis, const SystemMatrix& force_to_state, const CVec& a) {
+  if (basis.packed()) return packed_projection(basis, force_to_state.re.sparseView(), a);
   if (sparse_products(basis.left.rows())) return modal_projection(basis.left, force_to_state.sparse(), a);
   return modal_projection(basis.left, force_to_state.complex(), a);
 }
 
-// Psi_u = to_u psi: for a packed basis the real product with its columns, unpacked (n_u x m).
+// Psi_u = to_u psi of a packed basis, from each mode's products.
+CMat packed_u_vectors(const SpMat& to_u, const ModalBasis& basis) {
+  CMat u(to_u.rows(), basis.packed_right.cols());
+  packed_mode_products(to_u, basis.eigenvalues, basis.packed_right, [&](Eigen::Index k, bool pair, const Vec& re, const Vec& im) {
+    if (!pair) {
+      u.col(k) = re.cast<cplx>();
+      return;
+    }
+    u.col(k).real() = re, u.col(k).imag() = im;
+    u.col(k + 1).real() = re, u.col(k + 1).imag() = -im;
+  });
+  return u;
+}
+
+// Psi_u = to_u psi (n_u x m).
 CMat u_vectors_of(const SystemModel& system, const ModalBasis& basis) {
-  if (basis.packed())
-    return detail::unpack_vectors(Mat(SpMat(system.to_u.re.sparseView()) * basis.packed_right), basis.eigenvalues);
+  if (basis.packed()) return packed_u_vectors(system.to_u.re.sparseView(), basis);
   if (sparse_products(system.ncolt)) return system.to_u.sparse() * basis.right;
   return system.to_u.complex() * basis.right;
 }

@@ -134,8 +134,7 @@ TEST(SolveReal, RandomNonSymmetricPencilSatisfiesInvariants) {
 
 // A real system's packed vectors (a pair's v_j +- i v_{j+1} in two real columns): their complex
 // columns, and chi^T F psi from the real product of the packed columns against the complex product
-// of the complex columns, entry by entry, for real modes and pairs in either order of their members;
-// likewise chi^T G.
+// of the complex columns, entry by entry, for real modes and pairs in either order of their members.
 TEST(PackedVectors, CheckFromTheRealProductEqualsTheComplexProduct) {
   CVec values(7);
   values << cplx(-1, 0), cplx(-0.5, -2), cplx(-0.5, 2), cplx(3, 0), cplx(0.25, 4), cplx(0.25, -4), cplx(-2, 0);
@@ -158,11 +157,6 @@ TEST(PackedVectors, CheckFromTheRealProductEqualsTheComplexProduct) {
   solve::detail::unpack_check(chi.transpose() * F * psi.leftCols(3), values, 0, x.leftCols(3));
   solve::detail::unpack_check(chi.transpose() * F * psi.rightCols(4), values, 3, x.rightCols(4));
   EXPECT_LT((x - expected).cwiseAbs().maxCoeff(), 1e-13 * expected.cwiseAbs().maxCoeff());
-  // chi^T G from the real product with the packed columns (the force projection's), row by mode.
-  const Mat G = random_matrix(9, 10).leftCols(4);
-  const CMat projected = complex_columns(chi).transpose() * G.cast<cplx>();
-  const CMat rows = solve::detail::unpack_rows(chi.transpose() * G, values);
-  EXPECT_LT((rows - projected).cwiseAbs().maxCoeff(), 1e-13 * projected.cwiseAbs().maxCoeff());
 }
 
 TEST(SolveComplex, RandomComplexPencilSatisfiesInvariants) {
