@@ -3,6 +3,7 @@
 // only M); for a real D dgeev's own steps (dgebal, dgehrd, dorghr, dhseqr, dtrevc3, dgebak) so that
 // the Schur form on the way is kept for the near-defective blocks; zgeev for a complex D; BLAS gemm
 // for the check chi^T F psi. Every O(n^3) step runs at BLAS speed; nothing is inverted densely.
+#include <Eigen/SparseCore>
 #include <limits>
 #include <memory>
 #include <type_traits>
@@ -54,6 +55,9 @@ class LapackPencil final : public PencilOps<Eigen::Matrix<Scalar, Eigen::Dynamic
   LapackPencil(const MatS& e, const MatS& f, const std::string& subject)
       : f_(f), subject_(subject), h_(leading_identity(e)), lu_(e.bottomRightCorner(e.rows() - h_, e.cols() - h_)) {
     f_shifts_ = h_ > 0 && f.topLeftCorner(h_, h_).isZero(0.0) && f.topRightCorner(h_, h_) == MatS::Identity(h_, h_);
+    const Eigen::Index top = f_shifts_ ? h_ : 0, rows = f.rows() - top;
+    Eigen::SparseMatrix<Scalar> multiplied = f.bottomRows(rows).sparseView();
+    if (multiplied.nonZeros() < rows * f.cols() / kSparseFrom) f_sparse_ = std::move(multiplied);
     const lapack_int b = to_int(lu_.rows());
     pivots_.resize(static_cast<std::size_t>(b));
     const double norm = lu_.cwiseAbs().colwise().sum().maxCoeff();
@@ -74,12 +78,16 @@ class LapackPencil final : public PencilOps<Eigen::Matrix<Scalar, Eigen::Dynamic
   void solve_transposed(MatS& x) const override { solve('T', x); }
   // With F's first h rows [0 I] exactly (the first-order form's q' = q'), F psi's first h rows are
   // psi's last h, copied, and only F's last rows multiply: the same numbers as the whole product,
-  // which any other F takes.
+  // which any other F takes. The rows that multiply do so as a sparse matrix when they hold few
+  // non-zeros (a long train's K and C: a few a row), O(nnz) a column instead of gemm's O(n^2).
   void check_product(const MatS& chi, Eigen::Ref<const MatS> psi, MatS& x) const override {
     const Eigen::Index n = f_.rows(), top = f_shifts_ ? h_ : 0;
     product_.resize(n, psi.cols());
     product_.topRows(top) = psi.bottomRows(top);
-    gemm<MatS>(Op::none, f_.bottomRows(n - top), Op::none, psi, 0.0, product_.bottomRows(n - top));
+    if (f_sparse_.nonZeros() > 0)
+      product_.bottomRows(n - top).noalias() = f_sparse_ * psi;
+    else
+      gemm<MatS>(Op::none, f_.bottomRows(n - top), Op::none, psi, 0.0, product_.bottomRows(n - top));
     x.resize(chi.cols(), psi.cols());
     gemm<MatS>(Op::transpose, chi, Op::none, product_, 0.0, x);
   }
@@ -95,6 +103,10 @@ class LapackPencil final : public PencilOps<Eigen::Matrix<Scalar, Eigen::Dynamic
   const std::string& subject_;
   Eigen::Index h_;
   bool f_shifts_ = false;  // F = [0 I; F_21 F_22] with E's identity block
+  // F's rows that multiply in check_product, when fewer than 1 in kSparseFrom of their entries are
+  // non-zero; else empty (gemm).
+  static constexpr Eigen::Index kSparseFrom = 16;
+  Eigen::SparseMatrix<Scalar> f_sparse_;
   MatS lu_;
   std::vector<lapack_int> pivots_;
   mutable MatS product_;  // F psi of check_product

@@ -184,6 +184,7 @@ TEST(EigenLapack, DefectiveMatrixDoesNotDiagonalizeOnEitherPath) {
 // to keep it). Kept, it is the product formed here, and its measure is the one reported. A Jordan block at 0 beside 70
 // damped oscillators, interleaved, and in the first-order form E = blockdiag(I, M), F = [0 I; -K -C]
 // (whose F psi the LAPACK backend forms from psi's rows and F's last rows; the Eigen backend multiplies).
+// Both F are sparse enough for the LAPACK backend's sparse F psi.
 TEST(EigenResult, CheckMatrixIsKeptWhenTheBasisDoesNotDiagonalize) {
   const int oscillators = 70, n = 4 + 2 * oscillators, h = n / 2;
   Mat interleaved = Mat::Zero(n, n);
