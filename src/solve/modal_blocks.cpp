@@ -323,8 +323,12 @@ void blocks_from_schur(const SchurSource<MatT>& schur, MatT t, MatT q, const std
     double residual = INFINITY, trace_error = INFINITY;
     if (sb.ok) {
       const double size = std::max(f_norm + e_norm * sb.b.norm(), 1e-300);
-      const MatT ev = e * sb.v, ze = sb.z * e, fv = f * sb.v, zf = sb.z * f;
-      residual = std::max((fv - ev * sb.b).norm() / (size * sb.v.norm()), (zf - sb.b * ze).norm() / (size * sb.z.norm()));
+      // E V T11 - F V and T11 Z E - Z F, their m x m products by BLAS gemm into F V and Z F.
+      const MatT ev = e * sb.v, ze = sb.z * e;
+      MatT right = f * sb.v, left = sb.z * f;
+      gemm<MatT>(Op::none, ev, Op::none, sb.b, -1.0, right);
+      gemm<MatT>(Op::none, sb.b, Op::none, ze, -1.0, left);
+      residual = std::max(right.norm() / (size * sb.v.norm()), left.norm() / (size * sb.z.norm()));
       trace_error = std::abs(cplx(sb.b.trace()) - sum) / (static_cast<double>(m) * std::max(scale, 1e-300));
     }
     if (!(residual < 1e-10) || !(trace_error < 1e-8)) {
