@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <memory>
 #include <numeric>
 #include <optional>
 #include <string>
@@ -24,9 +25,11 @@
 #include "dynalist/core/error.hpp"
 #include "dynalist/core/format.hpp"
 #include "dynalist/solve/mode_order.hpp"
+#include "dynalist/solve/sparse_direct.hpp"
 #include "blas.hpp"
 #include "eigen_internal.hpp"
 #include "schur_reorder.hpp"
+#include "synthesis_internal.hpp"
 
 namespace dynalist::solve {
 namespace {
@@ -384,6 +387,22 @@ std::vector<std::vector<int>> seeded_clusters(const CVec& lam, const Vec& kappa,
   return clusters_of(lam, seed, options.cluster_radius);
 }
 
+// A large system's E^T as a sparse LU, for the blocks' Z = W E^-1: E = blockdiag(I, M) and a long
+// train's mass matrix M holds a few non-zeros per row, so each of Z's columns costs O(nnz) instead
+// of O(n^2) with the eigen solve's dense factors of M. Small systems keep the dense factors, whose
+// rounding the sample listings' last digits depend on, and so does an E the sparse LU rejects as
+// singular to its pivot ratio (the dense factors passed gecon).
+std::unique_ptr<RealSparseLu> sparse_transposed_factor(const Mat& e) {
+  if (e.rows() < detail::kBlockwiseFrom) return nullptr;
+  auto lu = std::make_unique<RealSparseLu>("system");
+  try {
+    lu->factor(SpMat(e.transpose().sparseView()));
+  } catch (const NumericalError&) {
+    return nullptr;
+  }
+  return lu;
+}
+
 // A real D's blocks from the real Schur form: the eigen solve's (`owned`, reordered in place when
 // nothing else holds it, else copied) or computed here.
 template <class MatG>
@@ -395,8 +414,14 @@ std::vector<ModalBlock> real_blocks(const Mat& e, const Mat& f, const EigenResul
   std::shared_ptr<RealSchurForm> s = owned ? std::move(owned) : detail::real_schur_form(e, f, "system");
   const bool alone = s.use_count() == 1;
   Mat t = alone ? std::move(s->t) : s->t, q = alone ? std::move(s->q) : s->q;
+  const std::unique_ptr<RealSparseLu> sparse_e_t = sparse_transposed_factor(e);
   const SchurSource<Mat> source{s->eigenvalues, [&](Mat& x) { s->balance_right(x); }, [&](Mat& x) { s->balance_left(x); },
-                                [&](Mat& x) { s->solve_e_transposed(x); }};
+                                [&](Mat& x) {
+                                  if (sparse_e_t)
+                                    x = sparse_e_t->solve(x);
+                                  else
+                                    s->solve_e_transposed(x);
+                                }};
   blocks_from_schur(source, std::move(t), std::move(q), with_conjugates(lam, clusters), lam, kappa, e, f, force_to_state,
                     to_u, warnings, blocks);
   return blocks;

@@ -335,6 +335,55 @@ TEST(ModalBlocks, TakingTheSchurFormGivesTheSameBlocks) {
   }
 }
 
+// The sum over a result's blocks of V (iW - T11)^-1 Z at frequency w (to_u = force_to_state = I).
+CMat blocks_resolvent(const std::vector<ModalBlock>& blocks, Eigen::Index n, double w) {
+  CMat sum = CMat::Zero(n, n);
+  for (const ModalBlock& b : blocks) {
+    const Eigen::Index m = b.matrix.rows();
+    const CMat inner = (cplx(0, w) * CMat::Identity(m, m) - b.matrix).partialPivLu().solve(b.projection);
+    sum += b.u_basis * inner;
+  }
+  return sum;
+}
+
+// A system as large as the long trains' (the blocks then solve with a sparse LU of E^T, not the
+// eigen solve's dense factors) gives the blocks of the same clusters alone: the real near-defective
+// system beside well-separated modes with a coupled (tridiagonal) mass, D block-diagonal, so that
+// the blocks' resolvent is the small system's in its rows and columns and zero elsewhere.
+TEST(ModalBlocks, ALargeSystemHasTheBlocksOfItsClustersAlone) {
+  const RealNearDefective small(1e-14);
+  const Eigen::Index k = small.e.rows(), n = 208;
+  Mat e = Mat::Zero(n, n), d = Mat::Zero(n, n);
+  e.topLeftCorner(k, k) = small.e.real();
+  d.topLeftCorner(k, k) = Mat(small.e.real()).partialPivLu().solve(Mat(small.f.real()));
+  for (Eigen::Index i = k; i < n; ++i) {
+    e(i, i) = 2.0;
+    if (i + 1 < n) e(i, i + 1) = e(i + 1, i) = 0.5;
+    d(i, i) = -(3.0 + static_cast<double>(i));
+  }
+  const Mat f = e * d;
+  EigenOptions o;
+  o.keep_schur = true;
+  const EigenResult big = solve_real(e, f, "test", o);
+  const EigenResult alone = with_schur(small);
+  std::vector<std::string> warnings;
+  const std::vector<ModalBlock> big_blocks =
+      near_defective_blocks(e, f, big, Mat::Identity(n, n), Mat::Identity(n, n), warnings);
+  const Mat small_e = small.e.real(), small_f = small.f.real(), id = Mat::Identity(k, k);
+  const std::vector<ModalBlock> small_blocks = near_defective_blocks(small_e, small_f, alone, id, id, warnings);
+  EXPECT_TRUE(warnings.empty());
+  ASSERT_FALSE(small_blocks.empty());
+  ASSERT_EQ(big_blocks.size(), small_blocks.size());
+  for (std::size_t b = 0; b < big_blocks.size(); ++b)
+    EXPECT_EQ(big_blocks[b].modes.size(), small_blocks[b].modes.size());
+  for (double w : {19.0, 20.0, 41.0}) {
+    const CMat r_big = blocks_resolvent(big_blocks, n, w), r_small = blocks_resolvent(small_blocks, k, w);
+    const double scale = r_small.norm();
+    EXPECT_LT((r_big.topLeftCorner(k, k) - r_small).norm(), 1e-9 * scale) << w;
+    EXPECT_LT(r_big.rightCols(n - k).norm() + r_big.bottomRows(n - k).norm(), 1e-9 * scale) << w;
+  }
+}
+
 // A block must reproduce its cluster: eigenvalues that do not belong to F (a basis from another
 // model) fail the trace check, and the cluster is reported and left as separate modes (W-024).
 TEST(ModalBlocks, UnseparableClusterIsReportedAndLeftAsModes) {
