@@ -56,8 +56,9 @@ class LapackPencil final : public PencilOps<Eigen::Matrix<Scalar, Eigen::Dynamic
       : f_(f), subject_(subject), h_(leading_identity(e)), lu_(e.bottomRightCorner(e.rows() - h_, e.cols() - h_)) {
     f_shifts_ = h_ > 0 && f.topLeftCorner(h_, h_).isZero(0.0) && f.topRightCorner(h_, h_) == MatS::Identity(h_, h_);
     const Eigen::Index top = f_shifts_ ? h_ : 0, rows = f.rows() - top;
-    Eigen::SparseMatrix<Scalar> multiplied = f.bottomRows(rows).sparseView();
-    if (multiplied.nonZeros() < rows * f.cols() / kSparseFrom) f_sparse_ = std::move(multiplied);
+    // Counted first, so that a dense F is not copied into a sparse matrix only to be dropped.
+    if ((f.bottomRows(rows).array() != Scalar(0)).count() < rows * f.cols() / kSparseFrom)
+      f_sparse_ = f.bottomRows(rows).sparseView();
     const lapack_int b = to_int(lu_.rows());
     pivots_.resize(static_cast<std::size_t>(b));
     const double norm = lu_.cwiseAbs().colwise().sum().maxCoeff();
