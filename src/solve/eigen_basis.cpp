@@ -199,13 +199,7 @@ namespace dynalist::solve::detail {
 CMat unpack_vectors(const Mat& packed, const CVec& values) {
   const PackedLayout part = packed_layout(values);
   CMat out(packed.rows(), packed.cols());
-  for (Eigen::Index k = 0; k < packed.cols(); ++k) {
-    switch (part[static_cast<std::size_t>(k)]) {
-      case Part::own: out.col(k) = packed.col(k).cast<cplx>(); break;
-      case Part::first: out.col(k).real() = packed.col(k), out.col(k).imag() = packed.col(k + 1); break;
-      case Part::second: out.col(k).real() = packed.col(k - 1), out.col(k).imag() = -packed.col(k); break;
-    }
-  }
+  for (Eigen::Index k = 0; k < packed.cols(); ++k) out.col(k) = packed_vector(packed, part, k);
   return out;
 }
 
