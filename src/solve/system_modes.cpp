@@ -20,6 +20,11 @@ namespace {
 // last digits depend on.
 bool sparse_products(Eigen::Index n) { return n >= detail::kBlockwiseFrom; }
 
+void check_normalisation(cplx a, Eigen::Index k, const std::string& subject) {
+  if (!(std::abs(a) > 0.0) || !std::isfinite(std::abs(a)))
+    throw NumericalError(subject, "mode " + std::to_string(k + 1) + " has a zero left-right normalisation");
+}
+
 // a_k = chi_k^T E psi_k, each mode's left-right normalisation (1 when the basis is already
 // normalised; guards rounding). E dense (CMat) or sparse (CSpMat: E psi_k one column at a time, so
 // that no n x n product is held).
@@ -31,8 +36,7 @@ CVec normalisations(const ModalBasis& basis, const MatE& e, const std::string& s
       a(k) = basis.left.col(k).transpose() * CVec(e * basis.right.col(k));
     else
       a(k) = basis.left.col(k).transpose() * e * basis.right.col(k);
-    if (!(std::abs(a(k)) > 0.0) || !std::isfinite(std::abs(a(k))))
-      throw NumericalError(subject, "mode " + std::to_string(k + 1) + " has a zero left-right normalisation");
+    check_normalisation(a(k), k, subject);
   }
   return a;
 }
@@ -45,8 +49,7 @@ CVec packed_normalisations(const ModalBasis& basis, const CSpMat& e, const std::
   for (Eigen::Index k = 0; k < a.size(); ++k) {
     const CVec chi = detail::packed_vector(basis.packed_left, part, k);
     a(k) = chi.transpose() * CVec(e * detail::packed_vector(basis.packed_right, part, k));
-    if (!(std::abs(a(k)) > 0.0) || !std::isfinite(std::abs(a(k))))
-      throw NumericalError(subject, "mode " + std::to_string(k + 1) + " has a zero left-right normalisation");
+    check_normalisation(a(k), k, subject);
   }
   return a;
 }
