@@ -109,7 +109,7 @@ int run(int argc, char** argv, std::ostream& out, std::ostream& err) {
     read_options.limits = options.limits;
     stage_times().clear();
     std::optional<StageTimes::Scope> parse_time(std::in_place, stage_times(), "parse");
-    const std::string deck_text = deck::read_deck_text(options.deck);  // an unreadable deck: no listing
+    const std::string deck_text = deck::read_deck_text(options.deck, options.limits);  // an unreadable deck: no listing
     const std::string name = deck::deck_name(options.deck);
     try {
       deck = deck::parse_deck(deck_text, name, diags, read_options);

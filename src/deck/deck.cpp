@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 
 #include "dynalist/deck/namelist.hpp"
@@ -204,7 +205,7 @@ Deck parse_deck(const std::string& text, const std::string& deck_name, Diagnosti
   return d;
 }
 
-std::string read_deck_text(const std::string& path) {
+std::string read_deck_text(const std::string& path, const SizeLimits& limits) {
   const bool from_stdin = path == kStandardInput;
   const std::string name = deck_name(path);
   const int fd = from_stdin ? STDIN_FILENO : ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
@@ -218,10 +219,19 @@ std::string read_deck_text(const std::string& path) {
     done();
     throw InputError(SourceLoc{name, 0, 0}, std::string("cannot read the deck file: ") + std::strerror(EISDIR));
   }
-  // Read to the end: a pipe (process substitution, standard input) delivers the deck in pieces.
+  const auto max_bytes = static_cast<std::size_t>(limits.max_deck_bytes());
+  const auto too_long = [&] {
+    done();
+    return InputError(SourceLoc{name, 0, 0}, "the deck file is larger than " + std::to_string(max_bytes) +
+                                                 " bytes, the size guard (--max-size raises it): is it a card deck?");
+  };
+  if (S_ISREG(st.st_mode) && static_cast<std::uintmax_t>(st.st_size) > max_bytes) throw too_long();
+  // Read to the end: a pipe (process substitution, standard input) delivers the deck in pieces;
+  // a device such as /dev/zero never ends, and stops at the guard.
   std::string text;
   char buf[65536];
   for (;;) {
+    if (text.size() > max_bytes) throw too_long();
     const ssize_t got = ::read(fd, buf, sizeof buf);
     if (got < 0) {
       if (errno == EINTR) continue;
@@ -239,7 +249,7 @@ std::string read_deck_text(const std::string& path) {
 std::string deck_name(const std::string& path) { return path == kStandardInput ? std::string(kStandardInputName) : path; }
 
 Deck read_deck(const std::string& path, Diagnostics& diags, const ReadOptions& options) {
-  return parse_deck(read_deck_text(path), deck_name(path), diags, options);
+  return parse_deck(read_deck_text(path, options.limits), deck_name(path), diags, options);
 }
 
 }  // namespace dynalist::deck

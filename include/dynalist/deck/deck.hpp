@@ -49,8 +49,9 @@ std::string deck_name(const std::string& path);  // kStandardInputName for "-", 
 // The whole deck file (or standard input for "-"), read to its end. A deck that cannot be opened
 // or read is an InputError at deck level with the system's reason: "cannot read the deck file: No
 // such file or directory" (or "Is a directory", "Permission denied"), "error while reading the
-// deck file: Input/output error".
-std::string read_deck_text(const std::string& path);
+// deck file: Input/output error". A deck longer than limits.max_deck_bytes() is refused without
+// reading more than that (a regular file by its size, before any byte is read).
+std::string read_deck_text(const std::string& path, const SizeLimits& limits = {});
 // read_deck_text, then parse_deck under deck_name(path).
 Deck read_deck(const std::string& path, Diagnostics& diags, const ReadOptions& options = {});
 

@@ -1,8 +1,10 @@
 // Deck-reader errors no bad deck can show (docs/errors.md says why for each): shown here
 // through the library, each with its message and location.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "dynalist/deck/deck.hpp"
@@ -31,6 +33,29 @@ TEST(UnreachableDeck, StrayCardInNamelistOnlyText) {
   } catch (const InputError& e) {
     EXPECT_EQ(e.formatted(), "t.dat:2:4: error: card 2 is not the start of a namelist group");
   }
+}
+
+// A deck longer than the guard (256 MiB by default) is not kept for a bad deck: the same rule
+// with a lowered limit, for a file (refused by its size) and for /dev/zero (which never ends:
+// refused after the guard's bytes, not read until memory runs out).
+TEST(UnreachableDeck, ADeckLargerThanTheGuardIsRefused) {
+  SizeLimits limits;
+  limits.max_array_elements = 1000;  // 64,000 bytes
+  const std::string message = ": error: the deck file is larger than 64000 bytes, the size guard (--max-size raises it): is it a card deck?";
+  const std::string path = (std::filesystem::temp_directory_path() / ("dynalist_long_deck_" + std::to_string(::getpid()))).string();
+  std::ofstream(path) << " TITLE\n" << std::string(64000, ' ') << '\n';
+  for (const std::string& deck : {path, std::string("/dev/zero")}) {
+    if (!std::filesystem::exists(deck)) continue;
+    try {
+      read_deck_text(deck, limits);
+      ADD_FAILURE() << deck << ": no error";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.formatted(), deck + message);
+    }
+  }
+  std::ofstream(path) << " TITLE\n $START NTYPE=5,$END\n";
+  EXPECT_EQ(read_deck_text(path, limits), " TITLE\n $START NTYPE=5,$END\n");  // a deck within the guard is read
+  std::filesystem::remove(path);
 }
 
 // A deck reaches this only with more than 4,000,000 values (half a gigabyte of elements): the
