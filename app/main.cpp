@@ -3,9 +3,12 @@
 #include <ostream>
 
 #include "dynalist/cli/run.hpp"
+#include "dynalist/core/output_file.hpp"
 
 int main(int argc, char** argv) {
   dynalist::cli::guard_standard_descriptors();
+  // An interrupted run (Ctrl-C, kill, a closed terminal or pipe) leaves no temporary files.
+  dynalist::core::remove_temporaries_on_signals();
   // Standard output through the checked writer, so a failed write there is reported (exit 2).
   dynalist::cli::ListingFile out_buffer(dynalist::core::OutputFile::Descriptor{1, "standard output"});
   std::ostream out(&out_buffer);

@@ -69,6 +69,7 @@ std::string output_over_deck_error(const Options& options, bool with_plots) {
 }
 
 void check_outputs_writable(const Options& options, bool with_plots) {
+  if (is_file(options.output)) core::check_output_path(options.output);
   if (is_file(options.json)) core::check_output_path(options.json);
   if (!options.csv.empty()) {
     bool exists = false;

@@ -6,6 +6,8 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
+#include <csignal>
 #include <cerrno>
 #include <climits>
 #include <cstdlib>
@@ -32,6 +34,58 @@ int injected(std::string_view step, const std::string& file) {
   return hook ? hook(step, file) : 0;
 }
 
+// The temporaries being written, for the signal handler that removes them: fixed slots and
+// lock-free atomics, so that the handler neither allocates nor locks. A slot is free, being
+// filled, live (its temporary exists) or taken by the handler (never reused: the run is ending).
+enum SlotState : int { kFree, kFilling, kLive, kTaken };
+struct TemporarySlot {
+  std::atomic<int> state{kFree};
+  char path[PATH_MAX];
+};
+constexpr int kTemporarySlots = 64;
+TemporarySlot temporary_slots[kTemporarySlots];
+static_assert(std::atomic<int>::is_always_lock_free, "the signal handler needs lock-free atomics");
+
+// The slot now holding `path`, or -1 when every slot is in use or the path is too long to keep:
+// that temporary is then only removed by the ordinary ways (commit, failure, destructor).
+int remember_temporary(const std::string& path) {
+  if (path.size() >= PATH_MAX) return -1;
+  for (int i = 0; i < kTemporarySlots; ++i) {
+    int expected = kFree;
+    if (!temporary_slots[i].state.compare_exchange_strong(expected, kFilling)) continue;
+    std::memcpy(temporary_slots[i].path, path.c_str(), path.size() + 1);
+    temporary_slots[i].state.store(kLive);
+    return i;
+  }
+  return -1;
+}
+
+// After the temporary was renamed or removed. A slot the handler has taken stays taken.
+void forget_temporary(int& slot) {
+  if (slot < 0) return;
+  int expected = kLive;
+  temporary_slots[slot].state.compare_exchange_strong(expected, kFree);
+  slot = -1;
+}
+
+constexpr int kCleanupSignals[] = {SIGINT, SIGTERM, SIGHUP, SIGPIPE};
+
+// Removes every live temporary, then dies of the signal as it would have without the handler
+// (the shell sees 128 + the signal). Only async-signal-safe calls: unlink, sigaction, raise.
+extern "C" void remove_temporaries_and_reraise(int sig) {
+  const int saved_errno = errno;
+  for (TemporarySlot& slot : temporary_slots) {
+    int expected = kLive;
+    if (slot.state.compare_exchange_strong(expected, kTaken)) ::unlink(slot.path);
+  }
+  struct sigaction dfl {};
+  dfl.sa_handler = SIG_DFL;
+  sigemptyset(&dfl.sa_mask);
+  ::sigaction(sig, &dfl, nullptr);
+  ::raise(sig);  // delivered when the handler returns: the signal is blocked inside it
+  errno = saved_errno;
+}
+
 std::string parent_folder(const std::string& path) {
   const auto slash = path.find_last_of('/');
   if (slash == std::string::npos) return ".";
@@ -53,8 +107,9 @@ OutputFile::OutputFile(std::string path) : path_(std::move(path)), target_(path_
   // Follows links: what a write would reach. A path that cannot be looked up is treated as
   // missing; creating its temporary then fails with the reason.
   const bool exists = ::stat(path_.c_str(), &st) == 0;
-  // A folder in the way is not written into: the rename over it fails with the system's reason.
-  if (exists && !S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode)) {
+  // A folder in the way (or a link to one) is refused now, not by the rename after all the work.
+  if (exists && S_ISDIR(st.st_mode)) throw DataFileError(path_, std::string("cannot write: ") + std::strerror(EISDIR));
+  if (exists && !S_ISREG(st.st_mode)) {
     // A device, pipe, terminal or socket: written to as it is. O_NONBLOCK so that a FIFO nobody
     // reads is an error (ENXIO) instead of a hang; blocking writes afterwards.
     if (const int err = injected("create", path_)) fail("open", path_, err);
@@ -70,15 +125,30 @@ OutputFile::OutputFile(std::string path) : path_(std::move(path)), target_(path_
   } else {
     struct stat lst {};
     if (exists && ::lstat(path_.c_str(), &lst) == 0 && S_ISLNK(lst.st_mode)) target_ = resolved(path_);
+    // A name the folder cannot hold is refused before anything is written (its temporary's
+    // longer name would otherwise be the one reported).
+    const std::string folder = parent_folder(target_);
+    const std::string base = target_.substr(target_.find_last_of('/') + 1);
+    const long name_max = ::pathconf(folder.c_str(), _PC_NAME_MAX);
+    if (name_max > 0 && base.size() > static_cast<std::size_t>(name_max)) fail("create", target_, ENAMETOOLONG);
     // Whatever is already at a temporary's name (a crashed run's leftover, a planted link or
-    // FIFO) is left alone: the next name is tried. temp_ is set only once the file is ours.
+    // FIFO) is left alone: the next name is tried. temp_ is set only once the file is ours. A
+    // target whose name is too long to take ".tmp" gets a short temporary name in its folder.
+    bool short_names = false;
     for (int attempt = 0; attempt < kTemporaryNameTries && fd_ < 0; ++attempt) {
-      std::string name = target_ + ".tmp";
-      if (attempt > 0) name += "." + std::to_string(::getpid()) + "." + std::to_string(attempt);
+      const std::string unique = "." + std::to_string(::getpid()) + "." + std::to_string(attempt);
+      std::string name = short_names ? folder + "/.dynalist" + unique + ".tmp" : target_ + ".tmp";
+      if (attempt > 0 && !short_names) name += unique;
       if (const int err = injected("create", name)) fail("create", name, err);
       fd_ = ::open(name.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
-      if (fd_ >= 0) temp_ = std::move(name);
-      else if (errno != EEXIST) fail("create", name, errno);
+      if (fd_ >= 0) {
+        temp_ = std::move(name);
+        slot_ = remember_temporary(temp_);
+      } else if (errno == ENAMETOOLONG && !short_names) {
+        short_names = true;
+      } else if (errno != EEXIST) {
+        fail("create", name, errno);
+      }
     }
     if (fd_ < 0) fail("create", target_ + ".tmp", EEXIST);
     if (exists) (void)::fchmod(fd_, st.st_mode & 07777);  // the new version keeps the old one's mode
@@ -92,6 +162,7 @@ OutputFile::OutputFile(Descriptor d)
 OutputFile::~OutputFile() {
   if (fd_ >= 0) ::close(fd_);
   if (!committed_ && !temp_.empty()) ::unlink(temp_.c_str());
+  forget_temporary(slot_);
 }
 
 void OutputFile::fail(const char* step, std::string file, int err) {  // by value: it may be temp_
@@ -103,6 +174,7 @@ void OutputFile::fail(const char* step, std::string file, int err) {  // by valu
     ::unlink(temp_.c_str());
     temp_.clear();
   }
+  forget_temporary(slot_);
   throw DataFileError(path_, std::string("cannot write (") + step + " " + file + "): " + std::strerror(err));
 }
 
@@ -161,6 +233,7 @@ void OutputFile::commit() {
   if (err != 0) fail("rename", temp_, err);
   committed_ = true;
   temp_.clear();
+  forget_temporary(slot_);
   // Make the rename itself durable. Some file systems cannot fsync a folder; that is not an error.
   const std::string folder = parent_folder(target_);
   const int dir = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
@@ -186,17 +259,27 @@ int output_folder_error(const std::string& path, bool& exists) {
 
 void check_output_path(const std::string& path) {
   struct stat st {};
-  if (!path.empty() && ::stat(path.c_str(), &st) == 0) {
-    if (S_ISDIR(st.st_mode)) throw DataFileError(path, std::string("cannot write: ") + std::strerror(EISDIR));
-    if (!S_ISREG(st.st_mode)) return;  // written directly when the run opens it
-  }
-  const OutputFile probe(path);  // its temporary is removed again without a commit
+  if (!path.empty() && ::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode))
+    return;  // a device or pipe: written directly when the run opens it
+  const OutputFile probe(path);  // a folder is refused; the temporary is removed again without a commit
 }
 
 void write_output_file(const std::string& path, std::string_view bytes) {
   OutputFile out(path);
   out.write(bytes);
   out.commit();
+}
+
+void remove_temporaries_on_signals() {
+  for (const int sig : kCleanupSignals) {
+    struct sigaction old {};
+    if (::sigaction(sig, nullptr, &old) != 0 || old.sa_handler == SIG_IGN) continue;  // nohup, a background job
+    struct sigaction act {};
+    act.sa_handler = remove_temporaries_and_reraise;
+    sigemptyset(&act.sa_mask);
+    for (const int other : kCleanupSignals) sigaddset(&act.sa_mask, other);  // one handler at a time
+    ::sigaction(sig, &act, nullptr);
+  }
 }
 
 void set_output_fault_for_testing(OutputFault fault) { fault_hook() = std::move(fault); }

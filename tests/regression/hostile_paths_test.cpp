@@ -1,15 +1,21 @@
 // Whole runs under hostile paths and failing disks: links and FIFOs planted at the temporaries'
 // names, a device as the JSON target, a full disk under the listing, JSON and PDF, a run refused
-// by the lock, standard output on /dev/full. Nothing outside the outputs is touched and the
-// previous version of every output survives a failed or refused run.
+// by the lock, standard output on /dev/full, a run killed while it writes. Nothing outside the
+// outputs is touched and the previous version of every output survives a failed, refused or
+// interrupted run.
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <sys/file.h>
+#include <sys/ioctl.h>
 #include <sys/stat.h>
 #include <sys/sysmacros.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <chrono>
+#include <csignal>
+#include <thread>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -164,6 +170,48 @@ TEST(HostilePaths, StandardOutputOnDevFullIsAWriteError) {
                                  output);
   EXPECT_EQ(closed, 2) << output;
   EXPECT_NE(output.find("Bad file descriptor"), std::string::npos) << output;
+}
+
+// A two-car train with its JSON going to a FIFO that is opened but never read: the run blocks in
+// a JSON write once the pipe is full (the train's JSON is half a megabyte, the writer's buffer a
+// quarter), with the listing's temporary open, and SIGTERM ends it there. The temporaries go, the
+// previous listing stays.
+TEST(HostilePaths, ARunKilledWhileItWritesLeavesNoTemporaryAndThePreviousListing) {
+  TempFolder dir("hostile_killed");
+  const std::string deck = (dir / "train2.dat").string();
+  std::string output;
+  ASSERT_EQ(run_command(std::string(DYNALIST_BINARY) + " train-deck --cars 2 -o " + deck, output), 0) << output;
+  spit(dir / "train2.lst", "PREVIOUS LISTING\n");
+  const fs::path fifo = dir / "train2.json";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const int reader = ::open(fifo.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);  // holds the FIFO open, reads nothing
+  ASSERT_GE(reader, 0) << std::strerror(errno);
+  const std::string tapes = (dir / "tapes").string(), listing = (dir / "train2.lst").string();
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    ::execl(DYNALIST_BINARY, "dynalist", "--quiet", "--no-plots", "--tapes", tapes.c_str(), "-o", listing.c_str(),
+            "--json", fifo.c_str(), deck.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  // Until the pipe is full: the run is then blocked inside its JSON write.
+  const int capacity = ::fcntl(reader, F_GETPIPE_SZ);
+  ASSERT_GT(capacity, 0) << std::strerror(errno);
+  bool blocked = false;
+  for (int waited = 0; waited < 1000 && !blocked; ++waited) {
+    int queued = 0;
+    blocked = fs::exists(dir / "train2.lst.tmp") && ::ioctl(reader, FIONREAD, &queued) == 0 && queued >= capacity;
+    if (!blocked) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  EXPECT_TRUE(blocked) << "the run never filled the pipe";
+  ::kill(child, SIGTERM);
+  int status = 0;
+  ASSERT_EQ(::waitpid(child, &status, 0), child);
+  ::close(reader);
+  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM) << status;
+  EXPECT_EQ(read_file(listing), "PREVIOUS LISTING\n");
+  for (const auto& e : fs::recursive_directory_iterator(dir.path()))
+    EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos) << e.path();
 }
 
 }  // namespace

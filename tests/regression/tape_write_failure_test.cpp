@@ -12,7 +12,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Sample Problem 1 with a non-empty folder where `tape` should go, so that tape's rename fails.
+// Sample Problem 1 with a non-empty folder where `tape` should go, so that tape's write fails.
 DeckRun run_blocking(const TempFolder& dir, const std::string& tape) {
   fs::create_directories(dir / "tapes" / tape / "occupied");
   return run_deck("decks/sample1.dat", dir / "tapes", dir.path());
@@ -23,7 +23,7 @@ TEST(TapeWriteFailure, FirstComponentTapeStopsTheRun) {
   const fs::path tapes = dir / "tapes";
   const DeckRun r = run_blocking(dir, "TAPE11");
   EXPECT_EQ(r.status, 2) << r.output;
-  EXPECT_NE(r.output.find((tapes / "TAPE11").string() + ": error: cannot write (rename"), std::string::npos)
+  EXPECT_NE(r.output.find((tapes / "TAPE11").string() + ": error: cannot write: Is a directory"), std::string::npos)
       << r.output;
   EXPECT_EQ(r.json.at("status"), 2);
   // The next write (TAPE10) met the failure and was never made; nor was the M.D.F.
@@ -37,7 +37,7 @@ TEST(TapeWriteFailure, ModalTapeFailsAfterTheComponentTapesLanded) {
   const fs::path tapes = dir / "tapes";
   const DeckRun r = run_blocking(dir, "TAPE12");
   EXPECT_EQ(r.status, 2) << r.output;
-  const std::string message = (tapes / "TAPE12").string() + ": error: cannot write (rename";
+  const std::string message = (tapes / "TAPE12").string() + ": error: cannot write: Is a directory";
   const auto first = r.output.find(message);
   EXPECT_NE(first, std::string::npos) << r.output;
   EXPECT_EQ(r.output.find(message, first + 1), std::string::npos) << "reported twice:\n" << r.output;

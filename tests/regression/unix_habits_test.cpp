@@ -128,7 +128,11 @@ TEST(UnixHabits, OutputPathsAreCheckedBeforeAnyTapeIsWritten) {
   fs::create_directory(dir / "folder.json");
   EXPECT_EQ(dynalist(dir.path(), "--tapes t4 -o sp1.lst --json folder.json " + kDecks + "sample1.dat", out), 2) << out;
   EXPECT_TRUE(contains(out, "folder.json: error: cannot write: Is a directory")) << out;
-  for (const char* tapes : {"t2", "t3", "t4"}) EXPECT_FALSE(fs::exists(dir / tapes)) << tapes;
+  // The listing into a folder (or a link to one): refused before the run, not at its rename.
+  fs::create_directory_symlink("folder.json", dir / "folder.lst");
+  EXPECT_EQ(dynalist(dir.path(), "--tapes t5 -o folder.lst " + kDecks + "sample1.dat", out), 2) << out;
+  EXPECT_TRUE(contains(out, "folder.lst: error: cannot write: Is a directory")) << out;
+  for (const char* tapes : {"t2", "t3", "t4", "t5"}) EXPECT_FALSE(fs::exists(dir / tapes)) << tapes;
   EXPECT_FALSE(fs::exists(dir / "sp1.lst"));
   EXPECT_TRUE(fs::is_empty(dir / "folder.json"));
 }

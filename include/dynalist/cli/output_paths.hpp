@@ -22,7 +22,7 @@ std::string plot_path_error(const Options& options);
 // followed), not by name; a deck read from standard input is compared when that is a file.
 std::string output_over_deck_error(const Options& options, bool with_plots);
 
-// Throws the DataFileError (exit 2) that writing the JSON, the CSV folder or the plots (when
+// Throws the DataFileError (exit 2) that writing the listing, the JSON, the CSV folder or the plots (when
 // drawn) would meet at the end of the run: a missing or read-only folder, a folder or a file in
 // the way. Leaves nothing behind.
 void check_outputs_writable(const Options& options, bool with_plots);

@@ -5,10 +5,15 @@
 //   already at the temporary's name is never followed or opened; another name is taken), then
 //   fsynced, renamed over the target and the folder fsynced. Until commit() the previous version
 //   of the target is untouched; an OutputFile destroyed without commit() removes its temporary.
+//   A name too long to take ".tmp" (but not too long for its folder) gets a short temporary name
+//   there instead; a name too long for its folder is refused at once.
+// - a target that is a folder, or a link to one, is refused at once ("cannot write: Is a directory").
 // - a target that exists and is not a regular file (a terminal, a pipe, /dev/null, a character
 //   device) is written to directly and never replaced; a FIFO with no reader is an error, not a hang.
 // - a target that is a symbolic link to a regular file: the file it names is replaced (beside
 //   it), the link stays.
+// - a run ended by SIGINT, SIGTERM, SIGHUP or SIGPIPE leaves no temporary behind once
+//   remove_temporaries_on_signals() is installed (the previous versions stay, as without commit()).
 // Every failure throws DataFileError(target, "cannot write (<step> <file>): <strerror>").
 #pragma once
 #include <cstddef>
@@ -49,6 +54,7 @@ class OutputFile {
   std::string path_;    // as given (messages name it)
   std::string target_;  // the file renamed over (path_, or a link's regular file)
   std::string temp_;    // empty when direct
+  int slot_ = -1;       // where the signal handler finds temp_ (-1: not kept there)
   int fd_ = -1;
   bool direct_ = false;
   bool committed_ = false;
@@ -57,10 +63,9 @@ class OutputFile {
 };
 
 // Before any work is done: throws the DataFileError that OutputFile(path) would throw (the
-// temporary cannot be created: a missing or read-only folder, a path through a file), or
-// DataFileError(path, "cannot write: Is a directory") for a folder in the way, which OutputFile
-// would meet only at commit(). Leaves nothing behind. A device, pipe or terminal at path is not
-// opened here (a FIFO's reader would take the open and close for the end of the output).
+// temporary cannot be created: a missing or read-only folder, a path through a file; a folder in
+// the way). Leaves nothing behind. A device, pipe or terminal at path is not opened here (a
+// FIFO's reader would take the open and close for the end of the output).
 void check_output_path(const std::string& path);
 
 // Before any work, for a folder of outputs that is created when missing (create_directories):
@@ -71,6 +76,12 @@ int output_folder_error(const std::string& path, bool& exists);
 
 // A whole file at once through OutputFile.
 void write_output_file(const std::string& path, std::string_view bytes);
+
+// Installs, for SIGINT, SIGTERM, SIGHUP and SIGPIPE, a handler that removes the temporaries of
+// the OutputFiles in flight and then ends the process by the same signal (exit status 128 + N
+// as the shell reports it). A signal that is ignored when this is called (nohup, a background
+// job's SIGINT) stays ignored. For the executable's main(); a library never installs handlers.
+void remove_temporaries_on_signals();
 
 // Tests only: `fault(step, file)` is asked before each step ("create", "write", "fsync",
 // "close", "rename") and returns an errno to make that step fail (ENOSPC for a full disk), or 0.

@@ -1,15 +1,18 @@
 // The safe output writer: a regular or missing target is replaced through an exclusive temporary;
 // links and FIFOs planted at the temporary's name are never followed or opened; devices and pipes
-// are written directly and never replaced; a failed write leaves the previous version.
+// are written directly and never replaced; a failed write leaves the previous version; a folder is
+// refused at once; a signal that ends the process removes the temporaries in flight.
 #include "dynalist/core/output_file.hpp"
 
 #include <gtest/gtest.h>
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <sys/sysmacros.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <csignal>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -180,6 +183,76 @@ TEST(OutputFile, ADescriptorIsWrittenDirectly) {
   out.write("LISTING\n");
   out.commit();
   EXPECT_EQ(slurp(p), "LISTING\n");
+}
+
+TEST(OutputFile, AFolderOrALinkToOneIsRefusedAtOnce) {
+  TempFolder dir;
+  fs::create_directory(dir / "folder.lst");
+  fs::create_directory_symlink("folder.lst", dir / "link.lst");
+  for (const char* name : {"folder.lst", "link.lst"}) {
+    try {
+      OutputFile out((dir / name).string());
+      FAIL() << name;
+    } catch (const DataFileError& e) {
+      EXPECT_EQ(std::string(e.what()), "cannot write: Is a directory") << name;
+    }
+    EXPECT_NO_THROW(check_output_path((dir / "new.lst").string()));
+    EXPECT_THROW(check_output_path((dir / name).string()), DataFileError) << name;
+  }
+  EXPECT_EQ(count_entries(dir.path()), 2);  // no temporary beside either
+  EXPECT_TRUE(fs::is_empty(dir / "folder.lst"));
+}
+
+TEST(OutputFile, ANameWithNoRoomForTmpGetsAShortTemporaryAndATooLongOneIsRefused) {
+  TempFolder dir;
+  const long name_max = ::pathconf(dir.str().c_str(), _PC_NAME_MAX);
+  if (name_max <= 4) GTEST_SKIP() << "no NAME_MAX for this file system";
+  const std::string longest(static_cast<std::size_t>(name_max), 'n');  // fits; longest + ".tmp" does not
+  write_output_file(dir / longest, "first\n");
+  write_output_file(dir / longest, "second\n");
+  EXPECT_EQ(slurp(dir / longest), "second\n");
+  EXPECT_EQ(count_entries(dir.path()), 1);
+  const fs::path too_long = dir / (longest + "x");
+  try {
+    write_output_file(too_long, "{}");
+    FAIL();
+  } catch (const DataFileError& e) {
+    EXPECT_EQ(std::string(e.what()), "cannot write (create " + too_long.string() + "): File name too long");
+  }
+  EXPECT_EQ(count_entries(dir.path()), 1);
+}
+
+// A child process with a listing and a JSON in flight raises `sig`: how it ended.
+int child_interrupted_by(int sig, const fs::path& folder, bool ignored) {
+  const pid_t child = ::fork();
+  if (child == 0) {
+    if (ignored) ::signal(sig, SIG_IGN);
+    remove_temporaries_on_signals();
+    OutputFile listing((folder / "run.lst").string());
+    OutputFile json((folder / "run.json").string());
+    listing.write("half a listing");
+    ::raise(sig);
+    ::_exit(7);  // the signal was ignored: no destructor runs, so the temporaries stay
+  }
+  int status = 0;
+  if (child < 0 || ::waitpid(child, &status, 0) != child) return -1;
+  return status;
+}
+
+TEST(OutputFile, ASignalRemovesTheTemporariesInFlightAndEndsTheProcessByIt) {
+  for (const int sig : {SIGINT, SIGTERM, SIGHUP, SIGPIPE}) {
+    TempFolder dir;
+    spit(dir / "run.lst", "previous listing\n");
+    const int status = child_interrupted_by(sig, dir.path(), false);
+    EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == sig) << sig << ": status " << status;
+    EXPECT_EQ(slurp(dir / "run.lst"), "previous listing\n") << sig;
+    EXPECT_EQ(count_entries(dir.path()), 1) << sig;
+  }
+  // A signal ignored before (nohup, a background job's SIGINT) stays ignored.
+  TempFolder dir;
+  const int status = child_interrupted_by(SIGHUP, dir.path(), true);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 7) << status;
+  EXPECT_TRUE(fs::exists(dir / "run.lst.tmp"));
 }
 
 }  // namespace

@@ -85,17 +85,17 @@ TEST(RealFileSystem, AFifoAsATapeIsRefusedAtOnce) {
   }
 }
 
-TEST(RealFileSystem, FailedRenameRemovesTheTemporary) {
+TEST(RealFileSystem, AFolderInTheWayIsRefusedAndLeavesNoTemporary) {
   TempFolder dir;
   auto fs = real_file_system();
   const std::string p = dir / "TAPE10";
-  std::filesystem::create_directories(p + "/occupied");  // a non-empty folder cannot be replaced by a file
+  std::filesystem::create_directories(p + "/occupied");  // a folder is never replaced by a file
   try {
     fs->write_atomic(p, Bytes{1, 2});
     FAIL();
   } catch (const DataFileError& e) {
     EXPECT_EQ(e.file(), p);
-    EXPECT_NE(std::string(e.what()).find("rename"), std::string::npos) << e.what();
+    EXPECT_EQ(std::string(e.what()), "cannot write: Is a directory");
   }
   EXPECT_FALSE(std::filesystem::exists(p + ".tmp"));
   EXPECT_TRUE(std::filesystem::is_directory(p + "/occupied"));
