@@ -32,6 +32,47 @@ std::string tape_path(const std::string& folder, int tape) {
   return folder.empty() ? name : folder.back() == '/' ? folder + name : folder + "/" + name;
 }
 
+// The outputs of a run that are single files: the listing, the JSON, the plots' PDF (when drawn)
+// and the three tapes. Standard output is one of them when it is a regular file (`> FILE`).
+std::vector<Output> file_outputs(const Options& options, bool with_plots) {
+  std::vector<Output> outputs;
+  if (is_file(options.output)) outputs.push_back({"-o", options.output, "the listing"});
+  if (is_file(options.json)) outputs.push_back({"--json", options.json, "the JSON results"});
+  if (with_plots && plot::plot_target(plot_path(options)) == plot::PlotTarget::pdf)
+    outputs.push_back({options.plots.empty() ? "the default plot file" : "--plots", plot_path(options), "the plots"});
+  for (int tape : {10, 11, 12}) outputs.push_back({"--tapes", tape_path(options.tapes, tape), "a tape"});
+  return outputs;
+}
+
+// What identifies the file a path would write: its device and inode when it exists (links
+// followed, as the writer follows a link to a file), else the absolute path with the links of
+// its existing folders resolved.
+struct FileKey {
+  bool exists = false;
+  dev_t dev = 0;
+  ino_t ino = 0;
+  std::string path;
+  bool operator==(const FileKey& o) const {
+    return exists == o.exists && (exists ? dev == o.dev && ino == o.ino : path == o.path);
+  }
+};
+
+FileKey file_key(const std::string& path) {
+  FileKey key;
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0) {
+    key.exists = true;
+    key.dev = st.st_dev;
+    key.ino = st.st_ino;
+    return key;
+  }
+  std::error_code ec;
+  std::filesystem::path full = std::filesystem::absolute(path, ec);  // weakly_canonical keeps "x" relative
+  if (!ec) full = std::filesystem::weakly_canonical(full, ec);
+  key.path = ec ? path : full.lexically_normal().string();
+  return key;
+}
+
 }  // namespace
 
 bool plots_wanted(const Options& options, const deck::Deck& deck) {
@@ -53,11 +94,7 @@ std::string output_over_deck_error(const Options& options, bool with_plots) {
   } else if (::stat(options.deck.c_str(), &deck) != 0) {
     return {};  // reading the deck says why
   }
-  std::vector<Output> outputs;
-  if (is_file(options.output)) outputs.push_back({"-o", options.output, "the listing"});
-  if (is_file(options.json)) outputs.push_back({"--json", options.json, "the JSON results"});
-  if (with_plots) outputs.push_back({options.plots.empty() ? "the default plot file" : "--plots", plot_path(options), "the plots"});
-  for (int tape : {10, 11, 12}) outputs.push_back({"--tapes", tape_path(options.tapes, tape), "a tape"});
+  std::vector<Output> outputs = file_outputs(options, with_plots);
   for (const Output& o : outputs) {
     struct stat st {};
     if (::stat(o.path.c_str(), &st) != 0 || st.st_dev != deck.st_dev || st.st_ino != deck.st_ino) continue;
@@ -65,6 +102,39 @@ std::string output_over_deck_error(const Options& options, bool with_plots) {
     return o.option + " " + o.path + " is the deck file " + deck_shown + " itself (the same file): " + o.what +
            " would overwrite the deck";
   }
+  return {};
+}
+
+std::string outputs_clash_error(const Options& options, bool with_plots) {
+  std::vector<Output> outputs = file_outputs(options, with_plots);
+  struct stat out {};
+  if ((options.output.empty() || options.output == kStandardOutput || options.json == kStandardOutput) &&
+      ::fstat(STDOUT_FILENO, &out) == 0 && S_ISREG(out.st_mode)) {
+    const bool json = options.json == kStandardOutput;
+    outputs.insert(outputs.begin(), {json ? "--json" : "-o", "-", json ? "the JSON results" : "the listing"});
+  }
+  std::vector<FileKey> keys;
+  for (const Output& o : outputs) {
+    if (o.path != "-") {
+      keys.push_back(file_key(o.path));
+      continue;
+    }
+    FileKey key;  // standard output, already open: its file exists
+    key.exists = true;
+    key.dev = out.st_dev;
+    key.ino = out.st_ino;
+    keys.push_back(key);
+  }
+  for (std::size_t j = 1; j < outputs.size(); ++j)
+    for (std::size_t i = 0; i < j; ++i) {
+      if (!(keys[i] == keys[j])) continue;
+      if (outputs[i].option == "--tapes" && outputs[j].option == "--tapes") continue;  // TAPE10..12 differ by name
+      const auto shown = [](const Output& o) {
+        return o.path == "-" ? std::string("standard output") : o.option + " " + o.path;
+      };
+      return shown(outputs[i]) + " and " + shown(outputs[j]) + " are the same file: " + outputs[i].what + " and " +
+             outputs[j].what + " would overwrite each other";
+    }
   return {};
 }
 

@@ -137,6 +137,32 @@ TEST(UnixHabits, OutputPathsAreCheckedBeforeAnyTapeIsWritten) {
   EXPECT_TRUE(fs::is_empty(dir / "folder.json"));
 }
 
+TEST(UnixHabits, TwoOutputsThatAreOneFileAreRefusedBeforeAnyTapeIsWritten) {
+  TempFolder dir("unix_one_file");
+  fs::create_directories(dir / "sub");
+  fs::create_directory_symlink("sub", dir / "via");
+  std::string out;
+  const std::string sp1 = " " + kDecks + "sample1.dat";
+  const auto refused = [&](const std::string& args, const std::string& message) {
+    EXPECT_EQ(dynalist(dir.path(), args, out), 1) << args << "\n" << out;
+    EXPECT_TRUE(contains(out, "dynalist: error: " + message)) << args << "\n" << out;
+  };
+  refused("--tapes t -o x --json ./x" + sp1,
+          "-o x and --json ./x are the same file: the listing and the JSON results would overwrite each other");
+  refused("--tapes t -o sub/r.lst --json via/../sub/r.lst --no-plots" + sp1,
+          "-o sub/r.lst and --json via/../sub/r.lst are the same file");
+  refused("--tapes t -o x.pdf" + sp1,  // Sample 1 draws plots, by default beside the listing as x.pdf
+          "-o x.pdf and the default plot file x.pdf are the same file: the listing and the plots would overwrite each other");
+  refused("--tapes t -o l --json j.pdf --plots ./j.pdf" + sp1, "--json j.pdf and --plots ./j.pdf are the same file");
+  refused("-o TAPE12" + sp1, "-o TAPE12 and --tapes ./TAPE12 are the same file: the listing and a tape would overwrite each other");
+  refused("--tapes sub -o l --json via/TAPE10" + sp1, "--json via/TAPE10 and --tapes sub/TAPE10 are the same file");
+  refused("--tapes t --json j" + sp1 + " > j", "standard output and --json j are the same file");
+  for (const char* left : {"t", "x", "x.pdf", "j.pdf", "TAPE12", "sub/TAPE10", "l"}) EXPECT_FALSE(fs::exists(dir / left)) << left;
+  EXPECT_TRUE(fs::is_empty(dir / "sub"));
+  // Distinct files: the run goes ahead.
+  EXPECT_EQ(dynalist(dir.path(), "--tapes t -o x --json y --plots x.pdf" + sp1, out), 0) << out;
+}
+
 TEST(UnixHabits, AMissingTapesFolderIsAnErrorForARunThatReadsAndIsNotCreated) {
   TempFolder dir("unix_tapes_missing");
   spit(dir / "seg4.dat", segment4_deck());

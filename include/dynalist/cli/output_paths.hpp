@@ -22,6 +22,12 @@ std::string plot_path_error(const Options& options);
 // followed), not by name; a deck read from standard input is compared when that is a file.
 std::string output_over_deck_error(const Options& options, bool with_plots);
 
+// "" or the usage error (exit 1) for two outputs that are one file (-o x --json x, a listing
+// x.pdf beside its default plots x.pdf, a listing in the tapes folder named TAPE12, --json FILE
+// while standard output is redirected to FILE): one would replace the other. Compared by
+// identity when the file exists, else by the absolute path with the folders' links resolved.
+std::string outputs_clash_error(const Options& options, bool with_plots);
+
 // Throws the DataFileError (exit 2) that writing the listing, the JSON, the CSV folder or the plots (when
 // drawn) would meet at the end of the run: a missing or read-only folder, a folder or a file in
 // the way. Leaves nothing behind.
