@@ -76,21 +76,29 @@ EigenResult solve_eigen(const MatS& E, const MatS& F, const std::string& subject
   constexpr bool real = std::is_same_v<Scalar, double>;
   detail::check_pencil(E, F, subject);
   const EigenPencil<Scalar> pencil(E, F, subject);
-  const MatS D = pencil.dynamic_matrix(subject);
-  std::conditional_t<real, Eigen::EigenSolver<Mat>, Eigen::ComplexEigenSolver<CMat>> es;
-  es.compute(D, true);
-  if (es.info() != Eigen::Success)
-    throw NumericalError(subject, "the QR algorithm did not converge for the dynamic matrix");
+  MatS D = pencil.dynamic_matrix(subject);
+  const cplx trace(D.trace());
+  CVec values;
   MatS right, left;
+  {  // the solver's Schur form and vectors are freed before the inverse, whose memory they become
+    std::conditional_t<real, Eigen::EigenSolver<Mat>, Eigen::ComplexEigenSolver<CMat>> es;
+    es.compute(D, true);
+    D = MatS();  // the solver holds its own copy
+    if (es.info() != Eigen::Success)
+      throw NumericalError(subject, "the QR algorithm did not converge for the dynamic matrix");
+    values = es.eigenvalues();
+    if constexpr (real)
+      right = es.pseudoEigenvectors();
+    else
+      right = es.eigenvectors();
+  }
   if constexpr (real) {
-    right = es.pseudoEigenvectors();
     left = inverse_or_pseudo_inverse(right).transpose();
-    detail::normalize_packed(right, es.eigenvalues());
+    detail::normalize_packed(right, values);
   } else {
-    right = es.eigenvectors();
     left = inverse_or_pseudo_inverse(right).adjoint();
   }
-  return detail::finish_basis<MatS>(pencil, es.eigenvalues(), std::move(right), std::move(left), cplx(D.trace()),
+  return detail::finish_basis<MatS>(pencil, std::move(values), std::move(right), std::move(left), trace,
                                     EigenBackend::eigen, options.keep_check);
 }
 

@@ -286,32 +286,37 @@ EigenResult finish_basis(const PencilOps<MatS>& pencil, CVec values, MatS right,
   if (!(r.condition < 1.0 / (static_cast<double>(m) * kEpsilon))) invertible = false;
 
   pencil.solve_transposed(left);  // chi = E^-T w
-  // The check X = chi^T F psi, its measure the largest over any blocks of its columns. A packed
-  // basis forms it by blocks of columns (a pair's two together), so that no n x n real product is
-  // held, into X itself when keep_check, else into one block's storage. X is kept only when the
-  // basis does not diagonalize and keep_check (the listing prints it then).
+  // The check X = chi^T F psi, formed by blocks of columns (a pair's two together) so that no
+  // n x n product is held; its measure is the largest over the blocks. X itself is kept only when
+  // the basis does not diagonalize and keep_check (the listing prints it then); a basis found not
+  // to diagonalize only by the measure (rare: a near-defective one) is checked a second time, into X.
   const Vec magnitude = values.cwiseAbs();
   const double floor = kOrthogonalityTolerance * magnitude.maxCoeff();
-  if constexpr (packed) {
-    Mat h;   // a block of the real product: its storage serves every block
-    CMat x;  // a block of X when X is not kept
-    if (keep_check) r.diagonalized.resize(m, m);
+  MatS h;  // a block of chi^T F psi, real for a packed basis; its storage serves every block
+  CMat x;  // a packed basis's block of X
+  const auto check = [&](bool keep) {
+    if (keep) r.diagonalized.resize(m, m);
     constexpr Eigen::Index kBlock = 64;
     for (Eigen::Index j0 = 0, j1 = 0; j0 < m; j0 = j1) {
       j1 = std::min(m, j0 + kBlock);
       if (part[static_cast<std::size_t>(j1 - 1)] == Part::first) ++j1;
       pencil.check_product(left, right.middleCols(j0, j1 - j0), h);
-      if (!keep_check) x.resize(m, j1 - j0);
-      Eigen::Ref<CMat> block = keep_check ? r.diagonalized.middleCols(j0, j1 - j0) : x.middleCols(0, j1 - j0);
-      unpack_check(h, values, j0, block);
-      r.off_diagonal = std::max(r.off_diagonal, off_diagonal_measure(block, j0, magnitude, floor));
+      const CMat* block = nullptr;
+      if constexpr (packed) {
+        x.resize(m, j1 - j0);
+        unpack_check(h, values, j0, x);
+        block = &x;
+      } else {
+        block = &h;
+      }
+      r.off_diagonal = std::max(r.off_diagonal, off_diagonal_measure(*block, j0, magnitude, floor));
+      if (keep) r.diagonalized.middleCols(j0, j1 - j0) = *block;
     }
-  } else {
-    pencil.check_product(left, right, r.diagonalized);
-    r.off_diagonal = off_diagonal_measure(r.diagonalized, 0, magnitude, floor);
-  }
+  };
+  const bool kept = keep_check && !invertible;  // X is certain to be kept
+  check(kept);
   r.diagonalizes = invertible && r.off_diagonal <= kOrthogonalityTolerance;
-  if (r.diagonalizes || !keep_check) r.diagonalized.resize(0, 0);
+  if (!r.diagonalizes && keep_check && !kept) check(true);
   if (r.condition > kConditionWarning)
     r.warnings.push_back("the eigenvector matrix is ill-conditioned (condition estimate " +
                          format_double("%.3e", r.condition) +

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <utility>
 
@@ -180,11 +181,13 @@ TEST(EigenLapack, DefectiveMatrixDoesNotDiagonalizeOnEitherPath) {
 }
 
 // The check X = chi^T F psi is kept only for a basis that does not diagonalize (and only when asked);
-// a real one of more than one block of columns forms it by blocks (twice: once for its measure, once
-// to keep it). Kept, it is the product formed here, and its measure is the one reported. A Jordan block at 0 beside 70
-// damped oscillators, interleaved, and in the first-order form E = blockdiag(I, M), F = [0 I; -K -C]
-// (whose F psi the LAPACK backend forms from psi's rows and F's last rows; the Eigen backend multiplies).
-// Both F are sparse enough for the LAPACK backend's sparse F psi.
+// it is formed by blocks of columns. Kept, it is the product formed here, and its measure is the one
+// reported. A Jordan block at 0 beside 70 damped oscillators, interleaved, and in the first-order
+// form E = blockdiag(I, M), F = [0 I; -K -C] (whose F psi the LAPACK backend forms from psi's rows
+// and F's last rows; the Eigen backend multiplies). Both F are sparse enough for the LAPACK backend's
+// sparse F psi. X is formed in the check's first pass when psi is singular to working precision
+// (known before the check) and in a second pass when only the check's measure finds the basis
+// not diagonal: the Eigen backend's real psi here, invertible at cond_1 about 5e12.
 TEST(EigenResult, CheckMatrixIsKeptWhenTheBasisDoesNotDiagonalize) {
   const int oscillators = 70, n = 4 + 2 * oscillators, h = n / 2;
   Mat interleaved = Mat::Zero(n, n);
@@ -217,6 +220,9 @@ TEST(EigenResult, CheckMatrixIsKeptWhenTheBasisDoesNotDiagonalize) {
   const auto expect_kept = [&](const Mat& E, const Mat& F, EigenBackend b) {
     const EigenResult real = solve::solve_real(E, F, "t", with(b));
     const EigenResult complex = solve::solve_complex(E.cast<cplx>(), F.cast<cplx>(), "t", with(b));
+    if (b == EigenBackend::eigen && E.isIdentity(0.0)) {
+      EXPECT_LT(real.condition, 1.0 / (n * std::numeric_limits<double>::epsilon()));  // the second pass
+    }
     for (const EigenResult* r : {&real, &complex}) {
       ASSERT_FALSE(r->diagonalizes) << solve::backend_name(b);
       ASSERT_EQ(r->diagonalized.rows(), n);
