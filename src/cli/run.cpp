@@ -226,8 +226,9 @@ int run(int argc, char** argv, std::ostream& out, std::ostream& err) {
     }
   }
   close_time.reset();
-  if (!options.csv.empty()) {
-    // The tables of the cases run, as in the JSON (a run stopped by an error has those before it).
+  if (!options.csv.empty() && listing) {
+    // The tables of the cases run, as in the JSON (a run stopped by an error has those before it);
+    // like the JSON, none for a run refused before it starts.
     const StageTimes::Scope t(stage_times(), "CSV");
     try {
       write_csv_tables(options.csv, cases.kept());

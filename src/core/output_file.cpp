@@ -125,6 +125,9 @@ OutputFile::OutputFile(std::string path) : path_(std::move(path)), target_(path_
   } else {
     struct stat lst {};
     if (exists && ::lstat(path_.c_str(), &lst) == 0 && S_ISLNK(lst.st_mode)) target_ = resolved(path_);
+    // A file its owner made read-only is not replaced behind their back (the rename would be
+    // allowed by the folder's permissions alone): refused as a write into it would be.
+    if (exists && ::access(target_.c_str(), W_OK) != 0) fail("open", target_, errno);
     // A name the folder cannot hold is refused before anything is written (its temporary's
     // longer name would otherwise be the one reported).
     const std::string folder = parent_folder(target_);

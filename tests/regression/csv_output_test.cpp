@@ -161,6 +161,11 @@ TEST(CsvOutput, TheFolderIsCheckedBeforeAnyCaseRuns) {
   EXPECT_NE(r.output.find((dir / "file").string() + ": error: cannot create the CSV folder: Not a directory"), std::string::npos)
       << r.output;
   EXPECT_FALSE(fs::exists(dir / "TAPE12")) << "no case ran";
+  // A run refused before it starts writes no tables, so the refusal is the only message.
+  const std::string under_file = (dir / "file" / "sub").string();
+  r = run_deck("decks/sample1.dat", dir.path(), dir.path(), "--no-plots --quiet --csv " + under_file);
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_EQ(r.output, under_file + ": error: cannot create the CSV folder: Not a directory\n");
   r = run_deck("decks/sample1.dat", dir.path(), dir.path(), "--no-plots --csv -");
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.output.find("dynalist: error: --csv - : the CSV tables are one file per table and need a folder (--csv DIR)"),

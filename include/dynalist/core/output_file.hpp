@@ -8,6 +8,8 @@
 //   A name too long to take ".tmp" (but not too long for its folder) gets a short temporary name
 //   there instead; a name too long for its folder is refused at once.
 // - a target that is a folder, or a link to one, is refused at once ("cannot write: Is a directory").
+// - a regular target the process may not write (chmod a-w) is refused at once, not replaced:
+//   "cannot write (open <file>): Permission denied".
 // - a target that exists and is not a regular file (a terminal, a pipe, /dev/null, a character
 //   device) is written to directly and never replaced; a FIFO with no reader is an error, not a hang.
 // - a target that is a symbolic link to a regular file: the file it names is replaced (beside

@@ -222,6 +222,22 @@ TEST(OutputFile, ANameWithNoRoomForTmpGetsAShortTemporaryAndATooLongOneIsRefused
   EXPECT_EQ(count_entries(dir.path()), 1);
 }
 
+TEST(OutputFile, AReadOnlyFileIsRefusedNotReplaced) {
+  if (::geteuid() == 0) GTEST_SKIP() << "root may write any file";
+  TempFolder dir;
+  const fs::path p = dir / "golden.lst";
+  spit(p, "KEEP\n");
+  ASSERT_EQ(::chmod(p.c_str(), 0444), 0);
+  try {
+    write_output_file(p, "new\n");
+    FAIL();
+  } catch (const DataFileError& e) {
+    EXPECT_EQ(std::string(e.what()), "cannot write (open " + p.string() + "): Permission denied");
+  }
+  EXPECT_EQ(slurp(p), "KEEP\n");
+  EXPECT_EQ(count_entries(dir.path()), 1);
+}
+
 // A child process with a listing and a JSON in flight raises `sig`: how it ended.
 int child_interrupted_by(int sig, const fs::path& folder, bool ignored) {
   const pid_t child = ::fork();
