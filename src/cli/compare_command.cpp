@@ -1,6 +1,12 @@
 // `dynalist compare`: options, reading the two listings, the report.
 #include "dynalist/cli/compare_command.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -12,14 +18,33 @@ namespace {
 
 constexpr int kEqual = 0, kDiffers = 1, kTrouble = 2;
 
-bool read_whole(const std::string& path, std::string& text) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) return false;
-  std::ostringstream s;
-  s << f.rdbuf();
-  text = s.str();
-  return !f.bad();
+
+}  // namespace
+
+std::string read_listing_text(const std::string& path, std::string& text, std::size_t max_bytes) {
+  text.clear();
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return std::strerror(errno);
+  std::string reason;
+  struct stat st {};
+  if (::fstat(fd, &st) == 0 && S_ISDIR(st.st_mode)) reason = std::strerror(EISDIR);
+  const std::string too_long = "longer than " + std::to_string(max_bytes) + " bytes (is it a listing?)";
+  if (reason.empty() && S_ISREG(st.st_mode) && static_cast<std::uintmax_t>(st.st_size) > max_bytes) reason = too_long;
+  char buf[65536];
+  while (reason.empty()) {  // to the end: a pipe delivers the listing in pieces
+    const ssize_t got = ::read(fd, buf, sizeof buf);
+    if (got < 0 && errno == EINTR) continue;
+    if (got < 0) reason = std::strerror(errno);
+    if (got <= 0) break;
+    text.append(buf, static_cast<std::size_t>(got));
+    if (text.size() > max_bytes) reason = too_long;  // a device such as /dev/zero never ends
+  }
+  ::close(fd);
+  if (!reason.empty()) text.clear();
+  return reason;
 }
+
+namespace {
 
 const char* kind_name(compare::FindingKind k) {
   switch (k) {
@@ -113,8 +138,8 @@ int run_compare_command(const std::vector<std::string>& args, std::ostream& out,
   }
   std::string old_text, new_text;
   for (auto [path, text] : {std::pair{&p.old_path, &old_text}, std::pair{&p.new_path, &new_text}}) {
-    if (!read_whole(*path, *text)) {
-      err << *path << ": error: cannot read the listing\n";
+    if (const std::string reason = read_listing_text(*path, *text); !reason.empty()) {
+      err << *path << ": error: cannot read the listing: " << reason << '\n';
       return kTrouble;
     }
   }

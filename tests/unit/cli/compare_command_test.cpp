@@ -71,6 +71,20 @@ TEST(CompareCommand, UnreadableFileAndUsageErrorsExitTwo) {
   EXPECT_NE(out.find("dynalist compare: error: expected two listings, OLD and NEW (found 1)"), std::string::npos) << out;
   EXPECT_EQ(run_compare("--digits 0 a b", out), 2);
   EXPECT_EQ(run_compare("--digits 3 --rtol 1e-3 a b", out), 2);
+  // A folder is not an empty listing (equal to any other empty one).
+  EXPECT_EQ(run_compare("'" + dir.str() + "' '" + dir.str() + "'", out), 2) << out;
+  EXPECT_NE(out.find(dir.str() + ": error: cannot read the listing: Is a directory"), std::string::npos) << out;
+}
+
+TEST(CompareCommand, AListingLongerThanTheGuardIsRefused) {
+  TempFolder dir("compare_cli_guard");
+  const auto listing = write(dir, "a.lst", " X = 1.0\n");
+  std::string text;
+  EXPECT_EQ(read_listing_text(listing, text, 8), "longer than 8 bytes (is it a listing?)");
+  EXPECT_TRUE(text.empty());
+  EXPECT_EQ(read_listing_text("/dev/zero", text, 100000), "longer than 100000 bytes (is it a listing?)");
+  EXPECT_EQ(read_listing_text(listing, text), "");
+  EXPECT_EQ(text, " X = 1.0\n");
 }
 
 TEST(CompareCommand, ParsesItsOptions) {
