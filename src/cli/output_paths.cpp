@@ -16,12 +16,7 @@
 namespace dynalist::cli {
 namespace {
 
-// An output path and what the message calls it.
-struct Output {
-  std::string option;  // "-o", "--json", "--plots", "--tapes"
-  std::string path;
-  std::string what;    // "the listing"
-};
+using Output = NamedOutput;
 
 bool is_file(const std::string& path) { return !path.empty() && path != kStandardOutput; }
 
@@ -87,42 +82,41 @@ std::string plot_path_error(const Options& options) {
   return "--plots " + options.plots + ": a plot path must end in .pdf (one PDF) or '/' (a folder of PNGs)";
 }
 
-std::string output_over_deck_error(const Options& options, bool with_plots) {
+std::string deck_overwrite_error(const std::string& deck_path, const std::vector<NamedOutput>& outputs) {
   struct stat deck {};
-  if (options.deck == deck::kStandardInput) {
+  if (deck_path == deck::kStandardInput) {
     if (::fstat(STDIN_FILENO, &deck) != 0 || !S_ISREG(deck.st_mode)) return {};
-  } else if (::stat(options.deck.c_str(), &deck) != 0) {
+  } else if (::stat(deck_path.c_str(), &deck) != 0) {
     return {};  // reading the deck says why
   }
-  std::vector<Output> outputs = file_outputs(options, with_plots);
   for (const Output& o : outputs) {
     struct stat st {};
-    if (::stat(o.path.c_str(), &st) != 0 || st.st_dev != deck.st_dev || st.st_ino != deck.st_ino) continue;
-    const std::string deck_shown = deck::deck_name(options.deck);
+    if (o.standard_output || ::stat(o.path.c_str(), &st) != 0 || st.st_dev != deck.st_dev ||
+        st.st_ino != deck.st_ino)
+      continue;
+    const std::string deck_shown = deck::deck_name(deck_path);
     return o.option + " " + o.path + " is the deck file " + deck_shown + " itself (the same file): " + o.what +
            " would overwrite the deck";
   }
   return {};
 }
 
-std::string outputs_clash_error(const Options& options, bool with_plots) {
-  std::vector<Output> outputs = file_outputs(options, with_plots);
-  struct stat out {};
-  if ((options.output.empty() || options.output == kStandardOutput || options.json == kStandardOutput) &&
-      ::fstat(STDOUT_FILENO, &out) == 0 && S_ISREG(out.st_mode)) {
-    const bool json = options.json == kStandardOutput;
-    outputs.insert(outputs.begin(), {json ? "--json" : "-o", "-", json ? "the JSON results" : "the listing"});
-  }
+std::string same_file_error(const std::vector<NamedOutput>& named) {
+  std::vector<Output> outputs;
   std::vector<FileKey> keys;
-  for (const Output& o : outputs) {
-    if (o.path != "-") {
+  for (const Output& o : named) {
+    if (!o.standard_output) {
+      outputs.push_back(o);
       keys.push_back(file_key(o.path));
       continue;
     }
-    FileKey key;  // standard output, already open: its file exists
+    struct stat out {};  // standard output, already open: compared when it is a file (`> FILE`)
+    if (::fstat(STDOUT_FILENO, &out) != 0 || !S_ISREG(out.st_mode)) continue;
+    FileKey key;
     key.exists = true;
     key.dev = out.st_dev;
     key.ino = out.st_ino;
+    outputs.push_back(o);
     keys.push_back(key);
   }
   for (std::size_t j = 1; j < outputs.size(); ++j)
@@ -130,12 +124,25 @@ std::string outputs_clash_error(const Options& options, bool with_plots) {
       if (!(keys[i] == keys[j])) continue;
       if (outputs[i].option == "--tapes" && outputs[j].option == "--tapes") continue;  // TAPE10..12 differ by name
       const auto shown = [](const Output& o) {
-        return o.path == "-" ? std::string("standard output") : o.option + " " + o.path;
+        return o.standard_output ? std::string("standard output") : o.option + " " + o.path;
       };
       return shown(outputs[i]) + " and " + shown(outputs[j]) + " are the same file: " + outputs[i].what + " and " +
              outputs[j].what + " would overwrite each other";
     }
   return {};
+}
+
+std::string output_over_deck_error(const Options& options, bool with_plots) {
+  return deck_overwrite_error(options.deck, file_outputs(options, with_plots));
+}
+
+std::string outputs_clash_error(const Options& options, bool with_plots) {
+  std::vector<Output> outputs = file_outputs(options, with_plots);
+  if (options.json == kStandardOutput)
+    outputs.insert(outputs.begin(), {"--json", kStandardOutput, "the JSON results", true});
+  else if (options.output.empty() || options.output == kStandardOutput)
+    outputs.insert(outputs.begin(), {"-o", kStandardOutput, "the listing", true});
+  return same_file_error(outputs);
 }
 
 void check_outputs_writable(const Options& options, bool with_plots) {

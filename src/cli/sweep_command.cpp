@@ -10,6 +10,8 @@
 #include "sweep_options.hpp"
 #include "system_method_options.hpp"
 #include "dynalist/core/format.hpp"
+#include "dynalist/core/output_file.hpp"
+#include "dynalist/cli/output_paths.hpp"
 #include "dynalist/cli/progress_line.hpp"
 #include "dynalist/cli/sweep.hpp"
 #include "dynalist/cli/text_file.hpp"
@@ -98,8 +100,23 @@ int run_sweep_command(const std::vector<std::string>& args, std::ostream& out, s
     return static_cast<int>(ExitStatus::input_error);
   }
   SweepOptions o = parsed.options;
+  // The outputs before any work: none may be the deck or another output (exit 1), each must be
+  // writable (exit 2), so that a wrong path costs no sweep and a deck is never overwritten.
+  std::vector<NamedOutput> outputs{{"", "", "the summary", true}};
+  if (!o.json.empty()) outputs.push_back({"--json", o.json, "the JSON results"});
+  if (!o.csv.empty()) outputs.push_back({"--csv", o.csv, "the CSV table"});
+  if (!o.plots.empty() && plot::plot_target(o.plots) == plot::PlotTarget::pdf) outputs.push_back({"--plots", o.plots, "the plots"});
+  std::string clash = deck_overwrite_error(o.deck, outputs);
+  if (clash.empty()) clash = same_file_error(outputs);
+  if (!clash.empty()) {
+    err << "dynalist sweep: error: " << clash << '\n';
+    return static_cast<int>(ExitStatus::input_error);
+  }
   Diagnostics diags;
   try {
+    if (!o.json.empty()) core::check_output_path(o.json);
+    if (!o.csv.empty()) core::check_output_path(o.csv);
+    if (!o.plots.empty()) plot::check_plot_path(o.plots);
     deck::Deck deck = deck::read_deck(o.deck, diags);
     for (const auto& d : diags.items()) err << format(d) << '\n';
     if (!request::has_wheelsets(deck.cases))

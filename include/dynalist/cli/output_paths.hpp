@@ -3,6 +3,7 @@
 // that cannot take the JSON or the plots.
 #pragma once
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -17,15 +18,32 @@ bool plots_wanted(const Options& options, const deck::Deck& deck);
 // "" or the usage error (exit 1) for a --plots path that is neither a .pdf nor a folder.
 std::string plot_path_error(const Options& options);
 
-// "" or the usage error (exit 1) for an output that is the deck file itself: the listing, the
-// JSON, the plots (when drawn) or a tape. Files are compared by identity (st_dev and st_ino, links
-// followed), not by name; a deck read from standard input is compared when that is a file.
+// An output file of a command and what messages call it: {"--json", "run.json", "the JSON
+// results"}, or standard output (its path is then not used).
+struct NamedOutput {
+  std::string option;  // "-o", "--json", "--plots", "--tapes", "the default plot file"
+  std::string path;
+  std::string what;    // "the listing"
+  bool standard_output = false;
+};
+
+// "" or the usage error (exit 1) for an output that is the deck file itself. Files are compared
+// by identity (st_dev and st_ino, links followed), not by name; a deck read from standard input
+// ("-") is compared when that is a file.
+std::string deck_overwrite_error(const std::string& deck, const std::vector<NamedOutput>& outputs);
+
+// "" or the usage error (exit 1) for two outputs that are one file, so that one would replace
+// the other: compared by identity when the file exists, else by the absolute path with the
+// folders' links resolved; standard output when it is redirected to a file. The tapes, named
+// TAPE10..12 in one folder, are never one file with each other.
+std::string same_file_error(const std::vector<NamedOutput>& outputs);
+
+// deck_overwrite_error for a run's listing, JSON, plots (when drawn) and tapes.
 std::string output_over_deck_error(const Options& options, bool with_plots);
 
-// "" or the usage error (exit 1) for two outputs that are one file (-o x --json x, a listing
-// x.pdf beside its default plots x.pdf, a listing in the tapes folder named TAPE12, --json FILE
-// while standard output is redirected to FILE): one would replace the other. Compared by
-// identity when the file exists, else by the absolute path with the folders' links resolved.
+// same_file_error for a run's outputs (-o x --json x, a listing x.pdf beside its default plots
+// x.pdf, a listing in the tapes folder named TAPE12, --json FILE while standard output is
+// redirected to FILE).
 std::string outputs_clash_error(const Options& options, bool with_plots);
 
 // Throws the DataFileError (exit 2) that writing the listing, the JSON, the CSV folder or the plots (when

@@ -435,6 +435,46 @@ TEST(SweepCommand, WritesTablesAndPlotsAndNoTapes) {
   EXPECT_EQ(run_sweep_command({"--from", "-1", "--to", "5", "x.dat"}, out, err), 1);
 }
 
+// The outputs are checked before the sweep: one over the deck or two that are one file is a usage
+// error (1), a folder or a missing folder a write error (2); the deck is intact and nothing is written.
+TEST(SweepCommand, OutputsOverTheDeckOrOneAnotherAreRefusedBeforeTheSweep) {
+  namespace fs = std::filesystem;
+  const fs::path dir = wheelset_folder("dynalist_sweep_outputs", Wheelset{});
+  const std::string deck = (dir / "ws.dat").string();
+  std::ifstream original_file(deck);
+  const std::string original((std::istreambuf_iterator<char>(original_file)), std::istreambuf_iterator<char>());
+  fs::create_symlink("ws.dat", dir / "link.dat");
+  fs::create_directory(dir / "folder");
+  const auto sweep = [&](std::vector<std::string> args, std::string& message) {
+    std::ostringstream out, err;
+    for (const std::string a : {"--quiet", "--from", "20", "--to", "200", "--steps", "2"}) args.insert(args.end() - 1, a);
+    const int rc = run_sweep_command(args, out, err);
+    message = err.str();
+    return rc;
+  };
+  const std::string j = (dir / "s.json").string(), c = (dir / "s.csv").string(), link = (dir / "link.dat").string();
+  std::string m;
+  EXPECT_EQ(sweep({"--json", deck, deck}, m), 1);
+  EXPECT_EQ(m, "dynalist sweep: error: --json " + deck + " is the deck file " + deck +
+                   " itself (the same file): the JSON results would overwrite the deck\n");
+  EXPECT_EQ(sweep({"--csv", link, deck}, m), 1);
+  EXPECT_NE(m.find("--csv " + link + " is the deck file"), std::string::npos) << m;
+  EXPECT_EQ(sweep({"--json", j, "--csv", (dir / "." / "s.json").string(), deck}, m), 1);
+  EXPECT_EQ(m, "dynalist sweep: error: --json " + j + " and --csv " + (dir / "." / "s.json").string() +
+                   " are the same file: the JSON results and the CSV table would overwrite each other\n");
+  EXPECT_EQ(sweep({"--json", (dir / "folder").string(), deck}, m), 2);
+  EXPECT_NE(m.find("folder: error: cannot write: Is a directory"), std::string::npos) << m;
+  EXPECT_EQ(sweep({"--csv", (dir / "missing" / "s.csv").string(), deck}, m), 2);
+  EXPECT_NE(m.find("No such file or directory"), std::string::npos) << m;
+  EXPECT_EQ(sweep({"--plots", (dir / "p.png").string(), deck}, m), 2);
+  EXPECT_NE(m.find("plot path must end in .pdf"), std::string::npos) << m;
+  std::ifstream after_file(deck);
+  EXPECT_EQ(std::string((std::istreambuf_iterator<char>(after_file)), std::istreambuf_iterator<char>()), original);
+  EXPECT_FALSE(fs::exists(j));
+  EXPECT_TRUE(fs::is_empty(dir / "folder"));
+  fs::remove_all(dir);
+}
+
 // The command by the sparse path: the method in the summary and the JSON, the Hurwitz speed, the
 // sensitivities of the sparse pencil.
 TEST(SweepCommand, SparseMethodSaysSoAndFindsTheSameSpeed) {
