@@ -57,6 +57,11 @@ OptionSpec whole_number(std::vector<std::string> names, double min, double max, 
 std::string parse_command_line(const std::vector<std::string>& args, const CommandSyntax& syntax) {
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& arg = args[i];
+    if (arg == "--") {  // the end of the options, as in every Unix tool: a deck named -x.dat follows
+      for (++i; i < args.size(); ++i)
+        if (std::string error = syntax.positional(args[i]); !error.empty()) return error;
+      break;
+    }
     if (arg.empty() || arg[0] != '-' || arg == "-") {
       if (std::string error = syntax.positional(arg); !error.empty()) return error;
       continue;

@@ -29,6 +29,17 @@ TEST(Options, ValuesWithSpaceOrEquals) {
   EXPECT_FALSE(parse_options({"d.dat"}).options.quiet);
 }
 
+TEST(Options, DoubleDashEndsTheOptions) {
+  auto p = parse_options({"-o", "x.lst", "--", "-deck.dat"});
+  ASSERT_TRUE(p.error.empty()) << p.error;
+  EXPECT_EQ(p.options.deck, "-deck.dat");
+  EXPECT_EQ(p.options.output, "x.lst");
+  EXPECT_EQ(parse_options({"--", "--quiet"}).options.deck, "--quiet");
+  EXPECT_FALSE(parse_options({"--", "--quiet"}).options.quiet);
+  EXPECT_EQ(parse_options({"--"}).error, "no deck given (see --help)");
+  EXPECT_EQ(parse_options({"--", "d.dat", "e.dat"}).error, "only one deck may be given ('d.dat' and 'e.dat')");
+}
+
 TEST(Options, UsageErrorsAreReported) {
   EXPECT_EQ(parse_options({}).error, "no deck given (see --help)");
   EXPECT_EQ(parse_options({"--frobnicate", "d.dat"}).error, "unknown option '--frobnicate' (see --help)");
