@@ -42,25 +42,33 @@ std::vector<Output> file_outputs(const Options& options, bool with_plots) {
 // What identifies the file a path would write: its device and inode when it exists (links
 // followed, as the writer follows a link to a file), else the absolute path with the links of
 // its existing folders resolved.
+// A character device (a terminal, /dev/null) may take any number of outputs: such keys are never
+// one file with another.
 struct FileKey {
   bool exists = false;
+  bool device = false;
   dev_t dev = 0;
   ino_t ino = 0;
   std::string path;
   bool operator==(const FileKey& o) const {
+    if (device || o.device) return false;
     return exists == o.exists && (exists ? dev == o.dev && ino == o.ino : path == o.path);
   }
 };
 
+FileKey existing_key(const struct stat& st) {
+  FileKey key;
+  key.exists = true;
+  key.device = S_ISCHR(st.st_mode) || S_ISBLK(st.st_mode);
+  key.dev = st.st_dev;
+  key.ino = st.st_ino;
+  return key;
+}
+
 FileKey file_key(const std::string& path) {
   FileKey key;
   struct stat st {};
-  if (::stat(path.c_str(), &st) == 0) {
-    key.exists = true;
-    key.dev = st.st_dev;
-    key.ino = st.st_ino;
-    return key;
-  }
+  if (::stat(path.c_str(), &st) == 0) return existing_key(st);
   std::error_code ec;
   std::filesystem::path full = std::filesystem::absolute(path, ec);  // weakly_canonical keeps "x" relative
   if (!ec) full = std::filesystem::weakly_canonical(full, ec);
@@ -110,14 +118,12 @@ std::string same_file_error(const std::vector<NamedOutput>& named) {
       keys.push_back(file_key(o.path));
       continue;
     }
-    struct stat out {};  // standard output, already open: compared when it is a file (`> FILE`)
-    if (::fstat(STDOUT_FILENO, &out) != 0 || !S_ISREG(out.st_mode)) continue;
-    FileKey key;
-    key.exists = true;
-    key.dev = out.st_dev;
-    key.ino = out.st_ino;
+    // Standard output, already open: a file (`> FILE`) or a pipe, which --json /dev/stdout
+    // would also reach, the two outputs mixed.
+    struct stat out {};
+    if (::fstat(STDOUT_FILENO, &out) != 0) continue;
     outputs.push_back(o);
-    keys.push_back(key);
+    keys.push_back(existing_key(out));
   }
   for (std::size_t j = 1; j < outputs.size(); ++j)
     for (std::size_t i = 0; i < j; ++i) {

@@ -3,6 +3,7 @@
 // deck, output paths checked before any case runs, and the tapes folder: created only by a run that
 // writes before it reads, read from a read-only folder, a missing tape named with its folder.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -157,10 +158,13 @@ TEST(UnixHabits, TwoOutputsThatAreOneFileAreRefusedBeforeAnyTapeIsWritten) {
   refused("-o TAPE12" + sp1, "-o TAPE12 and --tapes ./TAPE12 are the same file: the listing and a tape would overwrite each other");
   refused("--tapes sub -o l --json via/TAPE10" + sp1, "--json via/TAPE10 and --tapes sub/TAPE10 are the same file");
   refused("--tapes t --json j" + sp1 + " > j", "standard output and --json j are the same file");
+  ASSERT_EQ(::mkfifo((dir / "fifo").c_str(), 0600), 0);  // both written directly into one pipe, mixed
+  refused("--tapes t -o fifo --json ./fifo" + sp1, "-o fifo and --json ./fifo are the same file");
   for (const char* left : {"t", "x", "x.pdf", "j.pdf", "TAPE12", "sub/TAPE10", "l"}) EXPECT_FALSE(fs::exists(dir / left)) << left;
   EXPECT_TRUE(fs::is_empty(dir / "sub"));
-  // Distinct files: the run goes ahead.
+  // Distinct files, or a device that takes any number of outputs: the run goes ahead.
   EXPECT_EQ(dynalist(dir.path(), "--tapes t -o x --json y --plots x.pdf" + sp1, out), 0) << out;
+  EXPECT_EQ(dynalist(dir.path(), "--tapes t -o /dev/null --json /dev/null --no-plots" + sp1 + " > /dev/null", out), 0) << out;
 }
 
 TEST(UnixHabits, AMissingTapesFolderIsAnErrorForARunThatReadsAndIsNotCreated) {

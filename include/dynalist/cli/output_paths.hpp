@@ -34,8 +34,9 @@ std::string deck_overwrite_error(const std::string& deck, const std::vector<Name
 
 // "" or the usage error (exit 1) for two outputs that are one file, so that one would replace
 // the other: compared by identity when the file exists, else by the absolute path with the
-// folders' links resolved; standard output when it is redirected to a file. The tapes, named
-// TAPE10..12 in one folder, are never one file with each other.
+// folders' links resolved; standard output too (redirected to a file, or a pipe that --json
+// /dev/stdout would reach as well). A terminal or device (/dev/null) takes any number of outputs,
+// and the tapes, named TAPE10..12 in one folder, are never one file with each other.
 std::string same_file_error(const std::vector<NamedOutput>& outputs);
 
 // deck_overwrite_error for a run's listing, JSON, plots (when drawn) and tapes.
