@@ -253,6 +253,9 @@ int output_folder_error(const std::string& path, bool& exists) {
   namespace fs = std::filesystem;
   fs::path at = path;
   std::error_code ec;
+  exists = false;
+  // A link to a folder that is not there: create_directories would fail on it (EEXIST) at the end.
+  if (fs::is_symlink(fs::symlink_status(at, ec)) && !fs::exists(at, ec)) return ENOENT;
   while (!fs::exists(at, ec) && at.has_relative_path() && at != at.parent_path()) at = at.parent_path();
   if (at.empty()) at = ".";
   const bool is_folder = fs::is_directory(at, ec);

@@ -72,8 +72,9 @@ void check_output_path(const std::string& path);
 
 // Before any work, for a folder of outputs that is created when missing (create_directories):
 // 0 when the folder can be written or created, else the errno that stops it (ENOTDIR for a
-// file in the way). `exists` says whether the folder itself is there; when it is not, the
-// nearest existing path above it is the one checked. Creates nothing.
+// file in the way, ENOENT for a symbolic link to a missing folder). `exists` says whether the
+// folder itself is there; when it is not, the nearest existing path above it is the one checked.
+// Creates nothing.
 int output_folder_error(const std::string& path, bool& exists);
 
 // A whole file at once through OutputFile.

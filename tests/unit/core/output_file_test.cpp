@@ -222,6 +222,21 @@ TEST(OutputFile, ANameWithNoRoomForTmpGetsAShortTemporaryAndATooLongOneIsRefused
   EXPECT_EQ(count_entries(dir.path()), 1);
 }
 
+TEST(OutputFile, AnOutputFolderIsCheckedWithoutCreatingIt) {
+  TempFolder dir;
+  bool exists = true;
+  EXPECT_EQ(output_folder_error((dir / "new/deeper").string(), exists), 0);
+  EXPECT_FALSE(exists);
+  EXPECT_EQ(output_folder_error(dir.str(), exists), 0);
+  EXPECT_TRUE(exists);
+  spit(dir / "file", "x");
+  EXPECT_EQ(output_folder_error((dir / "file/sub").string(), exists), ENOTDIR);
+  fs::create_symlink("missing", dir / "dangling");  // create_directories would fail on it at the end
+  EXPECT_EQ(output_folder_error((dir / "dangling").string(), exists), ENOENT);
+  EXPECT_FALSE(exists);
+  EXPECT_EQ(count_entries(dir.path()), 2);
+}
+
 TEST(OutputFile, AReadOnlyFileIsRefusedNotReplaced) {
   if (::geteuid() == 0) GTEST_SKIP() << "root may write any file";
   TempFolder dir;

@@ -110,6 +110,15 @@ TEST(RealFileSystem, CreateFolderMakesParentsAndRefusesAFile) {
   spit(dir / "plain", Bytes{1});
   EXPECT_THROW(fs->create_folder(dir / "plain"), DataFileError);
   EXPECT_THROW(fs->create_folder("/dev/null/tapes"), DataFileError);
+  // A link to a folder that is not there is named as such (create_directories says "File exists").
+  std::filesystem::create_symlink("missing", dir / "link");
+  try {
+    fs->create_folder(dir / "link");
+    FAIL();
+  } catch (const DataFileError& e) {
+    EXPECT_EQ(std::string(e.what()), "cannot create the tapes folder: it is a symbolic link to a missing folder");
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir / "missing"));
 }
 
 }  // namespace
