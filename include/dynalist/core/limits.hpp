@@ -13,7 +13,7 @@ struct SizeLimits {
   long max_frequencies = 1'000'000;    // NFREQ
   long max_fourier_terms = 100'000;    // NFOUR
   long max_time_points = 1'000'000;    // NTIME
-  // The deck file itself: room for the largest array at 64 characters a value (256 MiB by
+  // The deck file itself: room for the largest array at 64 characters a value (256 MB by
   // default), so that a deck named /dev/zero or a disk image is refused, not read into memory.
   long max_deck_bytes() const { return 64 * max_array_elements; }
 };

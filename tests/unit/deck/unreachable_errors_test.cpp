@@ -35,7 +35,7 @@ TEST(UnreachableDeck, StrayCardInNamelistOnlyText) {
   }
 }
 
-// A deck longer than the guard (256 MiB by default) is not kept for a bad deck: the same rule
+// A deck longer than the guard (256 MB by default) is not kept for a bad deck: the same rule
 // with a lowered limit, for a file (refused by its size) and for /dev/zero (which never ends:
 // refused after the guard's bytes, not read until memory runs out).
 TEST(UnreachableDeck, ADeckLargerThanTheGuardIsRefused) {
