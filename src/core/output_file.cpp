@@ -270,6 +270,16 @@ void check_output_path(const std::string& path) {
   const OutputFile probe(path);  // a folder is refused; the temporary is removed again without a commit
 }
 
+void create_output_folder(const std::string& path, const std::string& what) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::is_symlink(fs::symlink_status(path, ec)) && !fs::exists(path, ec))
+    throw DataFileError(path, "cannot create the " + what + ": it is a symbolic link to a missing folder");
+  fs::create_directories(path, ec);
+  if (ec) throw DataFileError(path, "cannot create the " + what + ": " + ec.message());
+  if (!fs::is_directory(path, ec)) throw DataFileError(path, what + " is not a folder");
+}
+
 void write_output_file(const std::string& path, std::string_view bytes) {
   OutputFile out(path);
   out.write(bytes);

@@ -73,14 +73,7 @@ class RealFileSystem final : public FileSystem {
 
 }  // namespace
 
-void FileSystem::create_folder(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_symlink(std::filesystem::symlink_status(path, ec)) && !std::filesystem::exists(path, ec))
-    throw DataFileError(path, "cannot create the tapes folder: it is a symbolic link to a missing folder");
-  std::filesystem::create_directories(path, ec);
-  if (ec) throw DataFileError(path, "cannot create the tapes folder: " + ec.message());
-  if (!std::filesystem::is_directory(path, ec)) throw DataFileError(path, "tapes folder is not a folder");
-}
+void FileSystem::create_folder(const std::string& path) { core::create_output_folder(path, "tapes folder"); }
 
 std::unique_ptr<FileSystem> real_file_system() { return std::make_unique<RealFileSystem>(); }
 

@@ -11,6 +11,7 @@
 
 #include "dynalist/core/error.hpp"
 #include "dynalist/core/format.hpp"
+#include "dynalist/core/output_file.hpp"
 #include "dynalist/core/parallel.hpp"
 #include "dynalist/datafile/file_system.hpp"
 
@@ -148,7 +149,7 @@ std::size_t Study::run(std::size_t first, std::size_t last, int threads, const P
   std::vector<std::size_t> todo;
   for (std::size_t i = first; i < last; ++i)
     if (!read_point(i)) todo.push_back(i);
-  datafile::real_file_system()->create_folder((std::filesystem::path(folder_) / "points").string());
+  core::create_output_folder((std::filesystem::path(folder_) / "points").string(), "study folder");
   const long total = static_cast<long>(last - first);
   std::atomic<long> done{total - static_cast<long>(todo.size())};
   progress.step("study point", done.load(), total);
@@ -170,7 +171,7 @@ std::vector<PointResult> Study::collect() const {
 }
 
 void Study::write_plan() const {
-  datafile::real_file_system()->create_folder(folder_);
+  core::create_output_folder(folder_, "study folder");
   write_file((std::filesystem::path(folder_) / "plan.json").string(), plan_json(plan_));
 }
 

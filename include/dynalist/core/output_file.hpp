@@ -77,6 +77,11 @@ void check_output_path(const std::string& path);
 // Creates nothing.
 int output_folder_error(const std::string& path, bool& exists);
 
+// Makes the folder `what` ("tapes folder", "study folder") and its parents when missing. Throws
+// DataFileError(path, "cannot create the <what>: <reason>"), with the reason "it is a symbolic
+// link to a missing folder" for such a link, or DataFileError(path, "<what> is not a folder").
+void create_output_folder(const std::string& path, const std::string& what);
+
 // A whole file at once through OutputFile.
 void write_output_file(const std::string& path, std::string_view bytes);
 

@@ -237,6 +237,27 @@ TEST(OutputFile, AnOutputFolderIsCheckedWithoutCreatingIt) {
   EXPECT_EQ(count_entries(dir.path()), 2);
 }
 
+TEST(OutputFile, AnOutputFolderIsMadeOrItsReasonGiven) {
+  TempFolder dir;
+  create_output_folder((dir / "a/b").string(), "study folder");
+  create_output_folder((dir / "a/b").string(), "study folder");  // already there: fine
+  EXPECT_TRUE(fs::is_directory(dir / "a/b"));
+  spit(dir / "file", "x");
+  fs::create_symlink("missing", dir / "dangling");
+  const auto reason = [&](const std::string& name) {
+    try {
+      create_output_folder((dir / name).string(), "study folder");
+    } catch (const DataFileError& e) {
+      return std::string(e.what());
+    }
+    return std::string("made");
+  };
+  EXPECT_EQ(reason("file/sub"), "cannot create the study folder: Not a directory");
+  EXPECT_EQ(reason("file"), "cannot create the study folder: Not a directory");
+  EXPECT_EQ(reason("dangling"), "cannot create the study folder: it is a symbolic link to a missing folder");
+  EXPECT_FALSE(fs::exists(dir / "missing"));
+}
+
 TEST(OutputFile, AReadOnlyFileIsRefusedNotReplaced) {
   if (::geteuid() == 0) GTEST_SKIP() << "root may write any file";
   TempFolder dir;
