@@ -43,7 +43,7 @@ void set_mode_vector(MatS& a, const PackedLayout& part, Eigen::Index k, const CV
     a.col(k) = v;
   } else {
     a.col(k) = v.real();
-    if (part[static_cast<std::size_t>(k)] == Part::first) a.col(k + 1) = v.imag();
+    if (part[static_cast<std::size_t>(k)] == PackedPart::first) a.col(k + 1) = v.imag();
   }
 }
 
@@ -52,14 +52,14 @@ void set_mode_vector(MatS& a, const PackedLayout& part, Eigen::Index k, const CV
 template <class MatS>
 void normalize(MatS& right, const PackedLayout& part) {
   for (Eigen::Index k = 0; k < right.cols(); ++k) {
-    if (part[static_cast<std::size_t>(k)] == Part::second) continue;
+    if (part[static_cast<std::size_t>(k)] == PackedPart::second) continue;
     const double norm = mode_vector(right, part, k).norm(), square = norm * norm;
     if (norm <= 0) continue;
     if constexpr (std::is_same_v<MatS, CMat>) {
       right.col(k) /= norm;
     } else {
       right.col(k) = right.col(k) * norm / square;
-      if (part[static_cast<std::size_t>(k)] == Part::first) right.col(k + 1) = right.col(k + 1) * norm / square;
+      if (part[static_cast<std::size_t>(k)] == PackedPart::first) right.col(k + 1) = right.col(k + 1) * norm / square;
     }
   }
 }
@@ -73,7 +73,7 @@ std::vector<int> real_mode_order(const CVec& lam, const PackedLayout& raw_part) 
   std::vector<int> first;  // first raw index of each unit
   std::vector<cplx> keys;
   for (Eigen::Index k = 0; k < m; ++k) {
-    const bool pair = raw_part[static_cast<std::size_t>(k)] == Part::first;
+    const bool pair = raw_part[static_cast<std::size_t>(k)] == PackedPart::first;
     first.push_back(static_cast<int>(k));
     keys.push_back(pair ? cplx(lam(k).real(), -std::abs(lam(k).imag())) : lam(k));
     if (pair) ++k;
@@ -81,7 +81,7 @@ std::vector<int> real_mode_order(const CVec& lam, const PackedLayout& raw_part) 
   std::vector<int> raw;
   for (int u : mode_order(Eigen::Map<const CVec>(keys.data(), static_cast<Eigen::Index>(keys.size())))) {
     const int f = first[static_cast<std::size_t>(u)];
-    if (raw_part[static_cast<std::size_t>(f)] == Part::own) {
+    if (raw_part[static_cast<std::size_t>(f)] == PackedPart::own) {
       raw.push_back(f);
     } else if (lam(f).imag() < 0) {
       raw.push_back(f);
@@ -125,7 +125,7 @@ void order_basis(CVec& values, MatS& right, MatS& left) {
     std::vector<int> columns = raw;
     std::vector<Eigen::Index> negated;
     for (std::size_t k = 0; k < m; ++k) {
-      if (raw_part[static_cast<std::size_t>(raw[k])] == Part::own) continue;
+      if (raw_part[static_cast<std::size_t>(raw[k])] == PackedPart::own) continue;
       const int f = std::min(raw[k], raw[k + 1]);
       columns[k] = f;
       columns[k + 1] = f + 1;
@@ -157,66 +157,22 @@ double off_diagonal_measure(const Eigen::Ref<const CMat>& x, Eigen::Index j0, co
 
 }  // namespace
 
-PackedLayout packed_layout(const CVec& lam) {
-  const Eigen::Index m = lam.size();
-  PackedLayout part(static_cast<std::size_t>(m), Part::own);
-  for (Eigen::Index k = 0; k + 1 < m; ++k)
-    if (lam(k).imag() != 0 && lam(k + 1) == std::conj(lam(k))) {
-      part[static_cast<std::size_t>(k)] = Part::first;
-      part[static_cast<std::size_t>(++k)] = Part::second;
-    }
-  return part;
-}
-
-CVec packed_vector(const Mat& a, const PackedLayout& part, Eigen::Index k) {
-  CVec v(a.rows());
-  switch (part[static_cast<std::size_t>(k)]) {
-    case Part::own: v = a.col(k).cast<cplx>(); break;
-    case Part::first: v.real() = a.col(k), v.imag() = a.col(k + 1); break;
-    case Part::second: v.real() = a.col(k - 1), v.imag() = -a.col(k); break;
-  }
-  return v;
-}
-
 void normalize_packed(Mat& right, const CVec& values) { normalize(right, packed_layout(values)); }
-
-}  // namespace dynalist::solve::detail
-
-namespace dynalist::solve {
-
-void unpack_basis(ModalBasis& basis) {
-  if (!basis.packed()) return;
-  basis.right = detail::unpack_vectors(basis.packed_right, basis.eigenvalues);
-  basis.packed_right = Mat();  // its memory for the next
-  basis.left = detail::unpack_vectors(basis.packed_left, basis.eigenvalues);
-  basis.packed_left = Mat();
-}
-
-}  // namespace dynalist::solve
-
-namespace dynalist::solve::detail {
-
-CMat unpack_vectors(const Mat& packed, const CVec& values) {
-  const PackedLayout part = packed_layout(values);
-  CMat out(packed.rows(), packed.cols());
-  for (Eigen::Index k = 0; k < packed.cols(); ++k) out.col(k) = packed_vector(packed, part, k);
-  return out;
-}
 
 // With chi_i = a + i s b and psi_j = c + i t d (s, t = -1 for a pair's second member, else 1; no b
 // or d for a real mode), X_ij = (a'Fc - s t b'Fd) + i (t a'Fd + s b'Fc).
 void unpack_check(const Mat& h, const CVec& values, Eigen::Index j0, Eigen::Ref<CMat> x) {
   const PackedLayout part = packed_layout(values);
   for (Eigen::Index c = 0; c < h.cols(); ++c) {
-    const Part pj = part[static_cast<std::size_t>(j0 + c)];
-    const bool has_d = pj != Part::own;
-    const double t = pj == Part::second ? -1.0 : 1.0;
-    const auto hc = h.col(pj == Part::second ? c - 1 : c), hd = h.col(pj == Part::first ? c + 1 : c);
+    const PackedPart pj = part[static_cast<std::size_t>(j0 + c)];
+    const bool has_d = pj != PackedPart::own;
+    const double t = pj == PackedPart::second ? -1.0 : 1.0;
+    const auto hc = h.col(pj == PackedPart::second ? c - 1 : c), hd = h.col(pj == PackedPart::first ? c + 1 : c);
     for (Eigen::Index i = 0; i < h.rows(); ++i) {
-      const Part pi = part[static_cast<std::size_t>(i)];
-      const bool has_b = pi != Part::own;
-      const double s = pi == Part::second ? -1.0 : 1.0;
-      const Eigen::Index a = pi == Part::second ? i - 1 : i, b = pi == Part::first ? i + 1 : i;
+      const PackedPart pi = part[static_cast<std::size_t>(i)];
+      const bool has_b = pi != PackedPart::own;
+      const double s = pi == PackedPart::second ? -1.0 : 1.0;
+      const Eigen::Index a = pi == PackedPart::second ? i - 1 : i, b = pi == PackedPart::first ? i + 1 : i;
       double real = hc(a), imag = 0;
       if (has_b && has_d) real -= s * t * hd(b);
       if (has_d) imag = t * hd(a);
@@ -231,13 +187,13 @@ EigenResult finish_basis(const PencilOps<MatS>& pencil, CVec values, MatS right,
                          EigenBackend used, bool keep_check) {
   const Eigen::Index m = values.size(), n = right.rows();
   constexpr bool packed = std::is_same_v<MatS, Mat>;
-  const auto own = [m] { return PackedLayout(static_cast<std::size_t>(m), Part::own); };
+  const auto own = [m] { return PackedLayout(static_cast<std::size_t>(m), PackedPart::own); };
   normalize(right, packed ? packed_layout(values) : own());
   order_basis(values, right, left);
   const PackedLayout part = packed ? packed_layout(values) : own();
   std::vector<Eigen::Index> firsts;  // modes that are not the second member of a pair
   for (Eigen::Index k = 0; k < m; ++k)
-    if (part[static_cast<std::size_t>(k)] != Part::second) firsts.push_back(k);
+    if (part[static_cast<std::size_t>(k)] != PackedPart::second) firsts.push_back(k);
 
   // w_k = E^T chi_k = conj(y_k) / (y_k^H psi_k) for a simple eigenvalue, in place of y. Inside a
   // cluster of equal eigenvalues (identical subsystems agree to 1e-14) y and psi are not mutually
@@ -274,7 +230,7 @@ EigenResult finish_basis(const PencilOps<MatS>& pencil, CVec values, MatS right,
   EigenResult r;
   r.conditions = Vec::Constant(m, std::numeric_limits<double>::infinity());
   for (Eigen::Index k : firsts) {
-    const bool pair = part[static_cast<std::size_t>(k)] == Part::first;
+    const bool pair = part[static_cast<std::size_t>(k)] == PackedPart::first;
     const CVec w = mode_vector(left, part, k), psi = mode_vector(right, part, k);
     row_sums += (pair ? 2.0 : 1.0) * w.cwiseAbs2().cwiseSqrt();
     psi_norm = std::max(psi_norm, psi.cwiseAbs2().cwiseSqrt().sum());
@@ -299,7 +255,7 @@ EigenResult finish_basis(const PencilOps<MatS>& pencil, CVec values, MatS right,
     constexpr Eigen::Index kBlock = 64;
     for (Eigen::Index j0 = 0, j1 = 0; j0 < m; j0 = j1) {
       j1 = std::min(m, j0 + kBlock);
-      if (part[static_cast<std::size_t>(j1 - 1)] == Part::first) ++j1;
+      if (part[static_cast<std::size_t>(j1 - 1)] == PackedPart::first) ++j1;
       pencil.check_product(left, right.middleCols(j0, j1 - j0), h);
       const CMat* block = nullptr;
       if constexpr (packed) {

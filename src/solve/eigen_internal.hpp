@@ -53,29 +53,15 @@ template <class MatS>
 EigenResult finish_basis(const PencilOps<MatS>& pencil, CVec values, MatS right, MatS left_y, cplx trace,
                          EigenBackend used, bool keep_check);
 
-// Where mode k's vector is in a basis: its own column k (a real mode, or any mode of a complex
-// basis), or packed, as a pair's first member column k + i column k+1, as its second the conjugate,
-// column k-1 - i column k.
-enum class Part : char { own, first, second };
-using PackedLayout = std::vector<Part>;
-// A real solver's packed layout for its eigenvalues: a pair is adjacent and exactly conjugate.
-PackedLayout packed_layout(const CVec& values);
-// Mode k's complex vector from the packed columns.
-CVec packed_vector(const Mat& packed, const PackedLayout& part, Eigen::Index k);
-
-// Packed vectors with their eigenvalues (a pair adjacent and exactly conjugate). normalize_packed
-// scales each mode's column(s) to a unit complex vector, unpack_vectors gives the complex columns,
-// and unpack_check writes columns j0, j0 + 1, ... of the complex chi^T F psi into x (those columns
+// Packed vectors with their eigenvalues (a pair adjacent and exactly conjugate, modal_basis.hpp).
+// normalize_packed scales each mode's column(s) to a unit complex vector, and unpack_check writes columns j0, j0 + 1, ... of the complex chi^T F psi into x (those columns
 // alone) from h = chi^T F psi_J, the real product with the packed columns J = j0, j0 + 1, ... (a
 // pair's two together).
 void normalize_packed(Mat& right, const CVec& values);
-CMat unpack_vectors(const Mat& packed, const CVec& values);
 void unpack_check(const Mat& h, const CVec& values, Eigen::Index j0, Eigen::Ref<CMat> x);
 
 // The LAPACK backend (eigen_lapack.cpp): dgeev/zgeev with both vector sets.
 EigenResult solve_real_lapack(const Mat& E, const Mat& F, const std::string& subject, const EigenOptions& options);
 EigenResult solve_complex_lapack(const CMat& E, const CMat& F, const std::string& subject, const EigenOptions& options);
-// The Schur form of E^-1 F as solve_real_lapack keeps it, for a system the Eigen backend solved.
-std::shared_ptr<RealSchurForm> real_schur_form(const Mat& E, const Mat& F, const std::string& subject);
 
 }  // namespace dynalist::solve::detail

@@ -19,8 +19,6 @@ extern "C" void dtrevc3_(const char* side, const char* howmny, lapack_logical* s
                          const lapack_int* lwork, lapack_int* info, std::size_t side_len, std::size_t howmny_len);
 
 namespace dynalist::solve {
-static_assert(std::is_same_v<lapack_int, int>, "RealSchurForm stores LAPACK integers as int");
-
 namespace detail {
 namespace {
 
@@ -188,15 +186,6 @@ EigenResult solve_real_lapack(const Mat& E, const Mat& F, const std::string& sub
   return r;
 }
 
-std::shared_ptr<RealSchurForm> real_schur_form(const Mat& E, const Mat& F, const std::string& subject) {
-  check_pencil(E, F, subject);
-  LapackPencil<double> pencil(E, F, subject);
-  cplx trace;
-  std::shared_ptr<RealSchurForm> schur = schur_of_pencil(pencil, F, subject, trace);
-  pencil.release_factors(*schur);
-  return schur;
-}
-
 EigenResult solve_complex_lapack(const CMat& E, const CMat& F, const std::string& subject, const EigenOptions& options) {
   check_pencil(E, F, subject);
   const LapackPencil<cplx> pencil(E, F, subject);
@@ -214,22 +203,13 @@ EigenResult solve_complex_lapack(const CMat& E, const CMat& F, const std::string
 
 }  // namespace detail
 
-using detail::to_int;
-
-void RealSchurForm::balance_right(Mat& x) const {
-  const lapack_int n = to_int(x.rows());
-  LAPACKE_dgebak(LAPACK_COL_MAJOR, 'B', 'R', n, ilo, ihi, balance.data(), to_int(x.cols()), x.data(), n);
-}
-
-void RealSchurForm::balance_left(Mat& x) const {
-  const lapack_int n = to_int(x.rows());
-  LAPACKE_dgebak(LAPACK_COL_MAJOR, 'B', 'L', n, ilo, ihi, balance.data(), to_int(x.cols()), x.data(), n);
-}
-
-void RealSchurForm::solve_e_transposed(Mat& x) const {
-  if (m_lu.rows() == 0 || x.cols() == 0) return;
-  detail::getrs('T', to_int(m_lu.rows()), to_int(x.cols()), m_lu.data(), m_pivots.data(), x.data() + identity_rows,
-                to_int(x.rows()));
+std::shared_ptr<RealSchurForm> real_schur_form(const Mat& E, const Mat& F, const std::string& subject) {
+  detail::check_pencil(E, F, subject);
+  detail::LapackPencil<double> pencil(E, F, subject);
+  cplx trace;
+  std::shared_ptr<RealSchurForm> schur = detail::schur_of_pencil(pencil, F, subject, trace);
+  pencil.release_factors(*schur);
+  return schur;
 }
 
 }  // namespace dynalist::solve

@@ -27,7 +27,7 @@
 #include "dynalist/solve/mode_order.hpp"
 #include "dynalist/solve/sparse_direct.hpp"
 #include "blas.hpp"
-#include "eigen_internal.hpp"
+#include "dynalist/solve/real_schur_form.hpp"
 #include "schur_reorder.hpp"
 #include "synthesis_internal.hpp"
 
@@ -411,7 +411,7 @@ std::vector<ModalBlock> real_blocks(const Mat& e, const Mat& f, const EigenResul
                                     const MatG& force_to_state, std::vector<std::string>& warnings) {
   std::vector<ModalBlock> blocks;
   const CVec& lam = eigen.modes.eigenvalues;
-  std::shared_ptr<RealSchurForm> s = owned ? std::move(owned) : detail::real_schur_form(e, f, "system");
+  std::shared_ptr<RealSchurForm> s = owned ? std::move(owned) : real_schur_form(e, f, "system");
   const bool alone = s.use_count() == 1;
   Mat t = alone ? std::move(s->t) : s->t, q = alone ? std::move(s->q) : s->q;
   const std::unique_ptr<RealSparseLu> sparse_e_t = sparse_transposed_factor(e);

@@ -6,9 +6,9 @@
 #include <vector>
 
 #include "dynalist/core/error.hpp"
+#include "dynalist/solve/modal_basis.hpp"
 #include "dynalist/solve/modal_blocks.hpp"
 #include "dynalist/solve/synthesis.hpp"
-#include "eigen_internal.hpp"
 #include "synthesis_internal.hpp"
 
 namespace dynalist::solve {
@@ -44,11 +44,11 @@ CVec normalisations(const ModalBasis& basis, const MatE& e, const std::string& s
 // The same of a packed basis (a large real system: E sparse), each mode's chi_k and psi_k formed
 // as complex columns for its own product, so that a_k has the bits of the complex basis's.
 CVec packed_normalisations(const ModalBasis& basis, const CSpMat& e, const std::string& subject) {
-  const detail::PackedLayout part = detail::packed_layout(basis.eigenvalues);
+  const PackedLayout part = packed_layout(basis.eigenvalues);
   CVec a(basis.eigenvalues.size());
   for (Eigen::Index k = 0; k < a.size(); ++k) {
-    const CVec chi = detail::packed_vector(basis.packed_left, part, k);
-    a(k) = chi.transpose() * CVec(e * detail::packed_vector(basis.packed_right, part, k));
+    const CVec chi = packed_vector(basis.packed_left, part, k);
+    a(k) = chi.transpose() * CVec(e * packed_vector(basis.packed_right, part, k));
     check_normalisation(a(k), k, subject);
   }
   return a;
@@ -74,14 +74,14 @@ CMat modal_projection(const CMat& left, const MatG& force_to_state, const CVec& 
 // is the sum the product with the whole basis forms, and no product of all the columns is held.
 template <class A, class Write>
 void packed_mode_products(const A& a, const CVec& values, const Mat& packed, Write write) {
-  const detail::PackedLayout part = detail::packed_layout(values);
+  const PackedLayout part = packed_layout(values);
   Vec re(a.rows()), im(a.rows());
   for (Eigen::Index k = 0; k < packed.cols(); ++k) {
-    const detail::Part place = part[static_cast<std::size_t>(k)];
-    if (place == detail::Part::second) continue;
+    const PackedPart place = part[static_cast<std::size_t>(k)];
+    if (place == PackedPart::second) continue;
     re.noalias() = a * packed.col(k);
-    if (place == detail::Part::first) im.noalias() = a * packed.col(k + 1);
-    write(k, place == detail::Part::first, re, im);
+    if (place == PackedPart::first) im.noalias() = a * packed.col(k + 1);
+    write(k, place == PackedPart::first, re, im);
   }
 }
 

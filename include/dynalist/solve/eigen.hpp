@@ -8,6 +8,8 @@
 #include <vector>
 
 #include "dynalist/core/linalg.hpp"
+#include "dynalist/solve/modal_basis.hpp"
+#include "dynalist/solve/real_schur_form.hpp"
 
 namespace dynalist::solve {
 
@@ -28,39 +30,6 @@ struct EigenOptions {
   // Leave a real system's vectors packed (ModalBasis::packed_right, packed_left), as the solver
   // forms them, for a caller whose products with them are then real; complex columns otherwise.
   bool keep_packed = false;
-};
-
-struct ModalBasis {
-  CVec eigenvalues;  // m
-  CMat right;        // state dim x m  (psi)
-  CMat left;         // state dim x m  (chi), chi^T E psi = I
-  // A real system's psi and chi packed (EigenOptions::keep_packed; right and left are then empty):
-  // a real mode's vector is its column k; a conjugate pair, adjacent with lambda_{k+1} =
-  // conj(lambda_k) exactly, is column k + i column k+1 for mode k and its conjugate for mode k+1.
-  Mat packed_right{}, packed_left{};
-  bool packed() const { return packed_right.cols() > 0 || packed_left.cols() > 0; }
-};
-// Packed vectors to complex columns (right and left filled, the packed ones released); a no-op
-// for a basis that is not packed.
-void unpack_basis(ModalBasis& basis);
-
-// The real Schur form of the balanced dynamic matrix, as the LAPACK backend computes it for a real
-// system on its way to the eigenvectors, kept for the near-defective blocks (modal_blocks.hpp) so
-// that they need neither a second Schur form nor a second factorisation of E:
-//   D = B Q T Q^T B^-1,  B = dgebal's permutation and diagonal scaling,
-//   E = blockdiag(I_h, M) with M's LU factors (h = 0: M is all of E).
-struct RealSchurForm {
-  Mat t, q;            // T upper quasi-triangular (2 x 2 blocks for conjugate pairs), Q orthogonal
-  CVec eigenvalues;    // T's eigenvalues in its diagonal order
-  Vec balance;         // dgebal's SCALE, with ilo and ihi (1-based) as dgebal returns them
-  int ilo = 1, ihi = 0;
-  Mat m_lu;            // getrf of M, with its pivots
-  std::vector<int> m_pivots;
-  Eigen::Index identity_rows = 0;
-
-  void balance_right(Mat& x) const;       // columns x <- B x: right vectors of B^-1 D B to D's
-  void balance_left(Mat& x) const;        // columns x <- B^-T x: left vectors likewise
-  void solve_e_transposed(Mat& x) const;  // x <- E^-T x
 };
 
 struct EigenResult {
@@ -94,5 +63,7 @@ EigenBackend choose_backend(Eigen::Index n, bool real_system, EigenBackend reque
 // Both throw NumericalError(subject, ...) on a singular E or a solver that does not converge.
 EigenResult solve_real(const Mat& E, const Mat& F, const std::string& subject, const EigenOptions& options = {});
 EigenResult solve_complex(const CMat& E, const CMat& F, const std::string& subject, const EigenOptions& options = {});
+// The Schur form solve_real's LAPACK backend keeps (keep_schur), for a system the Eigen backend solved.
+std::shared_ptr<RealSchurForm> real_schur_form(const Mat& E, const Mat& F, const std::string& subject);
 
 }  // namespace dynalist::solve

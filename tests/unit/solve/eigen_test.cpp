@@ -151,7 +151,7 @@ TEST(PackedVectors, CheckFromTheRealProductEqualsTheComplexProduct) {
     c.col(6) = p.col(6).cast<cplx>();
     return c;
   };
-  EXPECT_EQ(solve::detail::unpack_vectors(chi, values), complex_columns(chi));
+  EXPECT_EQ(solve::unpack_vectors(chi, values), complex_columns(chi));
   const CMat expected = complex_columns(chi).transpose() * F.cast<cplx>() * complex_columns(psi);
   CMat x(7, 7);  // two blocks of columns, as the solve forms it for a large system
   solve::detail::unpack_check(chi.transpose() * F * psi.leftCols(3), values, 0, x.leftCols(3));
