@@ -14,13 +14,21 @@
 // checked to cover that strip from 0 to the highest shift frequency, and shifts are added in
 // the middle of every gap until they do (at most options.max_added_shifts). Modes above the highest
 // shift frequency are found only when a disc reaches them.
+//
+// Real eigenvalues (overdamped modes) come out of the complex iteration slightly complex; a find
+// is taken as real by its real projection's residual (merge), and a nearly real find that is not
+// (a loose value where a shift's wanted values end inside a cluster of them) is refined by a
+// shift on the real axis at it, whose values replace the loose ones (run, drop_contradicted).
 #include "dynalist/solve/least_damped.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <functional>
 #include <limits>
+#include <utility>
+#include <vector>
 
 #include "dynalist/core/error.hpp"
 #include "dynalist/solve/sparse_direct.hpp"
@@ -34,8 +42,16 @@ constexpr double kTwoPi = 6.283185307179586476925286766559;
 // and wheelset modes up to 20 Hz), denser at the low end where the least-damped modes live.
 const double kDefaultShiftsHz[] = {0.1, 0.3, 0.6, 1.0, 1.5, 2.0, 3.0, 4.5, 6.0, 8.0, 10.0, 13.0, 16.0, 20.0};
 constexpr double kRealTolerance = 1e-9;  // |Im lambda| below this relative size: a real eigenvalue
-constexpr double kSameValue = 1e-7;      // two finds of one eigenvalue agree to this relative size
+// ... and so is one whose real projection (Re lambda, Re q) leaves a residual no larger than this
+// many times the find's own, or than kRealFloor (rounding: residuals of converged values are
+// 1e-19 to 1e-15), see merge.
+constexpr double kRealProjection = 10;
+constexpr double kRealFloor = 8 * std::numeric_limits<double>::epsilon();
+constexpr double kSameValue = 1e-6;      // two finds of one eigenvalue agree to this relative size
 constexpr double kSameSpace = 1e-3;      // ... and their vectors are dependent to this size
+constexpr double kInside = 1e-6;         // relative margin of "inside a shift's disc"
+constexpr double kNearReal = 1e-2;       // a non-real find below this relative Im is refined (see run)
+constexpr int kMaxRefinements = 16;      // refinement shifts per search
 
 struct Pencil {
   Eigen::Index n = 0;
@@ -56,8 +72,10 @@ struct Pencil {
 };
 
 struct Mode {
-  cplx value;  // Im >= 0 (the positive-imaginary member represents a pair)
-  CVec q;      // unit norm, largest entry real positive
+  cplx value;       // Im >= 0 (the positive-imaginary member represents a pair)
+  CVec q;           // unit norm, largest entry real positive
+  double residual;  // Pencil::residual of (value, q)
+  std::vector<int> found_by;  // the shifts (indices of their discs) whose values include it
 };
 
 // Unit norm, largest-magnitude entry real and positive (a deterministic phase).
@@ -84,6 +102,7 @@ CVec start_vector(Eigen::Index dim, std::uint64_t state) {
 }
 
 struct ShiftResult {
+  cplx sigma;
   int applications = 0;
   std::vector<cplx> values;
   std::vector<CVec> vectors;
@@ -115,6 +134,7 @@ ShiftResult solve_at_shift(const Pencil& p, ComplexSparseLu& lu, cplx sigma, int
   const detail::KrylovResult kr = detail::arnoldi_largest(op, start, ko, subject);
 
   ShiftResult out;
+  out.sigma = sigma;
   out.applications = kr.operator_applications + 1;
   out.restarts = kr.restarts;
   out.complete = kr.converged >= std::min<Eigen::Index>(per_shift, 2 * n - 1);
@@ -133,27 +153,60 @@ ShiftResult solve_at_shift(const Pencil& p, ComplexSparseLu& lu, cplx sigma, int
 }
 
 // Adds a find unless the same mode is already known (same eigenvalue, vector in the span of the
-// vectors already kept for it: a multiple eigenvalue keeps one vector per dimension).
-void merge(std::vector<Mode>& modes, cplx lambda, CVec q) {
+// vectors already kept for it: a multiple eigenvalue keeps one vector per dimension); a find of a
+// known mode with a smaller residual replaces it (shifts far from a cluster converge its members
+// less far than a shift near it).
+//
+// A real eigenvalue of the real pencil comes out of the complex iteration with an imaginary part
+// of the size of its error, and its vector with an imaginary part too. The error is the
+// eigenvalue's condition number times the backward error: for the overdamped modes of heavily
+// damped couplers (a cluster of real eigenvalues, one per car, condition numbers of 1e8 at 20
+// cars) it is far above any fixed relative size, and such a find taken for a pair would be
+// listed twice (the pair's two members) and found again from the next shift as another "pair".
+// So a find is also real when its real projection (Re lambda, Re q) is as good an eigenpair as
+// the find itself: the projection of a true pair a +- ib leaves a residual of order b/|lambda|.
+// Returns the find as classified (real, or the positive-imaginary member) and its residual.
+std::pair<cplx, double> merge(std::vector<Mode>& modes, const Pencil& p, cplx lambda, CVec q, int shift) {
   const double a = std::max(std::abs(lambda), std::numeric_limits<double>::min());
-  if (lambda.imag() < -kRealTolerance * a) return;  // its conjugate is nearer the shift: found too
-  if (std::abs(lambda.imag()) <= kRealTolerance * a) {
-    lambda = cplx(lambda.real(), 0);
-    normalise(q);
-    q = q.real().cast<cplx>();  // a real eigenvalue of a real pencil has a real vector
-  }
   normalise(q);
-  std::vector<const CVec*> same;
-  for (const Mode& m : modes)
-    if (std::abs(m.value - lambda) <= kSameValue * a) same.push_back(&m.q);
+  double residual = p.residual(lambda, q);
+  bool real = std::abs(lambda.imag()) <= kRealTolerance * a;
+  if (!real) {
+    CVec projection = q.real().cast<cplx>();
+    if (projection.norm() > 0) {
+      normalise(projection);
+      const double projected = p.residual(cplx(lambda.real(), 0), projection);
+      real = projected <= std::max(kRealProjection * residual, kRealFloor);
+    }
+  }
+  if (real) {
+    lambda = cplx(lambda.real(), 0);
+    q = q.real().cast<cplx>();  // a real eigenvalue of a real pencil has a real vector
+    normalise(q);
+    residual = p.residual(lambda, q);
+  } else if (lambda.imag() < 0) {
+    return {std::conj(lambda), residual};  // its conjugate is nearer the shift: found too
+  }
+  std::vector<Mode*> same;
+  for (Mode& m : modes)
+    if (std::abs(m.value - lambda) <= kSameValue * a) same.push_back(&m);
   if (!same.empty()) {
     CMat basis(q.size(), static_cast<Eigen::Index>(same.size()));
-    for (std::size_t j = 0; j < same.size(); ++j) basis.col(static_cast<Eigen::Index>(j)) = *same[j];
+    for (std::size_t j = 0; j < same.size(); ++j) basis.col(static_cast<Eigen::Index>(j)) = same[j]->q;
     Eigen::HouseholderQR<CMat> qr(basis);
     const CMat Q = qr.householderQ() * CMat::Identity(q.size(), basis.cols());
-    if ((q - Q * (Q.adjoint() * q)).norm() <= kSameSpace) return;
+    if ((q - Q * (Q.adjoint() * q)).norm() <= kSameSpace) {
+      for (Mode* m : same) m->found_by.push_back(shift);
+      if (same.size() == 1 && residual < same.front()->residual) {
+        same.front()->value = lambda;
+        same.front()->q = std::move(q);
+        same.front()->residual = residual;
+      }
+      return {lambda, residual};
+    }
   }
-  modes.push_back({lambda, std::move(q)});
+  modes.push_back({lambda, std::move(q), residual, {shift}});
+  return {lambda, residual};
 }
 
 // Representatives ordered by decreasing real part, then increasing imaginary part.
@@ -174,23 +227,57 @@ double depth(const std::vector<Mode>& ordered, int count) {
   return std::numeric_limits<double>::infinity();
 }
 
-std::string format_hz(double omega) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.4g", omega / kTwoPi);
+std::string format_shift(cplx sigma) {
+  char b[48];
+  if (sigma.real() == 0)
+    std::snprintf(b, sizeof b, "%.4g Hz", sigma.imag() / kTwoPi);
+  else
+    std::snprintf(b, sizeof b, "the real shift %.4g", sigma.real());
   return b;
 }
 
 struct Disc {
-  double omega, radius;
+  cplx centre;  // the shift: i omega, or a real one that refines a nearly real find (see run)
+  double radius;   // the farthest value: what the shifts cover (gaps)
+  double trusted;  // every eigenvalue nearer than this is among the values (drop_contradicted)
+  std::vector<cplx> values;  // the shift's values (Im >= 0: those merge kept or matched)
+  std::vector<double> residuals;
 };
+
+// A non-real find with a relative imaginary part below kNearReal (see run).
+bool nearly_real(cplx v) { return v.imag() > 0 && v.imag() < kNearReal * std::abs(v) && v.real() != 0; }
+
+// A complete shift found every eigenvalue within its disc. A mode that lies inside a disc whose
+// shift did not find it is a poorly converged value of another shift when its residual is larger
+// than that of the shift's value nearest to it, or when it is nearly real and the disc is a
+// refinement's (made to replace such values): when a shift's wanted values end inside a cluster
+// of nearly equidistant eigenvalues (the overdamped modes of a train, all at one distance from a
+// shift well above them), the iteration stops at its tolerance on the operator, and a cluster
+// member with a condition number of 1e8 is then 1e-3 off, between the true members. Dropped.
+void drop_contradicted(std::vector<Mode>& modes, const std::vector<Disc>& discs) {
+  std::erase_if(modes, [&](const Mode& m) {
+    for (std::size_t a = 0; a < discs.size(); ++a) {
+      const Disc& d = discs[a];
+      if (!(d.trusted > 0) || d.values.empty() ||
+          std::find(m.found_by.begin(), m.found_by.end(), static_cast<int>(a)) != m.found_by.end())
+        continue;
+      if (!(std::abs(m.value - d.centre) < d.trusted * (1 - kInside))) continue;
+      std::size_t nearest = 0;
+      for (std::size_t j = 1; j < d.values.size(); ++j)
+        if (std::abs(d.values[j] - m.value) < std::abs(d.values[nearest] - m.value)) nearest = j;
+      if (m.residual > d.residuals[nearest] || (d.centre.real() != 0 && nearly_real(m.value))) return true;
+    }
+    return false;
+  });
+}
 
 // Midpoints of the stretches of [0, top] that no disc covers at distance d from the axis.
 std::vector<double> gaps(std::vector<Disc> discs, double d, double top) {
   std::vector<std::pair<double, double>> cover;
   for (const Disc& c : discs)
-    if (c.radius > d) {
+    if (c.centre.real() == 0 && c.radius > d) {  // the shifts on the axis
       const double h = std::sqrt(c.radius * c.radius - d * d);
-      cover.emplace_back(c.omega - h, c.omega + h);
+      cover.emplace_back(c.centre.imag() - h, c.centre.imag() + h);
     }
   std::sort(cover.begin(), cover.end());
   std::vector<double> mid;
@@ -248,36 +335,64 @@ LeastDampedModes least_damped_modes(const SpMat& mass, const SpMat& damping, con
   const int wide_basis = static_cast<int>(std::min<Eigen::Index>(3 * basis, 2 * n));
   int incomplete = 0;
   std::string incomplete_reason;
-  auto at = [&](double omega, int ncv) {
+  auto at = [&](cplx sigma, int ncv) {
     try {
-      return solve_at_shift(p, lu, cplx(0, omega), per_shift, ncv, options, subject);
+      return solve_at_shift(p, lu, sigma, per_shift, ncv, options, subject);
     } catch (const NumericalError&) {  // the shift hit an eigenvalue: move it slightly, once
-      omega = omega * (1 + 1e-6) + 1e-9;
-      return solve_at_shift(p, lu, cplx(0, omega), per_shift, ncv, options, subject);
+      sigma = sigma * (1 + 1e-6) + cplx(0, 1e-9);
+      return solve_at_shift(p, lu, sigma, per_shift, ncv, options, subject);
     }
   };
-  auto run = [&](double omega) {
-    ShiftResult r = at(omega, basis);
+  int refinements = 0;
+  // A shift far above a cluster of nearly real eigenvalues (the overdamped modes of heavily
+  // damped couplers) sees them all at nearly one distance; where its wanted values end inside
+  // such a cluster, the outer ones converge only to the iteration's tolerance on the operator,
+  // which for members with condition numbers of 1e8 leaves them 1e-4 off and slightly complex:
+  // a nearly real find (0 < Im < kNearReal |lambda|) that is not real. A shift on the real axis
+  // at such a find sees the cluster spread out and finds its members to rounding;
+  // drop_contradicted then drops the loose finds inside its disc.
+  std::function<void(cplx)> run = [&](cplx sigma) {
+    ShiftResult r = at(sigma, basis);
     if (!r.complete && wide_basis > basis) {
       out.operator_applications += r.applications;
-      r = at(omega, wide_basis);
+      r = at(sigma, wide_basis);
     }
     if (!r.complete) {
       ++incomplete;
-      incomplete_reason = "at " + format_hz(omega) + " Hz " + std::to_string(r.values.size()) + " of " +
+      incomplete_reason = "at " + format_shift(sigma) + " " + std::to_string(r.values.size()) + " of " +
                           std::to_string(per_shift) + " values converged in " + std::to_string(options.max_iterations) +
                           " restarts (a cluster of nearly equal eigenvalues)";
     }
-    for (std::size_t i = 0; i < r.values.size(); ++i) merge(modes, r.values[i], std::move(r.vectors[i]));
-    discs.push_back({omega, r.radius});
+    const int shift = static_cast<int>(discs.size());
+    Disc disc{r.sigma, r.radius, r.radius, {}, {}};
+    for (std::size_t i = 0; i < r.values.size(); ++i) {
+      const auto [value, residual] = merge(modes, p, r.values[i], std::move(r.vectors[i]), shift);
+      disc.values.push_back(value);
+      disc.residuals.push_back(residual);
+    }
+    // The values are to be trusted only up to the first loose one.
+    for (const cplx v : disc.values)
+      if (nearly_real(v)) disc.trusted = std::min(disc.trusted, std::abs(v - disc.centre));
+    discs.push_back(disc);
     ++out.shifts;
     out.operator_applications += r.applications;
+    if (sigma.real() != 0) return;  // a refinement is not refined again
+    for (const cplx v : disc.values) {
+      if (!nearly_real(v) || refinements >= kMaxRefinements) continue;
+      bool inside = false;
+      for (const Disc& d : discs)
+        inside = inside || (d.centre.real() != 0 && std::abs(v - d.centre) < d.trusted * (1 - kInside));
+      if (inside) continue;
+      ++refinements;
+      run(cplx(v.real(), 0));
+    }
   };
-  for (double omega : omegas) run(omega);
+  for (double omega : omegas) run(cplx(0, omega));
 
   int added = 0;
   bool covered = per_shift >= 2 * n;  // every eigenvalue was found at each shift
   while (!covered) {
+    drop_contradicted(modes, discs);
     order(modes);
     double d = depth(modes, options.count);
     if (!std::isfinite(d)) break;
@@ -289,13 +404,14 @@ LeastDampedModes least_damped_modes(const SpMat& mass, const SpMat& damping, con
       break;
     }
     if (added + static_cast<int>(todo.size()) > options.max_added_shifts) break;
-    for (double omega : todo) run(omega);
+    for (double omega : todo) run(cplx(0, omega));
     added += static_cast<int>(todo.size());
   }
   if (!covered)
     out.warnings.push_back("the shifts do not cover the least-damped strip after " + std::to_string(added) +
                            " added shifts: a least-damped mode may be missing");
 
+  drop_contradicted(modes, discs);
   order(modes);
   std::vector<cplx> values;
   std::vector<CVec> vectors;
