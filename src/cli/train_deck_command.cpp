@@ -15,8 +15,9 @@ std::string train_deck_usage() {
          "                           [--g-matrix] [-o FILE]\n"
          "Writes a deck for N Sample Problem 1 cars (4-mode flexible car, two COMGEN trucks each)\n"
          "joined by lateral couplers (K lb/ft, default 1e6; C lb s/ft, default 1e3), one wheelset\n"
-         "force card per axle lagged by its distance along the train (cars L ft apart, default 100),\n"
-         "NFREQ frequencies (default 150) and SP1's periodic input unless --no-periodic.\n"
+         "force card per axle lagged by its distance along the train (cars L ft apart, default 100,\n"
+         "at least 91: a car's axles span 91 ft), NFREQ frequencies (default 150) and SP1's periodic\n"
+         "input unless --no-periodic.\n"
          "--vectors asks for the system eigenvector printout (otherwise INOVEC=1: tables only),\n"
          "--g-matrix for the constraint matrix G by rows (otherwise IMATX=1 in Segment 3).\n"
          "The deck goes to standard output, or whole (or not at all) to FILE with -o.\n";
