@@ -435,9 +435,11 @@ LeastDampedModes least_damped_modes(const SpMat& mass, const SpMat& damping, con
     out.residuals(j) = p.residual(out.eigenvalues(j), out.vectors.col(j));
     if (!(out.residuals(j) <= options.tolerance)) ++loose;
   }
-  if (loose > 0)
-    out.warnings.push_back(std::to_string(loose) + " least-damped mode(s) have a relative residual above " +
-                           std::to_string(options.tolerance));
+  if (loose > 0) {
+    char tolerance[32];  // %g: std::to_string's fixed six decimals print 1e-10 as 0.000000
+    std::snprintf(tolerance, sizeof tolerance, "%g", options.tolerance);
+    out.warnings.push_back(std::to_string(loose) + " least-damped mode(s) have a relative residual above " + tolerance);
+  }
   if (incomplete > 0)
     out.warnings.push_back("the Krylov iteration did not converge at " + std::to_string(incomplete) +
                            " shift(s), the converged modes are kept: " + incomplete_reason);

@@ -176,3 +176,16 @@ TEST(LeastDamped, UncoveredStripIsReported) {
   EXPECT_LE(std::min(std::abs(full.eigenvalues(0) - best), std::abs(full.eigenvalues(0) - std::conj(best))),
             1e-8 * std::abs(best));
 }
+
+TEST(LeastDamped, LooseResidualsNameTheTolerance) {
+  // Residuals of converged values are 1e-19 to 1e-15: above a tolerance of 1e-25 every one is
+  // loose, and the warning names that tolerance as a number (not as std::to_string's 0.000000).
+  const System s = random_chain(20, 3);
+  solve::LeastDampedOptions o;
+  o.count = 4;
+  o.tolerance = 1e-25;
+  const solve::LeastDampedModes got = solve::least_damped_modes(s.m, s.c, s.k, o);
+  ASSERT_EQ(got.warnings.size(), 1u);
+  EXPECT_EQ(got.warnings.front(), std::to_string(got.eigenvalues.size()) +
+                                      " least-damped mode(s) have a relative residual above 1e-25");
+}
