@@ -42,6 +42,10 @@ void run_sparse(RunContext& ctx, const deck::Case& c, const request::SynRequest&
   sizes.nnz_c = reduced.damping.nonZeros();
   sizes.nnz_m = reduced.mass.nonZeros();
   sizes.least_damped_requested = dof > 0 ? std::min(ctx.options.least_damped, 2 * dof) : 0;
+  if (dof > 0 && ctx.options.least_damped > 2 * dof)  // the listing gives the number solved for
+    ctx.diags.warn("system", "--least-damped " + std::to_string(ctx.options.least_damped) +
+                                 " asks for more eigenvalues than the system has (" + std::to_string(2 * dof) +
+                                 "): all " + std::to_string(2 * dof) + " are found");
   solve::SparseSystemModes found;
   report::LeastDampedTable table;
   if (sizes.least_damped_requested > 0) {

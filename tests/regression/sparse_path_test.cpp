@@ -191,5 +191,28 @@ TEST(SparsePath, TenCarTrainEqualsTheDirectSolveOfTheDenseMdfAndFindsTheLeastDam
   EXPECT_LE(right_of, 9);
 }
 
+TEST(SparsePath, MoreLeastDampedModesThanTheSystemHasListsThemAllAndSaysSo) {
+  // 1 and 2 cars: --least-damped 1000 is more than twice their independent coordinates.
+  for (int cars : {1, 2}) {
+    TempFolder work("sparse_all_modes");
+    deckgen::TrainDeckOptions o;
+    o.cars = cars;
+    o.nfreq = 1;
+    o.periodic = false;
+    const auto deck = work.path() / "train.dat";
+    { std::ofstream(deck) << deckgen::train_deck(o); }
+    const DeckRun r = run_deck(deck.string(), work.path(), work.path(), "--no-plots --system-method sparse --least-damped 1000");
+    ASSERT_EQ(r.status, 0) << r.output;
+    const nlohmann::json* s3 = case_of(r.json, 3);
+    ASSERT_TRUE(s3);
+    const int all = 2 * (*s3)["dof"].get<int>();
+    EXPECT_EQ((*s3)["least_damped"].size(), static_cast<std::size_t>(all));
+    const std::string warning = "--least-damped 1000 asks for more eigenvalues than the system has (" +
+                                std::to_string(all) + "): all " + std::to_string(all) + " are found";
+    EXPECT_NE(r.output.find(warning), std::string::npos) << r.output;
+    EXPECT_NE(r.listing.find(" THE " + std::to_string(all) + " LEAST-DAMPED EIGENVALUES WERE ASKED FOR"), std::string::npos);
+  }
+}
+
 }  // namespace
 }  // namespace dynalist::testing
