@@ -20,7 +20,8 @@ class InputError : public std::runtime_error {
  public:
   InputError(SourceLoc loc, const std::string& message) : std::runtime_error(message), loc_(std::move(loc)) {}
   const SourceLoc& loc() const { return loc_; }
-  // "deck:12:7: error: message"
+  // "deck:12:7: error: message"; as in every formatted() and format(), a control character from
+  // the deck or a file name (ESC, BEL, CR) is shown as \xHH, so that no message drives a terminal.
   std::string formatted() const;
 
  private:

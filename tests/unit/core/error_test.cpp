@@ -24,6 +24,17 @@ TEST(Errors, DataFileAndNumericalErrorsNameTheirSubject) {
             "component 1.00: error: singular mass matrix");
 }
 
+TEST(Errors, ControlCharactersFromTheDeckAreShownNotSent) {
+  InputError e({"d.dat", 2, 1}, "card 2 is not the start of a namelist group: '\x1b[31mRED\a\r'");
+  EXPECT_EQ(e.formatted(), "d.dat:2:1: error: card 2 is not the start of a namelist group: '\\x1b[31mRED\\x07\\x0d'");
+  EXPECT_EQ(DataFileError("a\x7f.lst", "cannot write").formatted(), "a\\x7f.lst: error: cannot write");
+  EXPECT_EQ(NumericalError("system", "two\nlines\tand a tab, \xe9 as it is").formatted(),
+            "system: error: two\nlines\tand a tab, \xe9 as it is");
+  Diagnostics d;
+  d.warn(SourceLoc{"d.dat", 3, 1}, "text past column 80 ignored: '\x1b]0;title\x07'");
+  EXPECT_EQ(format(d.items()[0]), "d.dat:3:1: warning: text past column 80 ignored: '\\x1b]0;title\\x07'");
+}
+
 TEST(Errors, DiagnosticsCollectWarningsInOrder) {
   Diagnostics d;
   d.warn(SourceLoc{"d.dat", 2, 1}, "column 1 is not blank");
