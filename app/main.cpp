@@ -13,5 +13,6 @@ int main(int argc, char** argv) {
   dynalist::cli::ListingFile out_buffer(dynalist::core::OutputFile::Descriptor{1, "standard output"});
   std::ostream out(&out_buffer);
   const int status = dynalist::cli::run(argc, argv, out, std::cerr);
-  return dynalist::cli::finish_standard_output(status, out_buffer, std::cerr);
+  return dynalist::cli::finish_standard_output(status, out_buffer, std::cerr,
+                                               dynalist::cli::result_statuses(argc, argv));
 }

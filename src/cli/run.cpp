@@ -270,14 +270,16 @@ void guard_standard_descriptors() {
   }
 }
 
-int finish_standard_output(int status, ListingFile& out, std::ostream& err) {
+int finish_standard_output(int status, ListingFile& out, std::ostream& err, int result_statuses) {
   try {
     out.close();
   } catch (const DataFileError& e) {
     err << e.formatted() << '\n';
-    if (status == 0) status = static_cast<int>(ExitStatus::datafile_error);
+    if (status <= result_statuses) status = static_cast<int>(ExitStatus::datafile_error);
   }
   return status;
 }
+
+int result_statuses(int argc, char** argv) { return argc > 1 && std::string_view(argv[1]) == "compare" ? 1 : 0; }
 
 }  // namespace dynalist::cli

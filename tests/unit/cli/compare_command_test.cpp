@@ -2,6 +2,7 @@
 // exit statuses (0 equal, 1 different, 2 unreadable file or usage error).
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -71,6 +72,20 @@ TEST(CompareCommand, UnreadableFileAndUsageErrorsExitTwo) {
   EXPECT_NE(out.find("dynalist compare: error: expected two listings, OLD and NEW (found 1)"), std::string::npos) << out;
   EXPECT_EQ(run_compare("--digits 0 a b", out), 2);
   EXPECT_EQ(run_compare("--digits 3 --rtol 1e-3 a b", out), 2);
+  // A report that cannot be written is trouble (2), not "different" (1).
+  const auto other = write(dir, "b.lst", " X = 2.0\n");
+  EXPECT_EQ(run_compare("'" + listing + "' '" + other + "'", out), 1) << out;
+  if (std::filesystem::exists("/dev/full")) {
+    // In a subshell: run_command adds its own 2>&1 after the command.
+    EXPECT_EQ(testing::run_command("(" + std::string(DYNALIST_BINARY) + " compare '" + listing + "' '" + other +
+                                       "' 2>&1 >/dev/full)",
+                                   out),
+              2)
+        << out;
+    EXPECT_NE(out.find("standard output: error: cannot write (write standard output): No space left on device"),
+              std::string::npos)
+        << out;
+  }
   // A folder is not an empty listing (equal to any other empty one).
   EXPECT_EQ(run_compare("'" + dir.str() + "' '" + dir.str() + "'", out), 2) << out;
   EXPECT_NE(out.find(dir.str() + ": error: cannot read the listing: Is a directory"), std::string::npos) << out;
