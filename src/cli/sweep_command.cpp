@@ -4,6 +4,7 @@
 #include <fstream>
 #include <new>
 #include <sstream>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
@@ -84,6 +85,11 @@ ParsedSweep parse_sweep_options(const std::vector<std::string>& args) {
   if (!p.error.empty()) return p;
   if (p.help) return p;
   p.error = o.deck.empty() ? "no deck given" : check_sweep_range(o.from, o.to, o.tolerance);
+  // "-" is standard output in a run (`--json -`); here the summary has it, and a file named "-"
+  // would be a surprise.
+  for (const auto& [option, path] : {std::pair{"--json", &o.json}, std::pair{"--csv", &o.csv}})
+    if (p.error.empty() && *path == "-")
+      p.error = std::string(option) + " - : the sweep's summary goes to standard output; give " + option + " a file";
   if (p.error.empty()) p.error = check_system_method(o.system_method, least_damped_given);
   if (p.error.empty()) p.error = check_tracked_modes(o.least_damped, "sweep");
   return p;

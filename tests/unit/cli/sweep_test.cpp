@@ -569,6 +569,10 @@ TEST(SweepOptions, ParsesAndRejects) {
   EXPECT_EQ(p.options.tolerance, 1e-8);
   EXPECT_EQ(p.options.json, "s.json");
   EXPECT_EQ(parse_sweep_options({"d", "--csv"}).error, "option --csv needs a value");
+  EXPECT_EQ(parse_sweep_options({"--json", "-", "d"}).error,
+            "--json - : the sweep's summary goes to standard output; give --json a file");
+  EXPECT_EQ(parse_sweep_options({"--csv=-", "d"}).error,
+            "--csv - : the sweep's summary goes to standard output; give --csv a file");
   EXPECT_EQ(parse_sweep_options({"--from", "inf", "d"}).error, "--from needs a number, not 'inf'");
   EXPECT_EQ(parse_sweep_options({"--no-sensitivities=1", "d"}).error, "unknown sweep option --no-sensitivities=1");
   // The system method as a normal run reads it (the same words and messages); 10 modes by default.
