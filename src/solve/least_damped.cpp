@@ -247,15 +247,18 @@ struct Disc {
 // A non-real find with a relative imaginary part below kNearReal (see run).
 bool nearly_real(cplx v) { return v.imag() > 0 && v.imag() < kNearReal * std::abs(v) && v.real() != 0; }
 
-// A complete shift found every eigenvalue within its disc. A mode that lies inside a disc whose
-// shift did not find it is a poorly converged value of another shift when its residual is larger
-// than that of the shift's value nearest to it, or when it is nearly real and the disc is a
-// refinement's (made to replace such values): when a shift's wanted values end inside a cluster
-// of nearly equidistant eigenvalues (the overdamped modes of a train, all at one distance from a
-// shift well above them), the iteration stops at its tolerance on the operator, and a cluster
-// member with a condition number of 1e8 is then 1e-3 off, between the true members. Dropped.
+// A complete shift found every eigenvalue within its disc. A real or nearly real mode that lies
+// inside a disc whose shift did not find it is a poorly converged value of another shift when its
+// residual is larger than that of the shift's value nearest to it, or when it is nearly real and
+// the disc is a refinement's (made to replace such values): when a shift's wanted values end
+// inside a cluster of nearly equidistant eigenvalues (the overdamped modes of a train, all at one
+// distance from a shift well above them), the iteration stops at its tolerance on the operator,
+// and a cluster member with a condition number of 1e8 is then 1e-3 off, between the true members.
+// Dropped. Complex clusters are left alone: one of a 100-car train with 1e4 lb/ft couplers (100
+// members, condition numbers of 1e13) is cut by every shift's disc, so no disc vouches for them.
 void drop_contradicted(std::vector<Mode>& modes, const std::vector<Disc>& discs) {
   std::erase_if(modes, [&](const Mode& m) {
+    if (!(m.value.imag() == 0 || nearly_real(m.value))) return false;
     for (std::size_t a = 0; a < discs.size(); ++a) {
       const Disc& d = discs[a];
       if (!(d.trusted > 0) || d.values.empty() ||
