@@ -13,6 +13,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <string_view>
 #include <utility>
 
 #include "dynalist/core/error.hpp"
@@ -93,16 +94,33 @@ std::string parent_folder(const std::string& path) {
   return path.substr(0, slash);
 }
 
-// The regular file a symbolic link names, so that the file is replaced and the link kept.
-std::string resolved(const std::string& path) {
-  char buf[PATH_MAX];
-  return ::realpath(path.c_str(), buf) ? std::string(buf) : path;
+// The descriptor N a path names when it is one of the process's own streams by name
+// (/dev/stdout, /dev/stderr, /dev/fd/N, /proc/self/fd/N), else -1. Such a name is the stream the
+// run was started with (a redirect's file, with its offset and append mode), not a file to replace.
+int own_stream(const std::string& path) {
+  if (path == "/dev/stdout") return 1;
+  if (path == "/dev/stderr") return 2;
+  for (const std::string_view prefix : {std::string_view("/dev/fd/"), std::string_view("/proc/self/fd/")}) {
+    if (path.size() <= prefix.size() || path.compare(0, prefix.size(), prefix) != 0) continue;
+    const std::string digits = path.substr(prefix.size());
+    if (digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string::npos) return -1;
+    return std::stoi(digits);
+  }
+  return -1;
 }
 
 }  // namespace
 
-OutputFile::OutputFile(std::string path) : path_(std::move(path)), target_(path_) {
+OutputFile::OutputFile(std::string path) : path_(std::move(path)) {
   if (path_.empty()) throw DataFileError(path_, "cannot write: no file named");
+  if (const int stream = own_stream(path_); stream >= 0) {
+    if (const int err = injected("create", path_)) fail("open", path_, err);
+    fd_ = ::fcntl(stream, F_DUPFD_CLOEXEC, 3);
+    if (fd_ < 0) fail("open", path_, errno);  // EBADF: the run was started with that stream closed
+    direct_ = true;
+    buffer_.resize(kBufferBytes);
+    return;
+  }
   struct stat st {};
   // Follows links: what a write would reach. A path that cannot be looked up is treated as
   // missing; creating its temporary then fails with the reason.
@@ -123,24 +141,26 @@ OutputFile::OutputFile(std::string path) : path_(std::move(path)), target_(path_
     if (flags >= 0) ::fcntl(fd_, F_SETFL, flags & ~O_NONBLOCK);
     direct_ = true;
   } else {
+    // A symbolic link is not followed: the rename replaces the link itself, and the file it
+    // named (a planted link to someone's file, a saved tape linked in) is left as it was.
     struct stat lst {};
-    if (exists && ::lstat(path_.c_str(), &lst) == 0 && S_ISLNK(lst.st_mode)) target_ = resolved(path_);
+    const bool link = ::lstat(path_.c_str(), &lst) == 0 && S_ISLNK(lst.st_mode);
     // A file its owner made read-only is not replaced behind their back (the rename would be
     // allowed by the folder's permissions alone): refused as a write into it would be.
-    if (exists && ::access(target_.c_str(), W_OK) != 0) fail("open", target_, errno);
+    if (exists && !link && ::access(path_.c_str(), W_OK) != 0) fail("open", path_, errno);
     // A name the folder cannot hold is refused before anything is written (its temporary's
     // longer name would otherwise be the one reported).
-    const std::string folder = parent_folder(target_);
-    const std::string base = target_.substr(target_.find_last_of('/') + 1);
+    const std::string folder = parent_folder(path_);
+    const std::string base = path_.substr(path_.find_last_of('/') + 1);
     const long name_max = ::pathconf(folder.c_str(), _PC_NAME_MAX);
-    if (name_max > 0 && base.size() > static_cast<std::size_t>(name_max)) fail("create", target_, ENAMETOOLONG);
+    if (name_max > 0 && base.size() > static_cast<std::size_t>(name_max)) fail("create", path_, ENAMETOOLONG);
     // Whatever is already at a temporary's name (a crashed run's leftover, a planted link or
     // FIFO) is left alone: the next name is tried. temp_ is set only once the file is ours. A
     // target whose name is too long to take ".tmp" gets a short temporary name in its folder.
     bool short_names = false;
     for (int attempt = 0; attempt < kTemporaryNameTries && fd_ < 0; ++attempt) {
       const std::string unique = "." + std::to_string(::getpid()) + "." + std::to_string(attempt);
-      std::string name = short_names ? folder + "/.dynalist" + unique + ".tmp" : target_ + ".tmp";
+      std::string name = short_names ? folder + "/.dynalist" + unique + ".tmp" : path_ + ".tmp";
       if (attempt > 0 && !short_names) name += unique;
       if (const int err = injected("create", name)) fail("create", name, err);
       fd_ = ::open(name.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
@@ -153,14 +173,14 @@ OutputFile::OutputFile(std::string path) : path_(std::move(path)), target_(path_
         fail("create", name, errno);
       }
     }
-    if (fd_ < 0) fail("create", target_ + ".tmp", EEXIST);
-    if (exists) (void)::fchmod(fd_, st.st_mode & 07777);  // the new version keeps the old one's mode
+    if (fd_ < 0) fail("create", path_ + ".tmp", EEXIST);
+    if (exists && !link) (void)::fchmod(fd_, st.st_mode & 07777);  // the new version keeps the old one's mode
   }
   buffer_.resize(kBufferBytes);
 }
 
 OutputFile::OutputFile(Descriptor d)
-    : path_(std::move(d.name)), target_(path_), fd_(d.fd), direct_(true), buffer_(kBufferBytes) {}
+    : path_(std::move(d.name)), fd_(d.fd), direct_(true), buffer_(kBufferBytes) {}
 
 OutputFile::~OutputFile() {
   if (fd_ >= 0) ::close(fd_);
@@ -232,13 +252,13 @@ void OutputFile::commit() {
     return;
   }
   err = injected("rename", temp_);
-  if (err == 0 && ::rename(temp_.c_str(), target_.c_str()) != 0) err = errno;
+  if (err == 0 && ::rename(temp_.c_str(), path_.c_str()) != 0) err = errno;
   if (err != 0) fail("rename", temp_, err);
   committed_ = true;
   temp_.clear();
   forget_temporary(slot_);
   // Make the rename itself durable. Some file systems cannot fsync a folder; that is not an error.
-  const std::string folder = parent_folder(target_);
+  const std::string folder = parent_folder(path_);
   const int dir = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (dir >= 0) {
     const bool failed = ::fsync(dir) != 0 && errno != EINVAL && errno != ENOTSUP;

@@ -12,8 +12,10 @@
 //   "cannot write (open <file>): Permission denied".
 // - a target that exists and is not a regular file (a terminal, a pipe, /dev/null, a character
 //   device) is written to directly and never replaced; a FIFO with no reader is an error, not a hang.
-// - a target that is a symbolic link to a regular file: the file it names is replaced (beside
-//   it), the link stays.
+// - a target that is a symbolic link to a regular file, or a dangling one, is not followed: the
+//   link itself is replaced by the new file, and the file it named is left as it was.
+// - /dev/stdout, /dev/stderr, /dev/fd/N and /proc/self/fd/N are the process's own descriptor N
+//   (a redirect's file with its offset, a pipe, a terminal), written to directly.
 // - a run ended by SIGINT, SIGTERM, SIGHUP or SIGPIPE leaves no temporary behind once
 //   remove_temporaries_on_signals() is installed (the previous versions stay, as without commit()).
 // Every failure throws DataFileError(target, "cannot write (<step> <file>): <strerror>").
@@ -54,7 +56,6 @@ class OutputFile {
   [[noreturn]] void fail(const char* step, std::string file, int err);
 
   std::string path_;    // as given (messages name it)
-  std::string target_;  // the file renamed over (path_, or a link's regular file)
   std::string temp_;    // empty when direct
   int slot_ = -1;       // where the signal handler finds temp_ (-1: not kept there)
   int fd_ = -1;

@@ -95,14 +95,54 @@ TEST(OutputFile, AFifoPlantedAtTheTemporaryIsNotOpened) {
   EXPECT_TRUE(fs::is_fifo(p.string() + ".tmp"));
 }
 
-TEST(OutputFile, ALinkAtTheTargetKeepsTheLinkAndReplacesItsFile) {
+// A link at the output is not followed: the link is replaced by the new file, and the file it
+// named (someone else's, read-only or not, or a saved tape linked in) is left as it was; a
+// dangling link likewise.
+TEST(OutputFile, ALinkAtTheTargetIsReplacedAndItsFileLeftAlone) {
   TempFolder dir;
   fs::create_directory(dir / "real");
   spit(dir / "real/sp1.lst", "OLD\n");
+  spit(dir / "real/locked", "KEEP\n");
+  fs::permissions(dir / "real/locked", fs::perms::owner_read);
   fs::create_symlink(dir / "real/sp1.lst", dir / "sp1.lst");
-  write_output_file(dir / "sp1.lst", "NEW\n");
-  EXPECT_TRUE(fs::is_symlink(dir / "sp1.lst"));
-  EXPECT_EQ(slurp(dir / "real/sp1.lst"), "NEW\n");
+  fs::create_symlink("real/locked", dir / "locked.lst");
+  fs::create_symlink("real/missing", dir / "dangling.lst");
+  for (const char* name : {"sp1.lst", "locked.lst", "dangling.lst"}) {
+    write_output_file(dir / name, "NEW\n");
+    EXPECT_FALSE(fs::is_symlink(dir / name)) << name;
+    EXPECT_EQ(slurp(dir / name), "NEW\n") << name;
+  }
+  EXPECT_EQ(slurp(dir / "real/sp1.lst"), "OLD\n");
+  EXPECT_EQ(slurp(dir / "real/locked"), "KEEP\n");
+  EXPECT_FALSE(fs::exists(dir / "real/missing"));
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir / "real"), fs::directory_iterator()), 2);  // no temporary
+}
+
+// /dev/stdout, /dev/stderr, /dev/fd/N and /proc/self/fd/N are the process's descriptor N as it
+// is: a file it was redirected to is written at the descriptor's offset (after what is already
+// there), neither replaced nor truncated; a closed descriptor is an error.
+TEST(OutputFile, TheProcessOwnStreamsAreWrittenWhereTheyPoint) {
+  TempFolder dir;
+  const fs::path file = dir / "redirect.txt";
+  const int fd = ::open(file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  ASSERT_GE(fd, 0);
+  ASSERT_EQ(::write(fd, "before\n", 7), 7);
+  struct stat before {};
+  ASSERT_EQ(::stat(file.c_str(), &before), 0);
+  for (const std::string& name : {"/dev/fd/" + std::to_string(fd), "/proc/self/fd/" + std::to_string(fd)})
+    write_output_file(name, name + "\n");
+  struct stat st {};
+  ASSERT_EQ(::stat(file.c_str(), &st), 0);
+  EXPECT_EQ(st.st_ino, before.st_ino);  // the same file, not a new one renamed over it
+  EXPECT_EQ(slurp(file), "before\n/dev/fd/" + std::to_string(fd) + "\n/proc/self/fd/" + std::to_string(fd) + "\n");
+  ::close(fd);
+  try {
+    write_output_file("/dev/fd/" + std::to_string(fd), "x");
+    ADD_FAILURE() << "a closed descriptor was written";
+  } catch (const DataFileError& e) {
+    EXPECT_NE(std::string(e.what()).find("Bad file descriptor"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()), 1);
 }
 
 TEST(OutputFile, ADeviceIsWrittenToAndNeverReplaced) {
