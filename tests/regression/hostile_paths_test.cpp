@@ -194,11 +194,12 @@ TEST(HostilePaths, ARunKilledWhileItWritesLeavesNoTemporaryAndThePreviousListing
             "--json", fifo.c_str(), deck.c_str(), static_cast<char*>(nullptr));
     ::_exit(127);
   }
-  // Until the pipe is full: the run is then blocked inside its JSON write.
+  // Until the pipe is full: the run is then blocked inside its JSON write. The run takes well
+  // under a second; the wait allows a minute for a loaded machine or a sanitized build.
   const int capacity = ::fcntl(reader, F_GETPIPE_SZ);
   ASSERT_GT(capacity, 0) << std::strerror(errno);
   bool blocked = false;
-  for (int waited = 0; waited < 1000 && !blocked; ++waited) {
+  for (int waited = 0; waited < 6000 && !blocked; ++waited) {
     int queued = 0;
     blocked = fs::exists(dir / "train2.lst.tmp") && ::ioctl(reader, FIONREAD, &queued) == 0 && queued >= capacity;
     if (!blocked) std::this_thread::sleep_for(std::chrono::milliseconds(10));
