@@ -40,8 +40,9 @@ std::vector<Output> file_outputs(const Options& options, bool with_plots) {
 }
 
 // What identifies the file a path would write: its device and inode when it exists (links
-// followed, as the writer follows a link to a file), else the absolute path with the links of
-// its existing folders resolved.
+// followed: a link and the file it names count as one, although the writer replaces the link,
+// so that no two outputs are told apart by a link alone), else the absolute path with the links
+// of its existing folders resolved.
 // A character device (a terminal, /dev/null) may take any number of outputs: such keys are never
 // one file with another.
 struct FileKey {
