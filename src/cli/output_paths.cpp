@@ -139,17 +139,18 @@ std::string same_file_error(const std::vector<NamedOutput>& named) {
   return {};
 }
 
-std::string output_over_deck_error(const Options& options, bool with_plots) {
-  return deck_overwrite_error(options.deck, file_outputs(options, with_plots));
+std::string outputs_error(const std::string& deck, const std::vector<NamedOutput>& outputs) {
+  if (std::string e = deck_overwrite_error(deck, outputs); !e.empty()) return e;
+  return same_file_error(outputs);
 }
 
-std::string outputs_clash_error(const Options& options, bool with_plots) {
+std::string outputs_error(const Options& options, bool with_plots) {
   std::vector<Output> outputs = file_outputs(options, with_plots);
   if (options.json == kStandardOutput)
     outputs.insert(outputs.begin(), {"--json", kStandardOutput, "the JSON results", true});
   else if (options.output.empty() || options.output == kStandardOutput)
     outputs.insert(outputs.begin(), {"-o", kStandardOutput, "the listing", true});
-  return same_file_error(outputs);
+  return outputs_error(options.deck, outputs);
 }
 
 void check_outputs_writable(const Options& options, bool with_plots) {

@@ -116,8 +116,7 @@ int run(int argc, char** argv, std::ostream& out, std::ostream& err) {
     } catch (const InputError& e) {
       // A listing of the cards up to the error, unless --check (which writes none) or the listing
       // may not be written (over the deck, the JSON's folder missing): then only the message.
-      if (!options.check && output_over_deck_error(options, false).empty() &&
-          outputs_clash_error(options, false).empty()) {
+      if (!options.check && outputs_error(options, false).empty()) {
         try {
           check_outputs_writable(options, false);
           open_listing();
@@ -148,9 +147,7 @@ int run(int argc, char** argv, std::ostream& out, std::ostream& err) {
     // Every output is checked before any case runs: none may be the deck or another output, and
     // the listing, JSON and plots must have a folder to go to.
     const bool with_plots = plots_wanted(options, deck);
-    std::string clash = output_over_deck_error(options, with_plots);
-    if (clash.empty()) clash = outputs_clash_error(options, with_plots);
-    if (!clash.empty()) {
+    if (const std::string clash = outputs_error(options, with_plots); !clash.empty()) {
       err << "dynalist: error: " << clash << '\n';
       return static_cast<int>(ExitStatus::input_error);
     }

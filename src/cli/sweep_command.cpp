@@ -112,9 +112,7 @@ int run_sweep_command(const std::vector<std::string>& args, std::ostream& out, s
   if (!o.json.empty()) outputs.push_back({"--json", o.json, "the JSON results"});
   if (!o.csv.empty()) outputs.push_back({"--csv", o.csv, "the CSV table"});
   if (!o.plots.empty() && plot::plot_target(o.plots) == plot::PlotTarget::pdf) outputs.push_back({"--plots", o.plots, "the plots"});
-  std::string clash = deck_overwrite_error(o.deck, outputs);
-  if (clash.empty()) clash = same_file_error(outputs);
-  if (!clash.empty()) {
+  if (const std::string clash = outputs_error(o.deck, outputs); !clash.empty()) {
     err << "dynalist sweep: error: " << clash << '\n';
     return static_cast<int>(ExitStatus::input_error);
   }

@@ -39,13 +39,13 @@ std::string deck_overwrite_error(const std::string& deck, const std::vector<Name
 // and the tapes, named TAPE10..12 in one folder, are never one file with each other.
 std::string same_file_error(const std::vector<NamedOutput>& outputs);
 
-// deck_overwrite_error for a run's listing, JSON, plots (when drawn) and tapes.
-std::string output_over_deck_error(const Options& options, bool with_plots);
+// deck_overwrite_error, else same_file_error: the first reason the outputs may not be written.
+std::string outputs_error(const std::string& deck, const std::vector<NamedOutput>& outputs);
 
-// same_file_error for a run's outputs (-o x --json x, a listing x.pdf beside its default plots
-// x.pdf, a listing in the tapes folder named TAPE12, --json FILE while standard output is
-// redirected to FILE).
-std::string outputs_clash_error(const Options& options, bool with_plots);
+// outputs_error for a run's listing (or standard output), JSON, plots (when drawn) and tapes:
+// -o deck.dat, -o x --json x, a listing x.pdf beside its default plots x.pdf, a listing in the
+// tapes folder named TAPE12, --json FILE while standard output is redirected to FILE.
+std::string outputs_error(const Options& options, bool with_plots);
 
 // Throws the DataFileError (exit 2) that writing the listing, the JSON, the CSV folder or the plots (when
 // drawn) would meet at the end of the run: a missing or read-only folder, a folder or a file in
