@@ -109,6 +109,12 @@ int own_stream(const std::string& path) {
   return -1;
 }
 
+// A symbolic link whose target does not exist.
+bool dangling_link(const std::filesystem::path& path) {
+  std::error_code ec;
+  return std::filesystem::is_symlink(std::filesystem::symlink_status(path, ec)) && !std::filesystem::exists(path, ec);
+}
+
 }  // namespace
 
 OutputFile::OutputFile(std::string path) : path_(std::move(path)) {
@@ -275,7 +281,7 @@ int output_folder_error(const std::string& path, bool& exists) {
   std::error_code ec;
   exists = false;
   // A link to a folder that is not there: create_directories would fail on it (EEXIST) at the end.
-  if (fs::is_symlink(fs::symlink_status(at, ec)) && !fs::exists(at, ec)) return ENOENT;
+  if (dangling_link(at)) return ENOENT;
   while (!fs::exists(at, ec) && at.has_relative_path() && at != at.parent_path()) at = at.parent_path();
   if (at.empty()) at = ".";
   const bool is_folder = fs::is_directory(at, ec);
@@ -293,7 +299,7 @@ void check_output_path(const std::string& path) {
 void create_output_folder(const std::string& path, const std::string& what) {
   namespace fs = std::filesystem;
   std::error_code ec;
-  if (fs::is_symlink(fs::symlink_status(path, ec)) && !fs::exists(path, ec))
+  if (dangling_link(path))
     throw DataFileError(path, "cannot create the " + what + ": it is a symbolic link to a missing folder");
   fs::create_directories(path, ec);
   if (ec) throw DataFileError(path, "cannot create the " + what + ": " + ec.message());
